@@ -164,6 +164,13 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
                                                                  : 0;
   std::vector<std::string> priority;
   if (rt_priority > 0) priority = {"--rt-priority", std::to_string(rt_priority)};
+  if (!options.qos_file.empty()) {
+    if (options.drop_data_percent > 0) {
+      throw core::ConfigError("loss injection runs on udp_only.xml; it cannot be combined with " +
+                              options.qos_file);
+    }
+    priority.insert(priority.end(), {"--qos", options.qos_file, "--profile", options.profile});
+  }
   if (options.drop_data_percent > 0) {
     // Loss is injected in the UDP transport: shared memory and data-sharing
     // would bypass it, so the loop runs on the UDP-only profile.
@@ -180,9 +187,13 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
                 with_priority(argv({"joint", "--lane", lane.name, "--mode", mode, "--state-readers",
                                     "2", "--record", nodes_dir})),
                 logs_dir + "/joint_" + lane.name + ".log");
-    group.Start("control " + lane.name,
-                with_priority(argv({"control", "--lane", lane.name, "--mode", mode, "--idle-exit",
-                                    "10", "--record", nodes_dir})),
+    std::vector<std::string> control = {"control", "--lane",      lane.name, "--mode",
+                                        mode,      "--idle-exit", "10",      "--record",
+                                        nodes_dir};
+    if (options.lanes_from_recorder) {  // nothing may be answered before the recorder listens
+      control.insert(control.end(), {"--command-readers", "2", "--diagnostics-readers", "1"});
+    }
+    group.Start("control " + lane.name, with_priority(argv(control)),
                 logs_dir + "/control_" + lane.name + ".log");
   }
   log.info("dds-{}: started a recorder and {} joint/controller pairs on domain {}{}{} (logs in {})",
@@ -204,7 +215,7 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
         // samples, then is told to write what it has.
         recorder_grace = std::chrono::steady_clock::now() + std::chrono::seconds(3);
       }
-      if (e.name == "recorder" && e.status != 0) {
+      if (e.name == "recorder" && e.status != 0 && !options.lanes_from_recorder) {
         // The recorder checks the wire; the report comes from the nodes.
         log.warn("recorder: {} [log: {}]", LastLogLine(e.log_path), e.log_path);
         continue;
@@ -238,6 +249,15 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
   }
 
   std::vector<core::LaneResult> results;
+  if (options.lanes_from_recorder) {
+    for (const core::LaneSpec& lane : scenario.lanes) {
+      results.push_back(LaneFromRecording(scenario, lane, wire_dir,
+                                          out_dir + "/" + lane.name + ".csv", options.realtime));
+      log.info("lane {}: {} cycles rebuilt from the recorder's copy of the wire", lane.name,
+               scenario.Cycles());
+    }
+    return results;
+  }
   for (const core::LaneSpec& lane : scenario.lanes) {
     results.push_back(LaneFromRecording(scenario, lane, nodes_dir,
                                         out_dir + "/" + lane.name + ".csv", options.realtime));

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "stiction/cli/dds_compare.h"
+#include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/config.h"
@@ -27,16 +29,54 @@ void CreateDirectory(const std::string& dir) {
   if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
 }
 
-template <typename Run>
-void WriteExperiment(const std::string& path, spdlog::logger& log, Run run) {
-  LaneCsvWriter csv(path);
-  const identification::ExperimentSummary summary =
-      run([&csv](const core::LaneSample& s) { csv.Write(s); });
-  csv.Commit();
-  std::printf("wrote %s: %s, %zu run(s), %zu samples, %.3f s simulated\n", path.c_str(),
-              summary.name.c_str(), summary.runs, summary.samples, summary.duration_s);
+struct Experiment {
+  const char* name;  // --experiment
+  const char* file;  // scenario file in the experiments directory, and the CSV's stem
+};
+constexpr Experiment kExperiments[] = {{"velocity-sweep", "velocity_sweep"},
+                                       {"presliding", "presliding"},
+                                       {"trajectory", "trajectory"}};
+
+void PrintWritten(const std::string& path, const core::ScenarioParams& scenario,
+                  const std::string& how) {
+  std::printf("wrote %s: %s, %llu samples, %.3f s simulated, %s\n", path.c_str(),
+              identification::ExperimentName(scenario).c_str(),
+              static_cast<unsigned long long>(scenario.Cycles()),
+              static_cast<double>(scenario.Cycles()) * scenario.servo_period_s, how.c_str());
   std::fflush(stdout);
-  log.debug("experiment {} done", summary.name);
+}
+
+// In process: the scenario's lane, streamed into the lane CSV.
+void ExciteInProcess(const core::ScenarioParams& scenario, const std::string& csv_path) {
+  LaneCsvWriter csv(csv_path);
+  identification::RunExperiment(scenario, [&csv](const core::LaneSample& s) { csv.Write(s); });
+  csv.Commit();
+  PrintWritten(csv_path, scenario, "in process");
+}
+
+// Over DDS: the rebased scenario file runs as recorder + joint + controller;
+// the lane CSV is what the recorder saw.
+void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
+                   const std::string& stem, const std::string& csv_path, spdlog::logger& log) {
+  const std::string scenarios_dir = options.out_dir + "/scenarios";
+  CreateDirectory(scenarios_dir);
+  const std::string scenario_file = scenarios_dir + "/" + stem + ".yaml";
+  WriteFileAtomically(scenario_file,
+                      core::RebasedScenarioYaml(source_file, options.joint_file, options.seed));
+  const core::ScenarioParams scenario = core::LoadScenarioFile(scenario_file);
+  DdsRunOptions dds;
+  dds.realtime = false;
+  dds.domain_id = options.domain_id;
+  dds.timeout_s = options.timeout_s;
+  dds.qos_file = DefaultConfigDir() + "/qos/identification.xml";
+  dds.profile = "identification";
+  dds.lanes_from_recorder = true;
+  const std::string run_dir = options.out_dir + "/dds/" + stem;
+  CreateDirectory(run_dir);
+  RunLanesOverDds(scenario, dds, run_dir, log);
+  std::filesystem::rename(run_dir + "/" + scenario.lanes.front().name + ".csv", csv_path);
+  PrintWritten(csv_path, scenario, "recorded on the wire (dds-lockstep, domain " +
+                                       std::to_string(options.domain_id) + ")");
 }
 
 core::FrictionModelType ModelType(const std::string& name) {
@@ -49,41 +89,48 @@ core::FrictionModelType ModelType(const std::string& name) {
 }  // namespace
 
 void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
-  const core::JointParams joint = core::LoadJointFile(options.joint_file);
   const bool all = options.experiment == "all";
-  if (!all && options.experiment != "velocity-sweep" && options.experiment != "presliding" &&
-      options.experiment != "trajectory") {
+  if (options.transport != "inproc" && options.transport != "dds-lockstep") {
+    throw core::ConfigError("--transport " + options.transport +
+                            " must be one of: inproc, dds-lockstep");
+  }
+  const std::string dir = options.experiments_dir.empty()
+                              ? DefaultConfigDir() + "/scenarios/identification"
+                              : options.experiments_dir;
+  // Every scenario is loaded (and so validated) before anything runs.
+  std::vector<std::pair<const Experiment*, core::ScenarioParams>> runs;
+  for (const Experiment& e : kExperiments) {
+    if (!all && options.experiment != e.name) continue;
+    const std::string file = dir + "/" + e.file + ".yaml";
+    core::ScenarioParams scenario = core::LoadScenarioFile(file);
+    if (scenario.lanes.size() != 1) {
+      throw core::ConfigError(file + ": an identification scenario has exactly one lane, not " +
+                              std::to_string(scenario.lanes.size()));
+    }
+    if (identification::ExperimentName(scenario) != e.name) {
+      throw core::ConfigError(file + ": is a " + identification::ExperimentName(scenario) +
+                              " experiment, expected " + e.name);
+    }
+    if (!options.joint_file.empty()) scenario.joint = core::LoadJointFile(options.joint_file);
+    scenario.seed = options.seed;
+    runs.emplace_back(&e, std::move(scenario));
+  }
+  if (runs.empty()) {
     throw core::ConfigError("--experiment " + options.experiment +
                             " must be one of: velocity-sweep, presliding, trajectory, all");
   }
-  identification::VelocitySweepParams sweep;
-  identification::PreslidingParams presliding;
-  presliding.peak_torque_nm = options.presliding_peak_nm;
-  identification::TrajectoryExperimentParams trajectory;
-  sweep.Validate("velocity_sweep");
-  presliding.Validate("--presliding-peak-nm");
-  trajectory.Validate("trajectory");
   CreateDirectory(options.out_dir);
-  log.info("excite on {} (seed {}) into {}", options.joint_file, options.seed, options.out_dir);
-  if (all || options.experiment == "velocity-sweep") {
-    log.info("velocity sweep: {} speeds per direction from {} to {} rad/s", sweep.Speeds().size(),
-             sweep.min_speed_rad_s, sweep.max_speed_rad_s);
-    WriteExperiment(options.out_dir + "/velocity_sweep.csv", log, [&](const auto& sink) {
-      return identification::RunVelocitySweep(joint, sweep, options.seed, sink);
-    });
-  }
-  if (all || options.experiment == "presliding") {
-    log.info("presliding: open-loop torque ramps to ±{} N·m and steps of ±{} N·m",
-             presliding.peak_torque_nm, presliding.step_torque_nm);
-    WriteExperiment(options.out_dir + "/presliding.csv", log, [&](const auto& sink) {
-      return identification::RunPresliding(joint, presliding, options.seed, sink);
-    });
-  }
-  if (all || options.experiment == "trajectory") {
-    log.info("trajectory: the paper's sine under the PD-type loop, {} s", trajectory.duration_s);
-    WriteExperiment(options.out_dir + "/trajectory.csv", log, [&](const auto& sink) {
-      return identification::RunTrajectoryExperiment(joint, trajectory, options.seed, sink);
-    });
+  log.info("excite {} ({}) from {} into {}", options.experiment, options.transport, dir,
+           options.out_dir);
+  for (const auto& [experiment, scenario] : runs) {
+    const std::string csv_path = options.out_dir + "/" + experiment->file + ".csv";
+    log.info("{}: {:.1f} s simulated ({})", experiment->name, scenario.duration_s,
+             scenario.source_file);
+    if (options.transport == "inproc") {
+      ExciteInProcess(scenario, csv_path);
+    } else {
+      ExciteOverDds(options, scenario.source_file, experiment->file, csv_path, log);
+    }
   }
 }
 
@@ -131,21 +178,34 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
   auto options = std::make_shared<ExciteOptions>();
   CLI::App* cmd = app.add_subcommand(
       "excite",
-      "Run identification experiments on the joint (in process) and write them as lane CSVs.\n"
-      "Example:\n"
-      "  stiction excite --experiment all --joint config/joints/nominal.yaml --out out/id");
+      "Run the identification experiments (the scenarios in config/scenarios/identification)\n"
+      "on the joint, in process or over DDS with the recorder, and write them as lane CSVs.\n"
+      "Examples:\n"
+      "  stiction excite --experiment all --out out/identification\n"
+      "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire");
   cmd->add_option("--experiment", options->experiment,
                   "velocity-sweep | presliding | trajectory | all")
       ->check(CLI::IsMember({"velocity-sweep", "presliding", "trajectory", "all"}))
       ->capture_default_str();
-  cmd->add_option("--joint", options->joint_file, "joint YAML file")
-      ->required()
+  cmd->add_option("--experiments", options->experiments_dir,
+                  "directory of the experiment scenarios (default: config/scenarios/identification)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--joint", options->joint_file,
+                  "joint YAML file; replaces the experiment scenarios' joint")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out_dir, "output directory")->capture_default_str();
   cmd->add_option("--seed", options->seed, "encoder noise seed")->capture_default_str();
-  cmd->add_option("--presliding-peak-nm", options->presliding_peak_nm,
-                  "presliding ramp amplitude, below break-away [N·m]")
+  cmd->add_option("--transport", options->transport,
+                  "inproc | dds-lockstep (recorder + joint + controller processes; the CSVs are "
+                  "what the recorder saw)")
+      ->check(CLI::IsMember({"inproc", "dds-lockstep"}))
       ->capture_default_str();
+  cmd->add_option("--domain", options->domain_id, "DDS domain id for dds-lockstep")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  cmd->add_option("--timeout", options->timeout_s,
+                  "bound on each DDS run [s wall] (default 60 + duration·2)")
+      ->check(CLI::PositiveNumber);
   list.push_back({cmd, [options](spdlog::logger& log) {
                     RunExcite(*options, log);
                     return kExitOk;

@@ -216,6 +216,8 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     double duration_s{0.0};
     double idle_exit_s{0.0};
     double startup_timeout_s{30.0};
+    int command_readers{1};
+    int diagnostics_readers{0};
     std::string record_dir;
     int rt_priority{0};
   };
@@ -239,6 +241,15 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--command-readers", st->command_readers,
+                  "answer nothing before the command topic has this many readers (joint, "
+                  "recorder)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  cmd->add_option("--diagnostics-readers", st->diagnostics_readers,
+                  "... and the diagnostics topic this many (recorder)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   cmd->add_option("--idle-exit", st->idle_exit_s,
                   "exit after this many seconds without joint state (default: keep idling)")
       ->check(CLI::PositiveNumber);
@@ -282,6 +293,8 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                     o.drop_data_percent = static_cast<std::uint8_t>(st->node.drop_data_percent);
                     o.realtime = st->mode == "realtime";
                     o.idle_exit_s = st->idle_exit_s;
+                    o.command_readers = st->command_readers;
+                    o.diagnostics_readers = st->diagnostics_readers;
                     o.startup_timeout_s = st->startup_timeout_s;
                     o.qos = LoadQosOrConfigError(st->node, true, true);
                     ApplyRealtimePriority(st->rt_priority, log);

@@ -112,6 +112,17 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     ++summary.answered_states;
   };
 
+  // The state reader is created only when every reader that must see the
+  // answers is matched: the joint waits for it before publishing state 0.
+  const std::chrono::milliseconds startup_timeout(
+      static_cast<std::int64_t>(options.startup_timeout_s * 1e3));
+  if (!command_writer.WaitForReaders(options.command_readers, startup_timeout) ||
+      !diagnostics_writer.WaitForReaders(options.diagnostics_readers, startup_timeout)) {
+    throw dds::DdsError("lane " + options.lane + ": " + std::to_string(options.command_readers) +
+                        " command and " + std::to_string(options.diagnostics_readers) +
+                        " diagnostics readers did not match within " +
+                        std::to_string(options.startup_timeout_s) + " s");
+  }
   dds::ReaderOptions reader_options;
   reader_options.profile = options.qos.reader_profile;
   reader_options.mode = dds::ReceiveMode::kCallback;
@@ -127,8 +138,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
 
   log->info("lane {}: {} controller up on domain {}, waiting for the joint", options.lane,
             compensator->type(), options.domain_id);
-  if (!state_reader.WaitForWriters(1, std::chrono::milliseconds(static_cast<std::int64_t>(
-                                          options.startup_timeout_s * 1e3)))) {
+  if (!state_reader.WaitForWriters(1, startup_timeout)) {
     throw dds::DdsError("lane " + options.lane + ": no joint matched within " +
                         std::to_string(options.startup_timeout_s) + " s");
   }

@@ -73,4 +73,54 @@ void PdCompensator::Reset() {
   rejected_inputs_ = 0;
 }
 
+void TorqueProfileParams::Validate(const std::string& prefix) const {
+  RequirePositive(JoinKey(prefix, "peak_torque_nm"), peak_torque_nm);
+  RequirePositive(JoinKey(prefix, "ramp_rate_nm_s"), ramp_rate_nm_s);
+  RequireNonNegative(JoinKey(prefix, "step_torque_nm"), step_torque_nm);
+  RequireNonNegative(JoinKey(prefix, "step_hold_s"), step_hold_s);
+  RequireNonNegative(JoinKey(prefix, "rest_s"), rest_s);
+}
+
+double TorqueProfileParams::Duration() const {
+  return 3.0 * rest_s + 4.0 * peak_torque_nm / ramp_rate_nm_s + 4.0 * step_hold_s;
+}
+
+double TorqueProfileParams::TorqueAt(double t) const {
+  const double leg = peak_torque_nm / ramp_rate_nm_s;  // time from 0 to ±A
+  t -= rest_s;
+  if (t < 0.0) return 0.0;
+  if (t < leg) return ramp_rate_nm_s * t;
+  if (t < 3.0 * leg) return peak_torque_nm - ramp_rate_nm_s * (t - leg);
+  if (t < 4.0 * leg) return -peak_torque_nm + ramp_rate_nm_s * (t - 3.0 * leg);
+  t -= 4.0 * leg + rest_s;
+  if (t < 0.0) return 0.0;
+  const double levels[] = {step_torque_nm, 0.0, -step_torque_nm, 0.0};
+  for (double level : levels) {
+    if (t < step_hold_s) return level;
+    t -= step_hold_s;
+  }
+  return 0.0;
+}
+
+TorqueProfileCompensator::TorqueProfileCompensator(const TorqueProfileParams& params)
+    : params_(params) {
+  params_.Validate();
+}
+
+ControlOutput TorqueProfileCompensator::Update(const ControlInput& input, double servo_period_s) {
+  ControlOutput out;
+  if (RejectIfNotFinite(input, out)) return out;
+  out.torque_nm = params_.TorqueAt(static_cast<double>(cycle_) * servo_period_s);
+  out.tracking_error_rad = input.desired.position_rad - input.measured_position_rad;
+  ++cycle_;
+  last_output_ = out;
+  return out;
+}
+
+void TorqueProfileCompensator::Reset() {
+  cycle_ = 0;
+  last_output_ = ControlOutput{};
+  rejected_inputs_ = 0;
+}
+
 }  // namespace stiction::core

@@ -10,6 +10,8 @@ const char* CompensatorTypeName(CompensatorType type) {
       return "srwnn";
     case CompensatorType::kModel:
       return "model";
+    case CompensatorType::kTorqueProfile:
+      return "torque-profile";
   }
   return "unknown";
 }
@@ -25,6 +27,9 @@ void CompensatorParams::Validate(const std::string& prefix) const {
     case CompensatorType::kModel:
       model.Validate(prefix);
       break;
+    case CompensatorType::kTorqueProfile:
+      torque_profile.Validate(prefix.empty() ? "torque_profile" : prefix + ".torque_profile");
+      break;
   }
 }
 
@@ -37,6 +42,8 @@ std::unique_ptr<Compensator> MakeCompensator(const CompensatorParams& params) {
       return std::make_unique<SrwnnCompensator>(params.srwnn);
     case CompensatorType::kModel:
       return std::make_unique<ModelCompensator>(params.model);
+    case CompensatorType::kTorqueProfile:
+      return std::make_unique<TorqueProfileCompensator>(params.torque_profile);
   }
   return nullptr;
 }

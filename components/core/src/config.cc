@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -433,10 +434,23 @@ ModelCompensatorParams ReadModel(StrictMap& map, const FeedbackParams& feedback)
 
 CompensatorParams ReadCompensator(StrictMap map) {
   CompensatorParams p;
-  p.type = map.Choice<CompensatorType>("type", {{"pd", CompensatorType::kPd},
-                                                {"srwnn", CompensatorType::kSrwnn},
-                                                {"model", CompensatorType::kModel}});
+  p.type = map.Choice<CompensatorType>("type",
+                                       {{"pd", CompensatorType::kPd},
+                                        {"srwnn", CompensatorType::kSrwnn},
+                                        {"model", CompensatorType::kModel},
+                                        {"torque-profile", CompensatorType::kTorqueProfile}});
   FileContext& context = map.context();
+  if (p.type == CompensatorType::kTorqueProfile) {  // open loop: no feedback section
+    StrictMap profile = map.Section("torque_profile");
+    p.torque_profile.peak_torque_nm = profile.Number("peak_torque_nm");
+    p.torque_profile.ramp_rate_nm_s = profile.Number("ramp_rate_nm_s");
+    p.torque_profile.step_torque_nm = profile.Number("step_torque_nm");
+    p.torque_profile.step_hold_s = profile.Number("step_hold_s");
+    p.torque_profile.rest_s = profile.Number("rest_s");
+    profile.Finish();
+    map.Finish();
+    return p;
+  }
   const FeedbackParams feedback = ReadFeedback(map.Section("feedback"));
   p.feedback = feedback;
   if (p.type == CompensatorType::kSrwnn) {
@@ -457,7 +471,8 @@ TrajectoryParams ReadTrajectory(StrictMap map) {
   p.type = map.Choice<TrajectoryType>("type", {{"sine", TrajectoryType::kSine},
                                                {"smooth-step", TrajectoryType::kSmoothStep},
                                                {"ramp", TrajectoryType::kRamp},
-                                               {"multi-sine", TrajectoryType::kMultiSine}});
+                                               {"multi-sine", TrajectoryType::kMultiSine},
+                                               {"velocity-sweep", TrajectoryType::kVelocitySweep}});
   p.offset_rad = map.Number("offset_rad", 0.0);
   switch (p.type) {
     case TrajectoryType::kSine:
@@ -474,6 +489,20 @@ TrajectoryParams ReadTrajectory(StrictMap map) {
       p.start_s = map.Number("start_s", 0.0);
       p.accel_time_s = map.Number("accel_time_s", 0.0);
       break;
+    case TrajectoryType::kVelocitySweep: {
+      VelocitySweepProfile& w = p.sweep;
+      w.min_speed_rad_s = map.Number("min_speed_rad_s");
+      w.max_speed_rad_s = map.Number("max_speed_rad_s");
+      const std::int64_t per_decade = map.Integer("speeds_per_decade", 6);
+      w.speeds_per_decade = static_cast<int>(std::clamp<std::int64_t>(per_decade, -1, 1000));
+      w.both_directions = map.Bool("both_directions", true);
+      w.settle_distance_rad = map.Number("settle_distance_rad");
+      w.min_plateau_s = map.Number("min_plateau_s");
+      w.max_plateau_s = map.Number("max_plateau_s");
+      w.max_acceleration_rad_s2 = map.Number("max_acceleration_rad_s2");
+      w.dwell_s = map.Number("dwell_s");
+      break;
+    }
     case TrajectoryType::kMultiSine: {
       const YAML::Node list = map.Required("components");
       if (!list.IsSequence()) {
@@ -648,6 +677,30 @@ ScenarioParams LoadScenarioFile(const std::string& path) {
     context.Rethrow(e);
   }
   return s;
+}
+
+std::string RebasedScenarioYaml(const std::string& path, const std::string& joint_file,
+                                std::uint64_t seed) {
+  LoadScenarioFile(path);  // every error is reported as for the file itself
+  YAML::Node root = LoadYaml(path);
+  const auto absolute = [](const std::string& file) {
+    return std::filesystem::absolute(file).lexically_normal().string();
+  };
+  if (!joint_file.empty()) {
+    root["joint"] = absolute(joint_file);
+  } else if (root["joint"].IsScalar()) {
+    root["joint"] = absolute(ResolvePath(path, root["joint"].Scalar()));
+  }
+  root["seed"] = seed;
+  for (YAML::Node lane : root["lanes"]) {
+    if (lane["compensator"].IsScalar()) {
+      lane["compensator"] = absolute(ResolvePath(path, lane["compensator"].Scalar()));
+    }
+  }
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root;
+  return std::string("# Rebased from ") + absolute(path) + "\n" + out.c_str() + "\n";
 }
 
 }  // namespace stiction::core

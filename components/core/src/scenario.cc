@@ -29,12 +29,26 @@ void ScenarioParams::Validate() const {
     drift[i].Validate("drift[" + std::to_string(i) + "]");
   }
   trajectory.Validate("trajectory");
+  // A sweep or a torque profile cut short is not the experiment it claims to be.
+  if (std::isfinite(trajectory.EndTime()) &&
+      duration_s < trajectory.EndTime() - 0.5 * servo_period_s) {
+    throw ValidationError("duration_s", "duration_s = " + FormatValue(duration_s) +
+                                            " must be >= the velocity sweep's duration " +
+                                            FormatValue(trajectory.EndTime()) + " s");
+  }
   if (lanes.empty()) throw ValidationError("lanes", "lanes must list at least one lane");
   std::set<std::string> names;
   for (std::size_t i = 0; i < lanes.size(); ++i) {
     const std::string key = "lanes[" + std::to_string(i) + "]";
     if (lanes[i].name.empty()) {
       throw ValidationError(key + ".name", key + ".name must not be empty");
+    }
+    if (lanes[i].compensator.type == CompensatorType::kTorqueProfile &&
+        duration_s < lanes[i].compensator.torque_profile.Duration() - 0.5 * servo_period_s) {
+      throw ValidationError("duration_s",
+                            "duration_s = " + FormatValue(duration_s) + " must be >= " + key +
+                                "'s torque profile duration " +
+                                FormatValue(lanes[i].compensator.torque_profile.Duration()) + " s");
     }
     // The name becomes <out>/<name>.csv and a DDS partition: keep it a plain file name.
     const std::string& name = lanes[i].name;

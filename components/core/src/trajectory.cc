@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "stiction/core/validate.h"
 
@@ -29,6 +30,8 @@ const char* TrajectoryName(TrajectoryType type) {
       return "ramp";
     case TrajectoryType::kMultiSine:
       return "multi-sine";
+    case TrajectoryType::kVelocitySweep:
+      return "velocity-sweep";
   }
   return "unknown";
 }
@@ -62,7 +65,57 @@ void TrajectoryParams::Validate(const std::string& prefix) const {
         RequireFinite(JoinKey(key, "phase_rad"), components[i].phase_rad);
       }
       break;
+    case TrajectoryType::kVelocitySweep:
+      sweep.Validate(prefix);
+      break;
   }
+}
+
+void VelocitySweepProfile::Validate(const std::string& prefix) const {
+  RequirePositive(JoinKey(prefix, "min_speed_rad_s"), min_speed_rad_s);
+  RequireAtLeastField(JoinKey(prefix, "max_speed_rad_s"), max_speed_rad_s,
+                      JoinKey(prefix, "min_speed_rad_s"), min_speed_rad_s);
+  if (speeds_per_decade < 1 || speeds_per_decade > 100) {
+    throw ValidationError(JoinKey(prefix, "speeds_per_decade"),
+                          JoinKey(prefix, "speeds_per_decade") + " = " +
+                              std::to_string(speeds_per_decade) + " must be in [1, 100]");
+  }
+  RequirePositive(JoinKey(prefix, "settle_distance_rad"), settle_distance_rad);
+  RequirePositive(JoinKey(prefix, "min_plateau_s"), min_plateau_s);
+  RequireAtLeastField(JoinKey(prefix, "max_plateau_s"), max_plateau_s,
+                      JoinKey(prefix, "min_plateau_s"), min_plateau_s);
+  RequirePositive(JoinKey(prefix, "max_acceleration_rad_s2"), max_acceleration_rad_s2);
+  RequireNonNegative(JoinKey(prefix, "dwell_s"), dwell_s);
+}
+
+std::vector<double> VelocitySweepProfile::Speeds() const {
+  const double decades = std::log10(max_speed_rad_s / min_speed_rad_s);
+  const int count = std::max(1, static_cast<int>(std::lround(decades * speeds_per_decade)));
+  std::vector<double> speeds;
+  for (int i = 0; i <= count; ++i) {
+    const double v = min_speed_rad_s * std::pow(10.0, decades * i / count);
+    speeds.push_back(v);
+    if (both_directions) speeds.push_back(-v);
+    if (max_speed_rad_s == min_speed_rad_s) break;
+  }
+  return speeds;
+}
+
+double VelocitySweepProfile::PlateauTime(double speed_rad_s) const {
+  return std::clamp(settle_distance_rad / std::abs(speed_rad_s), min_plateau_s, max_plateau_s);
+}
+
+double VelocitySweepProfile::Duration() const {
+  double total = 0.0;
+  for (double v : Speeds()) {
+    total += 2.0 * std::abs(v) / max_acceleration_rad_s2 + PlateauTime(v) + dwell_s;
+  }
+  return total;
+}
+
+double TrajectoryParams::EndTime() const {
+  if (type == TrajectoryType::kVelocitySweep) return sweep.Duration();
+  return std::numeric_limits<double>::infinity();
 }
 
 double TrajectoryParams::SettlingTime() const {
@@ -78,11 +131,65 @@ double TrajectoryParams::SettlingTime() const {
       for (const SineComponent& c : components) longest = std::max(longest, c.period_s);
       return longest;
     }
+    case TrajectoryType::kVelocitySweep:
+      return 0.0;  // a sequence of transients: no settled window
   }
   return 0.0;
 }
 
-Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) { params_.Validate(); }
+Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
+  params_.Validate();
+  if (params_.type != TrajectoryType::kVelocitySweep) return;
+  const VelocitySweepProfile& p = params_.sweep;
+  double start_s = 0.0;
+  double position_rad = params_.offset_rad;
+  for (double v : p.Speeds()) {
+    SweepRun run;
+    run.start_s = start_s;
+    run.start_position_rad = position_rad;
+    run.speed_rad_s = v;
+    run.accel_time_s = std::abs(v) / p.max_acceleration_rad_s2;
+    run.plateau_s = p.PlateauTime(v);
+    sweep_runs_.push_back(run);
+    start_s += 2.0 * run.accel_time_s + run.plateau_s + p.dwell_s;
+    position_rad += v * (run.accel_time_s + run.plateau_s);
+  }
+}
+
+// Accelerate (constant θ̈d), hold v (θ̈d = 0 exactly), decelerate, dwell.
+void Trajectory::SweepAt(double t, Setpoint& s) const {
+  if (sweep_runs_.empty() || t <= 0.0) return;
+  auto it = std::upper_bound(sweep_runs_.begin(), sweep_runs_.end(), t,
+                             [](double time, const SweepRun& r) { return time < r.start_s; });
+  const SweepRun& run = *std::prev(it);
+  const double v = run.speed_rad_s;
+  const double ta = run.accel_time_s;
+  const double acc = v / ta;
+  double tau = t - run.start_s;
+  s.position_rad = run.start_position_rad;
+  if (tau < ta) {
+    s.position_rad += 0.5 * acc * tau * tau;
+    s.velocity_rad_s = acc * tau;
+    s.acceleration_rad_s2 = acc;
+    return;
+  }
+  s.position_rad += 0.5 * v * ta;
+  tau -= ta;
+  if (tau < run.plateau_s) {
+    s.position_rad += v * tau;
+    s.velocity_rad_s = v;
+    return;
+  }
+  s.position_rad += v * run.plateau_s;
+  tau -= run.plateau_s;
+  if (tau < ta) {
+    s.position_rad += v * tau - 0.5 * acc * tau * tau;
+    s.velocity_rad_s = v - acc * tau;
+    s.acceleration_rad_s2 = -acc;
+    return;
+  }
+  s.position_rad += 0.5 * v * ta;  // at rest until the next run
+}
 
 Setpoint Trajectory::At(double t) const {
   Setpoint s;
@@ -125,6 +232,9 @@ Setpoint Trajectory::At(double t) const {
       }
       break;
     }
+    case TrajectoryType::kVelocitySweep:
+      SweepAt(t, s);
+      break;
   }
   return s;
 }

@@ -1,9 +1,10 @@
 #pragma once
 
-// Identification experiments on the joint, in process (pure computation): each
-// runs the plant (with the PD-type loop where it is closed loop) and streams
-// the lane samples, which the CLI writes in the lane CSV format. Over DDS the
-// same runs are recorded from the wire.
+// Identification experiments on the joint as scenarios (pure computation): in
+// process each runs the plant with its loop and streams the lane samples,
+// which the CLI writes in the lane CSV format; over DDS (`stiction excite
+// --transport dds-lockstep`) the same scenario runs as a joint and a
+// controller process and the lane CSV is rebuilt from the recorder.
 
 #include <cstdint>
 #include <functional>
@@ -19,23 +20,17 @@ namespace stiction::identification {
 
 using SampleSink = std::function<void(const core::LaneSample&)>;
 
-/// Velocity sweep: closed-loop constant-velocity runs (trajectory type ramp,
-/// PD-type loop) at log-spaced speeds in both directions. Each run starts at
-/// rest; its plateau lasts accel + max(min_plateau_s, settle_distance_rad/|v|)
-/// capped at max_plateau_s, long enough for the loop's lag (F/(kv·Λ)) and the
-/// bristle transient (a few g/σ0 of travel) to settle. The runs are streamed
-/// back to back with time continuing (each run's samples shifted by the
-/// preceding runs' durations), so one CSV holds the whole sweep; a fit takes
-/// the mean applied torque over the settled part of each plateau.
+/// Each experiment is a scenario with one lane (named "excite"): what
+/// `stiction excite` runs in process or over DDS. The shipped files
+/// config/scenarios/identification/*.yaml are these scenarios with the
+/// defaults below; the builders here serve tests and benchmarks.
+
+/// Velocity sweep: closed-loop constant-velocity plateaus (trajectory type
+/// velocity-sweep, core::VelocitySweepProfile) under a PD-type loop, one
+/// continuous run; a fit takes the mean applied torque over the settled part
+/// of each plateau.
 struct VelocitySweepParams {
-  double min_speed_rad_s{1e-4};
-  double max_speed_rad_s{1.0};
-  int speeds_per_decade{6};
-  bool both_directions{true};
-  double settle_distance_rad{3e-3};  // travel per plateau at low speed [rad]
-  double min_plateau_s{1.5};
-  double max_plateau_s{10.0};
-  double max_acceleration_rad_s2{2.0};  // of the ramp's start [rad/s²]
+  core::VelocitySweepProfile profile;
   double servo_period_s{0.001};
   /// The sweep's loop: a stiff position loop (kv·Λ = 2000 N·m/rad instead of
   /// the paper's 200, so the steady lag F/(kv·Λ) builds in seconds, not
@@ -45,27 +40,12 @@ struct VelocitySweepParams {
   /// Below a few mm/s the joint still stick-slips or dithers; the fit leaves
   /// those plateaus out (see FitFriction).
   core::FeedbackParams feedback{400.0, 5.0, 0.0};
-  void Validate(const std::string& prefix = "velocity_sweep") const;
-  /// The speeds of one direction, ascending [rad/s].
-  std::vector<double> Speeds() const;
 };
 
-/// Presliding: open-loop torque (no setpoint, θd ≡ 0) from rest: a slow
-/// triangle 0 → +A → −A → 0 at ramp_rate (the hysteretic presliding curve,
-/// whose quasi-static stiffness is σ0), then torque steps 0 → +S → 0 → −S → 0
-/// held step_hold_s each (the bristle mode √(σ0/M), damped by σ1). A and S must
-/// stay below the break-away torque (about Fs; run the sweep first).
+/// Presliding: open-loop torque (compensator torque-profile, θd ≡ 0) from rest.
 struct PreslidingParams {
-  double peak_torque_nm{0.6};  // A
-  double ramp_rate_nm_s{0.5};
-  double step_torque_nm{0.3};  // S
-  double step_hold_s{0.3};
-  double rest_s{0.2};  // at zero torque before, between and after
+  core::TorqueProfileParams profile;
   double servo_period_s{0.001};
-  void Validate(const std::string& prefix = "presliding") const;
-  double Duration() const;
-  /// The commanded torque at time t [N·m].
-  double TorqueAt(double time_s) const;
 };
 
 /// Trajectory: the paper's sine (or any trajectory, e.g. a multi-sine) under
@@ -75,8 +55,20 @@ struct TrajectoryExperimentParams {
   double duration_s{30.0};
   double servo_period_s{0.001};
   core::FeedbackParams feedback;  // default Λ = 5, kv = 40
-  void Validate(const std::string& prefix = "trajectory_experiment") const;
 };
+
+/// The scenarios (validated; throw core::ValidationError). No load, no drift.
+core::ScenarioParams VelocitySweepScenario(const core::JointParams& joint,
+                                           const VelocitySweepParams& params, std::uint64_t seed);
+core::ScenarioParams PreslidingScenario(const core::JointParams& joint,
+                                        const PreslidingParams& params, std::uint64_t seed);
+core::ScenarioParams TrajectoryExperimentScenario(const core::JointParams& joint,
+                                                  const TrajectoryExperimentParams& params,
+                                                  std::uint64_t seed);
+
+/// "velocity-sweep", "presliding" or "trajectory", judged from the scenario's
+/// trajectory and compensator.
+std::string ExperimentName(const core::ScenarioParams& scenario);
 
 /// What an experiment produced.
 struct ExperimentSummary {
@@ -86,9 +78,11 @@ struct ExperimentSummary {
   double duration_s{0.0};  // simulated
 };
 
-/// Each runs from rest on `joint` (no load, no drift) with the encoder noise
-/// seeded by `seed` (run i of the sweep uses seed + i) and calls `sink` once
-/// per servo cycle. Validate first; throw core::ValidationError.
+/// Runs the scenario's first lane in process from rest and calls `sink` once
+/// per servo cycle.
+ExperimentSummary RunExperiment(const core::ScenarioParams& scenario, const SampleSink& sink);
+
+/// RunExperiment of the scenarios above.
 ExperimentSummary RunVelocitySweep(const core::JointParams& joint,
                                    const VelocitySweepParams& params, std::uint64_t seed,
                                    const SampleSink& sink);

@@ -18,12 +18,20 @@ struct DdsRunOptions {
   int drop_data_percent{0};  // > 0: nodes on udp_only.xml with the lossy test transport
   int rt_priority{-1};  // SCHED_FIFO priority of joints and controllers; -1: 50 for dds-realtime as
                         // root, else none
+  /// QoS of the joints and controllers (--qos/--profile); empty: theirs.
+  std::string qos_file;
+  std::string profile;
+  /// Build the lanes from what the recorder saw on the wire (and fail if it
+  /// missed anything) instead of from the nodes' own records: for data that
+  /// must have crossed the wire, such as identification runs.
+  bool lanes_from_recorder{false};
 };
 
 /// Runs every lane of `scenario` as separate processes — a recorder, and per
 /// lane one `stiction joint` and one `stiction control` — waits for them
 /// (bounded), stops every process it started (also on error or Ctrl-C), and
-/// rebuilds each lane's samples from the recording: the same LaneResult and
+/// rebuilds each lane's samples from the nodes' records (or, with
+/// lanes_from_recorder, the recorder's): the same LaneResult and
 /// lane CSV (`out_dir/<lane>.csv`) as the in-process run. Logs of the
 /// processes go to out_dir/logs/, the recording to out_dir/wire/.
 /// Throws std::runtime_error naming the process that failed and its log.

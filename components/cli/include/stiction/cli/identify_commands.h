@@ -11,16 +11,25 @@ namespace stiction::cli {
 
 struct ExciteOptions {
   std::string experiment{"all"};  // velocity-sweep | presliding | trajectory | all
-  std::string joint_file;
+  /// The experiment scenarios (velocity_sweep.yaml, presliding.yaml,
+  /// trajectory.yaml); empty: config/scenarios/identification.
+  std::string experiments_dir;
+  std::string joint_file;  // replaces the scenarios' joint; empty: theirs
   std::string out_dir{"out/identification"};
   std::uint64_t seed{1};
-  double presliding_peak_nm{0.6};
+  std::string transport{"inproc"};  // inproc | dds-lockstep
+  std::uint32_t domain_id{0};
+  double timeout_s{0.0};  // bound per DDS run [s wall]; 0: derived from the duration
 };
 
-/// `stiction excite`: runs the identification experiment(s) in process on the
-/// joint of `joint_file` and writes DIR/velocity_sweep.csv, DIR/presliding.csv
-/// and/or DIR/trajectory.csv (lane CSV format). Prints one line per file.
-/// Throws core::ConfigError for bad input, std::runtime_error for I/O.
+/// `stiction excite`: runs the identification experiment(s) — the scenarios
+/// in experiments_dir — on the joint and writes DIR/velocity_sweep.csv,
+/// DIR/presliding.csv and/or DIR/trajectory.csv (lane CSV format). In process,
+/// or over DDS (dds-lockstep: a recorder, a joint and a controller process on
+/// config/qos/identification.xml, the CSV rebuilt from what the recorder saw
+/// on the wire; DIR/scenarios/ holds the scenario files that ran, DIR/dds/ the
+/// runs' logs and recordings). Prints one line per file.
+/// Throws core::ConfigError for bad input, std::runtime_error when a run fails.
 void RunExcite(const ExciteOptions& options, spdlog::logger& log);
 
 struct FitCommandOptions {

@@ -25,6 +25,11 @@ struct ControllerNodeOptions {
   double startup_timeout_s{30.0};     // discovery bound
   double joint_silence_s{1.0};        // after this long without a state: log, idle
   double idle_exit_s{0.0};            // > 0: exit after this long without a state
+  /// Before answering anything, wait (bounded by startup_timeout_s) until the
+  /// command and diagnostics writers have this many matched readers: with a
+  /// recorder that must see every sample, 2 (joint + recorder) and 1.
+  int command_readers{1};
+  int diagnostics_readers{0};
   /// Non-empty: keep every command and diagnostics sample (preallocated) and
   /// write DIR/<lane>.torque_command.csv and .diagnostics.csv at the end.
   std::string record_dir;

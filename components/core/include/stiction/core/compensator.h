@@ -90,4 +90,37 @@ class PdCompensator final : public Compensator {
   FilteredError error_;
 };
 
+/// Open-loop torque for presliding identification (θd is ignored): from rest,
+/// a slow triangle 0 → +A → −A → 0 at ramp_rate (the hysteretic presliding
+/// curve, whose quasi-static stiffness is σ0), then torque steps
+/// 0 → +S → 0 → −S → 0 held step_hold_s each (the bristle mode √(σ0/M),
+/// damped by σ1), with rest_s at zero torque before, between and after.
+/// A and S must stay below the break-away torque (about Fs).
+struct TorqueProfileParams {
+  double peak_torque_nm{0.6};  // A [N·m]
+  double ramp_rate_nm_s{0.5};  // [N·m/s]
+  double step_torque_nm{0.3};  // S [N·m]
+  double step_hold_s{0.3};
+  double rest_s{0.2};
+  void Validate(const std::string& prefix = "torque_profile") const;
+  /// 3·rest + 4·A/rate + 4·hold [s].
+  double Duration() const;
+  /// The torque at time t from the start [N·m].
+  double TorqueAt(double time_s) const;
+};
+
+/// Plays a TorqueProfileParams profile, one servo period per Update (its own
+/// cycle count is the time): τ(k) = profile(k·Ts). Reports e = θd − θm.
+class TorqueProfileCompensator final : public Compensator {
+ public:
+  explicit TorqueProfileCompensator(const TorqueProfileParams& params);
+  ControlOutput Update(const ControlInput& input, double servo_period_s) override;
+  void Reset() override;
+  const char* type() const override { return "torque-profile"; }
+
+ private:
+  TorqueProfileParams params_;
+  std::uint64_t cycle_{0};
+};
+
 }  // namespace stiction::core

@@ -9,8 +9,8 @@
 
 namespace stiction::core {
 
-enum class CompensatorType { kPd, kSrwnn, kModel };
-/// "pd", "srwnn", "model".
+enum class CompensatorType { kPd, kSrwnn, kModel, kTorqueProfile };
+/// "pd", "srwnn", "model", "torque-profile".
 const char* CompensatorTypeName(CompensatorType type);
 
 /// The configuration of one compensator, as loaded from
@@ -20,6 +20,7 @@ struct CompensatorParams {
   FeedbackParams feedback;  // pd (the srwnn keeps its own copy in srwnn.feedback)
   SrwnnParams srwnn;
   ModelCompensatorParams model;  // model (keeps its own copy in model.feedback)
+  TorqueProfileParams torque_profile;  // torque-profile (open loop, identification)
   void Validate(const std::string& prefix = "") const;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "stiction/core/compensator_factory.h"
@@ -33,5 +34,14 @@ FrictionParams LoadFrictionFile(const std::string& path);
 /// a path (relative to the scenario file) or an inline map. The result is
 /// validated as a whole.
 ScenarioParams LoadScenarioFile(const std::string& path);
+
+/// The YAML text of scenario `path` (loaded and validated first; throws
+/// ConfigError like LoadScenarioFile) made independent of where it lives: the
+/// `joint:` and lane `compensator:` file references become absolute paths;
+/// a non-empty `joint_file` replaces `joint:`, and `seed` replaces `seed:`.
+/// For running a scenario from another directory (`stiction excite` over DDS
+/// writes the one it runs into its output directory).
+std::string RebasedScenarioYaml(const std::string& path, const std::string& joint_file,
+                                std::uint64_t seed);
 
 }  // namespace stiction::core
