@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# Identification on the nominal joint: excitation experiments, then the Ceres
-# fits the model-based lanes read (config/compensators/model_*.yaml):
+# Identification on the nominal joint: the excitation experiments
+# (config/scenarios/identification/), then the Ceres fits the model-based
+# lanes read (config/compensators/model_*.yaml):
 #   out/identification/fitted_lugre.yaml, fitted_stribeck.yaml
-# Usage: scripts/identify.sh [BUILD_DIR]   (default: build)
+# Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT]
+#   TRANSPORT inproc (default; the test fixture) or dds-lockstep (the main job:
+#   the data are what the recorder saw on the wire, byte-identical to inproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
+transport="${2:-inproc}"
 out=out/identification
-"$bin" --log-level warn excite --experiment all --joint config/joints/nominal.yaml --out "$out"
+# Over DDS: a domain id of our own (pid-based, 0..199) so parallel runs do not meet.
+"$bin" --log-level warn excite --experiment all --transport "$transport" \
+  --domain $(( $$ % 200 )) --out "$out"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/presliding.csv" \
   --model lugre --out "$out/fitted_lugre.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" \

@@ -359,12 +359,12 @@ TEST_F(Config, RejectsUnknownTrajectoryType) {
   EXPECT_EQ(ScenarioError(path),
             path +
                 ":6: trajectory.type = 'square' must be one of: sine, smooth-step, ramp, "
-                "multi-sine");
+                "multi-sine, velocity-sweep");
 }
 
 TEST_F(Config, RejectsUnknownCompensatorType) {
   const std::string path = Write("c.yaml", Replace(kSrwnn, "type: srwnn", "type: pid"));
-  EXPECT_EQ(CompensatorError(path), path + ":1: type = 'pid' must be one of: pd, srwnn, model");
+  EXPECT_EQ(CompensatorError(path), path + ":1: type = 'pid' must be one of: pd, srwnn, model, torque-profile");
 }
 
 TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
@@ -374,7 +374,7 @@ TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
                     "    compensator:\n      type: pid\n"
                     "      feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"));
   EXPECT_EQ(ScenarioError(path),
-            path + ":12: lanes[0].compensator.type = 'pid' must be one of: pd, srwnn, model");
+            path + ":12: lanes[0].compensator.type = 'pid' must be one of: pd, srwnn, model, torque-profile");
 }
 
 TEST_F(Config, RejectsUnknownNetworkInput) {
@@ -618,6 +618,64 @@ TEST_F(Config, RejectsLaneNameThatIsNotAFileName) {
 TEST_F(Config, ReferencedFileErrorNamesTheScenarioToo) {
   const std::string scenario = kDataDir + "/scenario_with_missing_compensator.yaml";
   EXPECT_THAT(ScenarioError(scenario), HasSubstr(scenario + ":12: lanes[0].compensator"));
+}
+
+// ---- identification experiments -------------------------------------------
+
+TEST_F(Config, ShippedIdentificationScenariosLoad) {
+  const std::string dir = kConfigDir + "/scenarios/identification/";
+  const ScenarioParams sweep = LoadScenarioFile(dir + "velocity_sweep.yaml");
+  EXPECT_EQ(sweep.trajectory.type, TrajectoryType::kVelocitySweep);
+  EXPECT_EQ(sweep.trajectory.sweep.Speeds().size(), 50u);
+  EXPECT_GE(sweep.duration_s, sweep.trajectory.EndTime());
+  EXPECT_LT(sweep.duration_s, sweep.trajectory.EndTime() + sweep.servo_period_s);
+  const ScenarioParams presliding = LoadScenarioFile(dir + "presliding.yaml");
+  ASSERT_EQ(presliding.lanes.size(), 1u);
+  EXPECT_EQ(presliding.lanes[0].compensator.type, CompensatorType::kTorqueProfile);
+  EXPECT_DOUBLE_EQ(presliding.lanes[0].compensator.torque_profile.peak_torque_nm, 0.6);
+  EXPECT_NEAR(presliding.duration_s, presliding.lanes[0].compensator.torque_profile.Duration(),
+              1e-12);
+  const ScenarioParams trajectory = LoadScenarioFile(dir + "trajectory.yaml");
+  EXPECT_EQ(trajectory.lanes[0].compensator.type, CompensatorType::kPd);
+}
+
+TEST_F(Config, RejectsSweepScenarioShorterThanTheSweep) {
+  const std::string source =
+      RebasedScenarioYaml(kConfigDir + "/scenarios/identification/velocity_sweep.yaml", "", 1);
+  const std::string path = Write("sweep.yaml", Replace(source, "duration_s: 193.07", "duration_s: 100"));
+  EXPECT_THAT(ScenarioError(path),
+              HasSubstr("duration_s = 100 must be >= the velocity sweep's duration 193.06"));
+}
+
+TEST_F(Config, RejectsTorqueProfileCutShort) {
+  const std::string source =
+      RebasedScenarioYaml(kConfigDir + "/scenarios/identification/presliding.yaml", "", 1);
+  const std::string path = Write("p.yaml", Replace(source, "duration_s: 6.6", "duration_s: 3"));
+  EXPECT_THAT(ScenarioError(path),
+              HasSubstr("duration_s = 3 must be >= lanes[0]'s torque profile duration 6.6 s"));
+}
+
+TEST_F(Config, TorqueProfileNeedsItsSectionNotFeedback) {
+  const std::string path = Write("c.yaml", "type: torque-profile\nfeedback:\n  kv_nm_s_rad: 1\n");
+  EXPECT_THAT(CompensatorError(path), HasSubstr("missing required key torque_profile"));
+}
+
+// A rebased scenario loads from anywhere and is the same experiment.
+TEST_F(Config, RebasedScenarioLoadsFromAnotherDirectoryUnchanged) {
+  const std::string source = kConfigDir + "/scenarios/identification/presliding.yaml";
+  const std::string path = Write("elsewhere.yaml", RebasedScenarioYaml(source, "", 7));
+  const ScenarioParams a = LoadScenarioFile(source);
+  const ScenarioParams b = LoadScenarioFile(path);
+  EXPECT_EQ(b.seed, 7u);
+  EXPECT_EQ(b.duration_s, a.duration_s);
+  EXPECT_EQ(b.joint.friction.sigma0_nm_rad, a.joint.friction.sigma0_nm_rad);
+  EXPECT_EQ(b.lanes[0].compensator.torque_profile.step_hold_s,
+            a.lanes[0].compensator.torque_profile.step_hold_s);
+  const std::string joint = Write("other_joint.yaml", Replace(kJoint, "sigma0_nm_rad: 2000.0",
+                                                              "sigma0_nm_rad: 1500.0"));
+  const ScenarioParams c = LoadScenarioFile(
+      Write("elsewhere2.yaml", RebasedScenarioYaml(source, joint, 1)));
+  EXPECT_EQ(c.joint.friction.sigma0_nm_rad, 1500.0);
 }
 
 }  // namespace

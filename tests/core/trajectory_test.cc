@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "stiction/core/errors.h"
 
@@ -85,6 +86,69 @@ TEST(Trajectory, MultiSineSumsComponents) {
               0.02 * std::sin(2 * kPi * t / 2.0) + 0.01 * std::sin(2 * kPi * t / 0.5 + 1.0), 1e-15);
   ExpectConsistentDerivatives(trajectory, 0.0, 4.0);
   EXPECT_DOUBLE_EQ(p.SettlingTime(), 2.0);
+}
+
+// The identification sweep: accelerate, hold v with θ̈d exactly 0, decelerate,
+// rest; speeds log-spaced, each forward then backward.
+TEST(Trajectory, VelocitySweepHoldsEachSpeedWithZeroAcceleration) {
+  TrajectoryParams p;
+  p.type = TrajectoryType::kVelocitySweep;
+  p.sweep.min_speed_rad_s = 1e-3;
+  p.sweep.max_speed_rad_s = 1e-1;
+  p.sweep.speeds_per_decade = 1;
+  p.sweep.dwell_s = 0.25;
+  const std::vector<double> speeds = p.sweep.Speeds();
+  ASSERT_EQ(speeds, (std::vector<double>{1e-3, -1e-3, 1e-2, -1e-2, 1e-1, -1e-1}));
+  const Trajectory trajectory(p);
+  double start_s = 0.0;
+  for (double v : speeds) {
+    const double ta = std::abs(v) / p.sweep.max_acceleration_rad_s2;
+    const double plateau = p.sweep.PlateauTime(v);
+    EXPECT_GE(plateau, p.sweep.min_plateau_s);
+    EXPECT_GE(std::abs(v) * plateau, std::min(p.sweep.settle_distance_rad,
+                                              std::abs(v) * p.sweep.max_plateau_s) - 1e-12);
+    const double mid_accel = start_s + 0.5 * ta;
+    EXPECT_NEAR(trajectory.At(mid_accel).acceleration_rad_s2,
+                std::copysign(p.sweep.max_acceleration_rad_s2, v), 1e-12);
+    ExpectConsistentDerivatives(trajectory, start_s + 0.1 * ta, start_s + 0.9 * ta);
+    for (double f : {0.01, 0.5, 0.99}) {
+      const Setpoint s = trajectory.At(start_s + ta + f * plateau);
+      EXPECT_EQ(s.acceleration_rad_s2, 0.0);
+      EXPECT_DOUBLE_EQ(s.velocity_rad_s, v);
+    }
+    ExpectConsistentDerivatives(trajectory, start_s + ta + 0.01 * plateau,
+                                start_s + ta + 0.99 * plateau);
+    const Setpoint resting = trajectory.At(start_s + 2 * ta + plateau + 0.5 * p.sweep.dwell_s);
+    EXPECT_EQ(resting.velocity_rad_s, 0.0);
+    EXPECT_EQ(resting.acceleration_rad_s2, 0.0);
+    start_s += 2 * ta + plateau + p.sweep.dwell_s;
+  }
+  EXPECT_NEAR(p.sweep.Duration(), start_s, 1e-9);
+  EXPECT_NEAR(p.EndTime(), start_s, 1e-9);
+  // Position is continuous across every phase boundary.
+  for (double t = 1e-3; t < start_s; t += 1e-3) {
+    EXPECT_NEAR(trajectory.At(t).position_rad, trajectory.At(t - 1e-3).position_rad,
+                0.1 * 1e-3 + 1e-9)
+        << "t = " << t;
+  }
+}
+
+TEST(TrajectoryParams, OnlyTheSweepHasAnEnd) {
+  TrajectoryParams sine;
+  EXPECT_TRUE(std::isinf(sine.EndTime()));
+}
+
+TEST(TrajectoryParams, ValidateRejectsSweepWithMaxBelowMin) {
+  TrajectoryParams p;
+  p.type = TrajectoryType::kVelocitySweep;
+  p.sweep.max_speed_rad_s = 1e-5;
+  try {
+    p.Validate();
+    FAIL() << "no ValidationError";
+  } catch (const ValidationError& e) {
+    EXPECT_STREQ(e.what(),
+                 "trajectory.max_speed_rad_s = 1e-05 must be >= trajectory.min_speed_rad_s = 0.0001");
+  }
 }
 
 TEST(TrajectoryParams, ValidateRejectsNonPositivePeriod) {

@@ -12,3 +12,14 @@ endfunction()
 stiction_identification_test(recording_test stiction_cli)  # cli::LaneCsvWriter writes the CSVs
 stiction_identification_test(fit_test)
 stiction_identification_test(pipeline_test stiction_cli)  # the excite and fit commands
+
+# excite over DDS (recorder + joint + controller processes), label integration.
+add_executable(excite_over_dds_test excite_over_dds_test.cc)
+target_link_libraries(excite_over_dds_test PRIVATE stiction_core stiction_dds GTest::gtest_main
+                                                   GTest::gmock stiction_warnings)
+target_compile_definitions(excite_over_dds_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(excite_over_dds_test stiction)
+gtest_discover_tests(excite_over_dds_test DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS integration TIMEOUT 600)
