@@ -24,6 +24,7 @@ struct LatencyOptions {
   std::string scenario;
   std::string qos_file;
   std::string profile{"control_loop"};
+  std::string control_profile;  // empty: `profile` (per-role profiles: secure.xml)
   double duration_s{10.0};
   std::uint32_t domain_id{0};
   double timeout_s{120.0};
@@ -42,28 +43,31 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                                      "--domain",       std::to_string(o.domain_id),
                                      "--topic-suffix", suffix,
                                      "--qos",          o.qos_file,
-                                     "--profile",      o.profile,
                                      "--duration",     std::to_string(o.duration_s)};
   const int priority = o.rt_priority >= 0 ? o.rt_priority : (geteuid() == 0 ? 50 : 0);
   if (priority > 0) {
     common.push_back("--rt-priority");
     common.push_back(std::to_string(priority));
   }
-  const auto with = [&](std::vector<std::string> head) {
+  const std::string control_profile = o.control_profile.empty() ? o.profile : o.control_profile;
+  const auto with = [&](std::vector<std::string> head, const std::string& profile) {
     std::vector<std::string> all = {self, "--log-level", "warn"};
     all.insert(all.end(), head.begin(), head.end());
     all.insert(all.end(), common.begin(), common.end());
+    all.push_back("--profile");
+    all.push_back(profile);
     return all;
   };
   ProcessGroup group;
-  group.Start("joint", with({"joint", "--mode", "lockstep", "--stats", stats}),
+  group.Start("joint", with({"joint", "--mode", "lockstep", "--stats", stats}, o.profile),
               o.out_dir + "/joint.log");
-  group.Start("control", with({"control", "--mode", "lockstep", "--idle-exit", "10"}),
+  group.Start("control",
+              with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile),
               o.out_dir + "/control.log");
   log.info(
-      "bench latency: lockstep joint + pd controller, {} s simulated, profile {} ({}), "
+      "bench latency: lockstep joint + pd controller, {} s simulated, profiles {} / {} ({}), "
       "SCHED_FIFO {}",
-      o.duration_s, o.profile, o.qos_file, priority);
+      o.duration_s, o.profile, control_profile, o.qos_file, priority);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
   while (group.running() > 0) {
@@ -89,6 +93,7 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                                  {"rate_hz", j.at("rate_hz")},
                                  {"cycles", j.at("cycles")},
                                  {"profile", o.profile},
+                                 {"control_profile", control_profile},
                                  {"sched_fifo_priority", priority},
                                  {"qos_file", o.qos_file},
                                  {"what",
@@ -118,7 +123,9 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       "Lockstep state->command round trip between two processes on the control-loop\n"
       "profile; writes DIR/latency.json (median_us, p99_us, max_us, rate_hz).\n"
       "Example:\n"
-      "  stiction bench latency --out out/bench --duration 10");
+      "  stiction bench latency --out out/bench --duration 10\n"
+      "  stiction bench latency --qos out/security/secure.xml --profile secure_joint \\\n"
+      "      --control-profile secure_controller");
   latency->add_option("--out", o->out_dir, "output directory")->capture_default_str();
   latency->add_option("--duration", o->duration_s, "simulated seconds (1 kHz cycles)")
       ->check(CLI::PositiveNumber)
@@ -127,7 +134,10 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   latency->add_option("--qos", o->qos_file, "Fast DDS XML profile file")->capture_default_str();
-  latency->add_option("--profile", o->profile, "profile NAME")->capture_default_str();
+  latency->add_option("--profile", o->profile, "profile NAME (the joint's, and the controller's)")
+      ->capture_default_str();
+  latency->add_option("--control-profile", o->control_profile,
+                      "the controller's profile NAME if it differs (e.g. secure_controller)");
   latency
       ->add_option("--rt-priority", o->rt_priority,
                    "SCHED_FIFO priority of both nodes (0: none; default 50 as root)")
