@@ -25,6 +25,7 @@
 #include "../cli/cli_test_support.h"
 #include "stiction/cli/dds_compare.h"
 #include "stiction/cli/process_group.h"
+#include "stiction/core/config.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/error.h"
@@ -33,6 +34,7 @@
 #include "stiction/dds/qos_profiles.h"
 #include "stiction/dds/reader.h"
 #include "stiction/dds/test_ids.h"
+#include "stiction/dds/wire_csv.h"
 #include "stiction/dds/writer.h"
 
 namespace stiction {
@@ -209,7 +211,7 @@ class Deployment : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("stiction_deployment_" + std::to_string(getpid()) + "_" +
                                         info->test_suite_name() + "_" + info->name());
     fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    fs::create_directories(dir_ / "nodes");  // the nodes' --record directory
     domain_ = dds::PidBasedDomainId(11);
     suffix_ = dds::PidTopicSuffix();
   }
@@ -241,54 +243,28 @@ class Deployment : public ::testing::Test {
   }
 
   // Lockstep joint and controller arguments on `qos`; both record into
-  // dir_/nodes (the joint's record is its applied-torque log).
+  // dir_/nodes (the joint's record is its applied-torque log). The joint
+  // starts once `state_readers` readers of its state are matched.
   std::vector<std::string> JointArgs(const std::string& scenario, const std::string& qos,
-                                     const std::string& profile) {
-    return {"joint",
-            "--mode",
-            "lockstep",
-            "--config",
-            scenario,
-            "--lane",
-            kLane,
-            "--domain",
-            std::to_string(domain_),
-            "--qos",
-            qos,
-            "--profile",
-            profile,
-            "--topic-suffix",
-            suffix_,
-            "--record",
-            (dir_ / "nodes").string(),
-            "--stats",
-            (dir_ / "joint_stats.json").string(),
-            "--startup-timeout",
-            "30"};
+                                     const std::string& profile, int state_readers = 1) {
+    return Args({"joint", "--mode", "lockstep", "--stats", (dir_ / "joint_stats.json").string(),
+                 "--state-readers", std::to_string(state_readers)},
+                scenario, qos, profile);
   }
   std::vector<std::string> ControlArgs(const std::string& scenario, const std::string& qos,
                                        const std::string& profile) {
-    return {"control",
-            "--mode",
-            "lockstep",
-            "--config",
-            scenario,
-            "--lane",
-            kLane,
-            "--domain",
-            std::to_string(domain_),
-            "--qos",
-            qos,
-            "--profile",
-            profile,
-            "--topic-suffix",
-            suffix_,
-            "--record",
-            (dir_ / "nodes").string(),
-            "--idle-exit",
-            "5",
-            "--startup-timeout",
-            "30"};
+    return Args({"control", "--mode", "lockstep", "--idle-exit", "5"}, scenario, qos, profile);
+  }
+  std::vector<std::string> Args(std::vector<std::string> head, const std::string& scenario,
+                                const std::string& qos, const std::string& profile) {
+    for (const std::string& a :
+         {std::string("--config"), scenario, std::string("--lane"), kLane, std::string("--domain"),
+          std::to_string(domain_), std::string("--qos"), qos, std::string("--profile"), profile,
+          std::string("--topic-suffix"), suffix_, std::string("--record"),
+          (dir_ / "nodes").string(), std::string("--startup-timeout"), std::string("30")}) {
+      head.push_back(a);
+    }
+    return head;
   }
 
   // Waits (bounded) for every started process to exit; returns name → status.
@@ -517,7 +493,8 @@ TEST_F(Security, RecorderRoleCanReadButCannotWriteCommands) {
       recorder, dds::LaneTopicsFor(kLane, suffix_).joint_state,
       {"secure_recorder_reader", dds::ReceiveMode::kLatestBox, {}, {}});
   const std::string scenario = Scenario(2.0);
-  RunLoop(Node(JointArgs(scenario, qos, "secure_joint")),
+  // The joint starts when both the controller and this reader are matched.
+  RunLoop(Node(JointArgs(scenario, qos, "secure_joint", 2)),
           Node(ControlArgs(scenario, qos, "secure_controller")));
   EXPECT_GT(states.counters().samples_received.load(), 0u);
   EXPECT_EQ(JointStats().at("rejected_commands"), 0);
@@ -577,9 +554,13 @@ TEST_F(Multihost, DiscoveryServerWithoutMulticastEqualsInProcess) {
   // The shipped client profile, pointed at the server's address.
   std::string xml = ReadFile(kConfig + "/qos/discovery_client.xml");
   const std::string from = "<address>127.0.0.1</address>";
-  const std::size_t at = xml.find(from);
-  ASSERT_NE(at, std::string::npos);
-  xml.replace(at, from.size(), "<address>" + net + "3</address>");
+  const std::string to = "<address>" + net + "3</address>";
+  int replaced = 0;
+  for (std::size_t p = xml.find(from); p != std::string::npos; p = xml.find(from, p + to.size())) {
+    xml.replace(p, from.size(), to);
+    ++replaced;
+  }
+  ASSERT_GE(replaced, 1);
   const std::string qos = (dir_ / "discovery_client.xml").string();
   std::ofstream(qos) << xml;
 
