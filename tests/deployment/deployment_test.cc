@@ -217,6 +217,7 @@ class Deployment : public ::testing::Test {
   }
   void TearDown() override {
     group_.StopAll();
+    namespaces_.clear();  // after the processes inside them stopped, before dir_ goes
     std::error_code ec;
     if (!HasFailure()) fs::remove_all(dir_, ec);
   }
