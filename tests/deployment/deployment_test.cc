@@ -115,13 +115,7 @@ const auto* const kSecurityCleanup = ::testing::AddGlobalTestEnvironment(new Sec
 
 // --- Network namespaces ------------------------------------------------------
 
-// The `ip` binary (ProcessGroup does not search PATH), or "" if none.
-std::string IpBinary() {
-  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
-    if (access(p, X_OK) == 0) return p;
-  }
-  return "";
-}
+std::string IpBinary() { return cli::FindProgram("ip"); }
 
 // Why network-namespace tests cannot run here ("" if they can).
 std::string NetnsUnavailableReason(const fs::path& dir) {
@@ -168,12 +162,9 @@ class NetworkNamespace {
   NetworkNamespace& operator=(const NetworkNamespace&) = delete;
 
   const std::string& name() const { return name_; }
-  // argv that runs `argv` inside the namespace (ip netns exec execs it, so
-  // the pid ProcessGroup holds is the node's own).
+  // `argv` run inside this namespace.
   std::vector<std::string> Exec(const std::vector<std::string>& argv) const {
-    std::vector<std::string> all = {IpBinary(), "netns", "exec", name_};
-    all.insert(all.end(), argv.begin(), argv.end());
-    return all;
+    return cli::InNetworkNamespace(name_, argv);
   }
 
  private:
@@ -567,8 +558,9 @@ TEST_F(Multihost, DiscoveryServerWithoutMulticastEqualsInProcess) {
 
   // `fastdds discovery -i 0` runs this server as a child process; started
   // directly so that ProcessGroup's SIGTERM reaches the server itself.
-  Start("server",
-        s.Exec({"/usr/bin/fast-discovery-server", "-i", "0", "-l", net + "3", "-p", "11811"}));
+  const std::string server = cli::FindProgram("fast-discovery-server");
+  ASSERT_FALSE(server.empty()) << "fast-discovery-server not found (package fastdds-tools)";
+  Start("server", s.Exec({server, "-i", "0", "-l", net + "3", "-p", "11811"}));
   const std::string scenario = Scenario(2.0);
   Start("joint", a.Exec(Node(JointArgs(scenario, qos, "discovery_client"))));
   Start("control", b.Exec(Node(ControlArgs(scenario, qos, "discovery_client"))));

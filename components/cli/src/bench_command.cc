@@ -25,6 +25,8 @@ struct LatencyOptions {
   std::string qos_file;
   std::string profile{"control_loop"};
   std::string control_profile;  // empty: `profile` (per-role profiles: secure.xml)
+  std::string joint_netns;      // run the joint in this network namespace ("": here)
+  std::string control_netns;    // run the controller in this network namespace
   double duration_s{10.0};
   std::uint32_t domain_id{0};
   double timeout_s{120.0};
@@ -59,10 +61,15 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
     return all;
   };
   ProcessGroup group;
-  group.Start("joint", with({"joint", "--mode", "lockstep", "--stats", stats}, o.profile),
-              o.out_dir + "/joint.log");
+  group.Start(
+      "joint",
+      InNetworkNamespace(o.joint_netns,
+                         with({"joint", "--mode", "lockstep", "--stats", stats}, o.profile)),
+      o.out_dir + "/joint.log");
   group.Start("control",
-              with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile),
+              InNetworkNamespace(
+                  o.control_netns,
+                  with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile)),
               o.out_dir + "/control.log");
   log.info(
       "bench latency: lockstep joint + pd controller, {} s simulated, profiles {} / {} ({}), "
@@ -94,6 +101,8 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                                  {"cycles", j.at("cycles")},
                                  {"profile", o.profile},
                                  {"control_profile", control_profile},
+                                 {"joint_netns", o.joint_netns},
+                                 {"control_netns", o.control_netns},
                                  {"sched_fifo_priority", priority},
                                  {"qos_file", o.qos_file},
                                  {"what",
@@ -138,6 +147,10 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   latency->add_option("--control-profile", o->control_profile,
                       "the controller's profile NAME if it differs (e.g. secure_controller)");
+  latency->add_option("--joint-netns", o->joint_netns,
+                      "run the joint in this network namespace (ip netns exec; root)");
+  latency->add_option("--control-netns", o->control_netns,
+                      "run the controller in this network namespace (ip netns exec; root)");
   latency
       ->add_option("--rt-priority", o->rt_priority,
                    "SCHED_FIFO priority of both nodes (0: none; default 50 as root)")

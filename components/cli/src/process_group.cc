@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -93,6 +95,36 @@ std::string SelfExecutable() {
   if (n <= 0) throw std::runtime_error("cannot find the stiction executable (/proc/self/exe)");
   buffer[n] = '\0';
   return buffer;
+}
+
+std::string FindProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  const char* env = std::getenv("PATH");
+  std::string dirs = (env != nullptr ? std::string(env) : std::string()) + ":/usr/sbin:/sbin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, end - start);
+    if (!dir.empty()) {
+      const std::string candidate = dir + "/" + name;
+      if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    start = end + 1;
+  }
+  return "";
+}
+
+std::vector<std::string> InNetworkNamespace(const std::string& netns,
+                                            std::vector<std::string> argv) {
+  if (netns.empty()) return argv;
+  const std::string ip = FindProgram("ip");
+  if (ip.empty()) {
+    throw std::runtime_error("cannot run in network namespace '" + netns +
+                             "': no `ip` binary (package iproute2)");
+  }
+  std::vector<std::string> all = {ip, "netns", "exec", netns};
+  all.insert(all.end(), argv.begin(), argv.end());
+  return all;
 }
 
 std::string LastLogLine(const std::string& path) {

@@ -53,6 +53,18 @@ class ProcessGroup {
 /// The running executable's own path (/proc/self/exe).
 std::string SelfExecutable();
 
+/// The absolute path of the executable `name` found on $PATH, then in /usr/sbin
+/// and /sbin (where `ip` lives; not on every user's PATH); "" if none.
+/// ProcessGroup::Start does not search PATH, so callers resolve names here.
+std::string FindProgram(const std::string& name);
+
+/// `argv` run inside the network namespace `netns` (`ip netns exec NETNS
+/// argv...`; ip execs the command, so the started pid is the program's own).
+/// Empty `netns` returns `argv` unchanged. Throws std::runtime_error if there
+/// is no `ip` binary.
+std::vector<std::string> InNetworkNamespace(const std::string& netns,
+                                            std::vector<std::string> argv);
+
 /// The last non-empty line of a log file ("" if none), for error messages.
 std::string LastLogLine(const std::string& path);
 
