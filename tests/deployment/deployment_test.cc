@@ -493,6 +493,32 @@ TEST_F(Security, RecorderRoleCanReadButCannotWriteCommands) {
   ExpectRecordsEqualInProcess(scenario);
 }
 
+TEST_F(Security, MissingCertificateIsAOneLineErrorBeforeAnythingStarts) {
+  std::string xml = ReadFile(Material().cell_xml);
+  const std::string from = "/joint/cert.pem";
+  const std::size_t at = xml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, from.size(), "/joint/missing.pem");
+  const std::string qos = (dir_ / "secure_missing.xml").string();
+  std::ofstream(qos) << xml;
+  const RunResult r =
+      RunProgram(kBinary, dir_,
+                 {"joint", "--config", Scenario(1.0), "--lane", kLane, "--domain",
+                  std::to_string(domain_), "--qos", qos, "--profile", "secure_joint"},
+                 60);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  int ours = 0;
+  for (const std::string& line : cli::test_support::Lines(r.err)) {
+    if (line.rfind("stiction: error: ", 0) != 0) continue;
+    ++ours;
+    EXPECT_NE(line.find("secure_joint_participant"), std::string::npos) << line;
+    EXPECT_NE(line.find("dds.sec.auth.builtin.PKI-DH.identity_certificate"), std::string::npos)
+        << line;
+    EXPECT_NE(line.find("missing.pem' (No such file or directory"), std::string::npos) << line;
+  }
+  EXPECT_EQ(ours, 1) << r.err;
+}
+
 // --- Multi-host: network namespaces ------------------------------------------
 
 class Multihost : public Deployment {
