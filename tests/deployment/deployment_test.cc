@@ -54,6 +54,17 @@ const std::string kLane = "pd";
 // lane stays near 1 N·m) and within the joint's acceptance range.
 constexpr double kRogueTorqueNm = 7.25;
 
+// Replaces every `from` in `text` by `to`; returns how many.
+int ReplaceAll(std::string& text, const std::string& from, const std::string& to) {
+  int count = 0;
+  for (std::size_t p = text.find(from); p != std::string::npos;
+       p = text.find(from, p + to.size())) {
+    text.replace(p, from.size(), to);
+    ++count;
+  }
+  return count;
+}
+
 std::string Trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -88,13 +99,8 @@ const SecurityMaterial& Material() {
     }
     m.cell_xml = (m.dir / "cell" / "secure.xml").string();
     std::string foreign = ReadFile(m.dir / "foreign" / "secure.xml");
-    for (const std::string from : {"\"secure_", ">stiction_secure_"}) {
-      const std::string to = from[0] == '"' ? "\"foreign_" : ">stiction_foreign_";
-      for (std::size_t p = foreign.find(from); p != std::string::npos;
-           p = foreign.find(from, p + to.size())) {
-        foreign.replace(p, from.size(), to);
-      }
-    }
+    ReplaceAll(foreign, "\"secure_", "\"foreign_");                  // profile names
+    ReplaceAll(foreign, ">stiction_secure_", ">stiction_foreign_");  // transport ids
     m.foreign_xml = (m.dir / "foreign" / "foreign.xml").string();
     std::ofstream(m.foreign_xml) << foreign;
     return m;
@@ -495,10 +501,7 @@ TEST_F(Security, RecorderRoleCanReadButCannotWriteCommands) {
 
 TEST_F(Security, MissingCertificateIsAOneLineErrorBeforeAnythingStarts) {
   std::string xml = ReadFile(Material().cell_xml);
-  const std::string from = "/joint/cert.pem";
-  const std::size_t at = xml.find(from);
-  ASSERT_NE(at, std::string::npos);
-  xml.replace(at, from.size(), "/joint/missing.pem");
+  ASSERT_EQ(ReplaceAll(xml, "/joint/cert.pem", "/joint/missing.pem"), 1);
   const std::string qos = (dir_ / "secure_missing.xml").string();
   std::ofstream(qos) << xml;
   const RunResult r =
@@ -544,7 +547,6 @@ TEST_F(Multihost, UdpOnlyAcrossNamespacesEqualsInProcess) {
   const std::string qos = kConfig + "/qos/udp_only.xml";
   RunLoop(a.Exec(Node(JointArgs(scenario, qos, "udp_only"))),
           b.Exec(Node(ControlArgs(scenario, qos, "udp_only"))));
-  group_.StopAll();
   ExpectRecordsEqualInProcess(scenario);
 }
 
@@ -573,12 +575,7 @@ TEST_F(Multihost, DiscoveryServerWithoutMulticastEqualsInProcess) {
   std::string xml = ReadFile(kConfig + "/qos/discovery_client.xml");
   const std::string from = "<address>127.0.0.1</address>";
   const std::string to = "<address>" + net + "3</address>";
-  int replaced = 0;
-  for (std::size_t p = xml.find(from); p != std::string::npos; p = xml.find(from, p + to.size())) {
-    xml.replace(p, from.size(), to);
-    ++replaced;
-  }
-  ASSERT_GE(replaced, 1);
+  ASSERT_GE(ReplaceAll(xml, from, to), 1);
   const std::string qos = (dir_ / "discovery_client.xml").string();
   std::ofstream(qos) << xml;
 
