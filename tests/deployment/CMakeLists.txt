@@ -10,4 +10,9 @@ target_compile_definitions(deployment_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   STICTION_MAKE_SECURITY="${PROJECT_SOURCE_DIR}/config/security/make-security.sh")
 add_dependencies(deployment_test stiction)
-gtest_discover_tests(deployment_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 240)
+# RUN_SERIAL: the secure tests run up to five authenticating participants
+# (ECDSA/DH handshakes, AES-GCM on every message), which on 2 cores starved the
+# SCHED_FIFO real-time lanes of SuiteIntegration.ShippedSuiteShortWritesEveryRun
+# into a discovery timeout when both ran at once (3 of 3 runs).
+gtest_discover_tests(deployment_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 240
+                                                          RUN_SERIAL TRUE)
