@@ -25,9 +25,10 @@
   diagnostics.
 
   Endpoint QoS is control_loop.xml's (see the reasons there) except
-  data-sharing OFF: data-sharing hands samples through a shared memory pool
-  that bypasses the crypto plugin, so secured topics go through the
-  transports (SHM on one host, UDPv4 to other hosts), every message encrypted.
+  data-sharing OFF, explicitly: a data-sharing pool is a plain shared memory
+  file holding the samples themselves, so secured topics go through the
+  transports instead (SHM segments on one host, UDPv4 to other hosts), where
+  the crypto plugin encrypts every message.
   The joint and controller writer/reader profiles are the same QoS under
   per-role names (a node selects NAME_participant, NAME_writer, NAME_reader).
 -->
