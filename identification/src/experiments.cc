@@ -50,8 +50,7 @@ core::ScenarioParams PreslidingScenario(const core::JointParams& joint,
   profile.type = core::CompensatorType::kTorqueProfile;
   profile.torque_profile = params.profile;
   profile.Validate("presliding");
-  return BaseScenario(joint, params.servo_period_s, params.profile.Duration(), seed, profile,
-                      rest);
+  return BaseScenario(joint, params.servo_period_s, params.profile.Duration(), seed, profile, rest);
 }
 
 core::ScenarioParams TrajectoryExperimentScenario(const core::JointParams& joint,
@@ -60,8 +59,7 @@ core::ScenarioParams TrajectoryExperimentScenario(const core::JointParams& joint
   core::CompensatorParams pd;
   pd.type = core::CompensatorType::kPd;
   pd.feedback = params.feedback;
-  return BaseScenario(joint, params.servo_period_s, params.duration_s, seed, pd,
-                      params.trajectory);
+  return BaseScenario(joint, params.servo_period_s, params.duration_s, seed, pd, params.trajectory);
 }
 
 std::string ExperimentName(const core::ScenarioParams& scenario) {

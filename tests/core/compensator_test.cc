@@ -14,12 +14,12 @@ TEST(TorqueProfile, PlaysTriangleThenStepsAndEndsAtZero) {
   TorqueProfileParams p;  // A 0.6, rate 0.5, S 0.3, hold 0.3, rest 0.2
   EXPECT_DOUBLE_EQ(p.Duration(), 3 * 0.2 + 4 * 1.2 + 4 * 0.3);
   EXPECT_DOUBLE_EQ(p.TorqueAt(0.1), 0.0);
-  EXPECT_NEAR(p.TorqueAt(0.2 + 1.2), 0.6, 1e-12);        // peak +A
-  EXPECT_NEAR(p.TorqueAt(0.2 + 3.6), -0.6, 1e-12);       // peak −A
+  EXPECT_NEAR(p.TorqueAt(0.2 + 1.2), 0.6, 1e-12);   // peak +A
+  EXPECT_NEAR(p.TorqueAt(0.2 + 3.6), -0.6, 1e-12);  // peak −A
   EXPECT_NEAR(p.TorqueAt(0.2 + 4.8 - 0.1), -0.05, 1e-12);
-  EXPECT_DOUBLE_EQ(p.TorqueAt(5.0 + 0.2 + 0.15), 0.3);   // +S
+  EXPECT_DOUBLE_EQ(p.TorqueAt(5.0 + 0.2 + 0.15), 0.3);  // +S
   EXPECT_DOUBLE_EQ(p.TorqueAt(5.2 + 0.45), 0.0);
-  EXPECT_DOUBLE_EQ(p.TorqueAt(5.2 + 0.75), -0.3);        // −S
+  EXPECT_DOUBLE_EQ(p.TorqueAt(5.2 + 0.75), -0.3);  // −S
   EXPECT_DOUBLE_EQ(p.TorqueAt(p.Duration() - 0.01), 0.0);
   EXPECT_DOUBLE_EQ(p.TorqueAt(p.Duration() + 5.0), 0.0);
 }

@@ -364,7 +364,8 @@ TEST_F(Config, RejectsUnknownTrajectoryType) {
 
 TEST_F(Config, RejectsUnknownCompensatorType) {
   const std::string path = Write("c.yaml", Replace(kSrwnn, "type: srwnn", "type: pid"));
-  EXPECT_EQ(CompensatorError(path), path + ":1: type = 'pid' must be one of: pd, srwnn, model, torque-profile");
+  EXPECT_EQ(CompensatorError(path),
+            path + ":1: type = 'pid' must be one of: pd, srwnn, model, torque-profile");
 }
 
 TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
@@ -373,8 +374,9 @@ TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
             Replace(ScenarioYaml(), "    compensator: " + kConfigDir + "/compensators/pd.yaml\n",
                     "    compensator:\n      type: pid\n"
                     "      feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"));
-  EXPECT_EQ(ScenarioError(path),
-            path + ":12: lanes[0].compensator.type = 'pid' must be one of: pd, srwnn, model, torque-profile");
+  EXPECT_EQ(ScenarioError(path), path +
+                                     ":12: lanes[0].compensator.type = 'pid' must be one of: pd, "
+                                     "srwnn, model, torque-profile");
 }
 
 TEST_F(Config, RejectsUnknownNetworkInput) {
@@ -642,7 +644,8 @@ TEST_F(Config, ShippedIdentificationScenariosLoad) {
 TEST_F(Config, RejectsSweepScenarioShorterThanTheSweep) {
   const std::string source =
       RebasedScenarioYaml(kConfigDir + "/scenarios/identification/velocity_sweep.yaml", "", 1);
-  const std::string path = Write("sweep.yaml", Replace(source, "duration_s: 193.07", "duration_s: 100"));
+  const std::string path =
+      Write("sweep.yaml", Replace(source, "duration_s: 193.07", "duration_s: 100"));
   EXPECT_THAT(ScenarioError(path),
               HasSubstr("duration_s = 100 must be >= the velocity sweep's duration 193.06"));
 }
@@ -671,10 +674,10 @@ TEST_F(Config, RebasedScenarioLoadsFromAnotherDirectoryUnchanged) {
   EXPECT_EQ(b.joint.friction.sigma0_nm_rad, a.joint.friction.sigma0_nm_rad);
   EXPECT_EQ(b.lanes[0].compensator.torque_profile.step_hold_s,
             a.lanes[0].compensator.torque_profile.step_hold_s);
-  const std::string joint = Write("other_joint.yaml", Replace(kJoint, "sigma0_nm_rad: 2000.0",
-                                                              "sigma0_nm_rad: 1500.0"));
-  const ScenarioParams c = LoadScenarioFile(
-      Write("elsewhere2.yaml", RebasedScenarioYaml(source, joint, 1)));
+  const std::string joint =
+      Write("other_joint.yaml", Replace(kJoint, "sigma0_nm_rad: 2000.0", "sigma0_nm_rad: 1500.0"));
+  const ScenarioParams c =
+      LoadScenarioFile(Write("elsewhere2.yaml", RebasedScenarioYaml(source, joint, 1)));
   EXPECT_EQ(c.joint.friction.sigma0_nm_rad, 1500.0);
 }
 

@@ -105,8 +105,8 @@ TEST(Trajectory, VelocitySweepHoldsEachSpeedWithZeroAcceleration) {
     const double ta = std::abs(v) / p.sweep.max_acceleration_rad_s2;
     const double plateau = p.sweep.PlateauTime(v);
     EXPECT_GE(plateau, p.sweep.min_plateau_s);
-    EXPECT_GE(std::abs(v) * plateau, std::min(p.sweep.settle_distance_rad,
-                                              std::abs(v) * p.sweep.max_plateau_s) - 1e-12);
+    EXPECT_GE(std::abs(v) * plateau,
+              std::min(p.sweep.settle_distance_rad, std::abs(v) * p.sweep.max_plateau_s) - 1e-12);
     const double mid_accel = start_s + 0.5 * ta;
     EXPECT_NEAR(trajectory.At(mid_accel).acceleration_rad_s2,
                 std::copysign(p.sweep.max_acceleration_rad_s2, v), 1e-12);
@@ -146,8 +146,9 @@ TEST(TrajectoryParams, ValidateRejectsSweepWithMaxBelowMin) {
     p.Validate();
     FAIL() << "no ValidationError";
   } catch (const ValidationError& e) {
-    EXPECT_STREQ(e.what(),
-                 "trajectory.max_speed_rad_s = 1e-05 must be >= trajectory.min_speed_rad_s = 0.0001");
+    EXPECT_STREQ(
+        e.what(),
+        "trajectory.max_speed_rad_s = 1e-05 must be >= trajectory.min_speed_rad_s = 0.0001");
   }
 }
 

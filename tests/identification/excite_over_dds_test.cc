@@ -43,11 +43,11 @@ class ExciteOverDds : public ::testing::Test {
 
 TEST_F(ExciteOverDds, RecordedOnTheWireEqualsInProcessAndFitsTheJoint) {
   const std::string domain = std::to_string(dds::PidBasedDomainId(13));
-  const auto wire = RunProgram(kBinary, dir_,
-                               {"excite", "--experiment", "all", "--transport", "dds-lockstep",
-                                "--domain", domain, "--timeout", "240", "--out",
-                                (dir_ / "wire").string()},
-                               800);
+  const auto wire =
+      RunProgram(kBinary, dir_,
+                 {"excite", "--experiment", "all", "--transport", "dds-lockstep", "--domain",
+                  domain, "--timeout", "240", "--out", (dir_ / "wire").string()},
+                 800);
   ASSERT_EQ(wire.exit_code, 0) << wire.err;
   EXPECT_THAT(wire.out, HasSubstr("velocity_sweep.csv: velocity-sweep, 193070 samples"));
   EXPECT_THAT(wire.out, HasSubstr("recorded on the wire (dds-lockstep, domain " + domain + ")"));
@@ -64,16 +64,15 @@ TEST_F(ExciteOverDds, RecordedOnTheWireEqualsInProcessAndFitsTheJoint) {
     EXPECT_TRUE(fs::exists(dir_ / "wire" / "dds" / stem / "logs" / "recorder.log")) << stem;
   }
   const fs::path fitted = dir_ / "fitted.yaml";
-  const auto fit = RunProgram(kBinary, dir_,
-                              {"--log-level", "warn", "fit", "--data",
-                               (dir_ / "wire" / "velocity_sweep.csv").string(), "--data",
-                               (dir_ / "wire" / "presliding.csv").string(), "--model", "lugre",
-                               "--out", fitted.string()},
-                              120);
+  const auto fit = RunProgram(
+      kBinary, dir_,
+      {"--log-level", "warn", "fit", "--data", (dir_ / "wire" / "velocity_sweep.csv").string(),
+       "--data", (dir_ / "wire" / "presliding.csv").string(), "--model", "lugre", "--out",
+       fitted.string()},
+      120);
   ASSERT_EQ(fit.exit_code, 0) << fit.err;
   const core::FrictionParams f = core::LoadFrictionFile(fitted.string());
-  const core::FrictionParams truth =
-      core::LoadJointFile(kConfig + "/joints/nominal.yaml").friction;
+  const core::FrictionParams truth = core::LoadJointFile(kConfig + "/joints/nominal.yaml").friction;
   EXPECT_NEAR(f.coulomb_nm, truth.coulomb_nm, 0.02 * truth.coulomb_nm);
   EXPECT_NEAR(f.static_nm, truth.static_nm, 0.02 * truth.static_nm);
   EXPECT_NEAR(f.sigma2_nm_s_rad, truth.sigma2_nm_s_rad, 0.02 * truth.sigma2_nm_s_rad);

@@ -187,9 +187,8 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
                 with_priority(argv({"joint", "--lane", lane.name, "--mode", mode, "--state-readers",
                                     "2", "--record", nodes_dir})),
                 logs_dir + "/joint_" + lane.name + ".log");
-    std::vector<std::string> control = {"control", "--lane",      lane.name, "--mode",
-                                        mode,      "--idle-exit", "10",      "--record",
-                                        nodes_dir};
+    std::vector<std::string> control = {"control",     "--lane", lane.name,  "--mode", mode,
+                                        "--idle-exit", "10",     "--record", nodes_dir};
     if (options.lanes_from_recorder) {  // nothing may be answered before the recorder listens
       control.insert(control.end(), {"--command-readers", "2", "--diagnostics-readers", "1"});
     }

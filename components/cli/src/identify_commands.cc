@@ -75,8 +75,9 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   CreateDirectory(run_dir);
   RunLanesOverDds(scenario, dds, run_dir, log);
   std::filesystem::rename(run_dir + "/" + scenario.lanes.front().name + ".csv", csv_path);
-  PrintWritten(csv_path, scenario, "recorded on the wire (dds-lockstep, domain " +
-                                       std::to_string(options.domain_id) + ")");
+  PrintWritten(
+      csv_path, scenario,
+      "recorded on the wire (dds-lockstep, domain " + std::to_string(options.domain_id) + ")");
 }
 
 core::FrictionModelType ModelType(const std::string& name) {
@@ -187,8 +188,9 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
                   "velocity-sweep | presliding | trajectory | all")
       ->check(CLI::IsMember({"velocity-sweep", "presliding", "trajectory", "all"}))
       ->capture_default_str();
-  cmd->add_option("--experiments", options->experiments_dir,
-                  "directory of the experiment scenarios (default: config/scenarios/identification)")
+  cmd->add_option(
+         "--experiments", options->experiments_dir,
+         "directory of the experiment scenarios (default: config/scenarios/identification)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--joint", options->joint_file,
                   "joint YAML file; replaces the experiment scenarios' joint")

@@ -434,11 +434,11 @@ ModelCompensatorParams ReadModel(StrictMap& map, const FeedbackParams& feedback)
 
 CompensatorParams ReadCompensator(StrictMap map) {
   CompensatorParams p;
-  p.type = map.Choice<CompensatorType>("type",
-                                       {{"pd", CompensatorType::kPd},
-                                        {"srwnn", CompensatorType::kSrwnn},
-                                        {"model", CompensatorType::kModel},
-                                        {"torque-profile", CompensatorType::kTorqueProfile}});
+  p.type =
+      map.Choice<CompensatorType>("type", {{"pd", CompensatorType::kPd},
+                                           {"srwnn", CompensatorType::kSrwnn},
+                                           {"model", CompensatorType::kModel},
+                                           {"torque-profile", CompensatorType::kTorqueProfile}});
   FileContext& context = map.context();
   if (p.type == CompensatorType::kTorqueProfile) {  // open loop: no feedback section
     StrictMap profile = map.Section("torque_profile");

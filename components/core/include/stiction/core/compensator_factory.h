@@ -19,7 +19,7 @@ struct CompensatorParams {
   CompensatorType type{CompensatorType::kPd};
   FeedbackParams feedback;  // pd (the srwnn keeps its own copy in srwnn.feedback)
   SrwnnParams srwnn;
-  ModelCompensatorParams model;  // model (keeps its own copy in model.feedback)
+  ModelCompensatorParams model;        // model (keeps its own copy in model.feedback)
   TorqueProfileParams torque_profile;  // torque-profile (open loop, identification)
   void Validate(const std::string& prefix = "") const;
 };
