@@ -23,6 +23,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)
 
+include(GNUInstallDirs)
+# Where an installed `stiction` finds config/, relative to PREFIX.
+set(STICTION_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/stiction/config)
+
 add_subdirectory(components/core)
 add_subdirectory(identification)
 
@@ -41,6 +45,33 @@ add_subdirectory(components/joint)
 add_subdirectory(components/controller)
 add_subdirectory(components/recorder)
 add_subdirectory(components/cli)
+
+# `cmake --install`: the `stiction` binary, config/ (the binary finds it as
+# PREFIX/share/stiction/config) and the CMake package `stiction` with
+# stiction::core and stiction::identification. The DDS libraries are static
+# and internal to the binary.
+include(CMakePackageConfigHelpers)
+set_target_properties(stiction_core PROPERTIES EXPORT_NAME core)
+set_target_properties(stiction_identification PROPERTIES EXPORT_NAME identification)
+install(TARGETS stiction RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS stiction_core stiction_identification
+        EXPORT stictionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY components/core/include/ identification/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY config/ DESTINATION ${STICTION_INSTALL_CONFIG_DIR})
+set(stiction_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stiction)
+install(EXPORT stictionTargets NAMESPACE stiction:: DESTINATION ${stiction_cmake_dir})
+configure_package_config_file(cmake/stictionConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/stictionConfig.cmake
+                              INSTALL_DESTINATION ${stiction_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stictionConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stictionConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/stictionConfigVersion.cmake
+        DESTINATION ${stiction_cmake_dir})
 
 if(STICTION_BUILD_TESTS)
   enable_testing()

@@ -13,5 +13,5 @@ target_include_directories(stiction_identification PUBLIC
 target_compile_features(stiction_identification PUBLIC cxx_std_17)
 target_link_libraries(stiction_identification
   PUBLIC stiction_core Ceres::ceres
-  PRIVATE Eigen3::Eigen stiction_warnings)
+  PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:stiction_warnings>)
 set_target_properties(stiction_identification PROPERTIES POSITION_INDEPENDENT_CODE ON)

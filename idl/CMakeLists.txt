@@ -32,3 +32,41 @@ target_compile_features(stiction_idl PUBLIC cxx_std_17)
 # stiction_warnings and must not drown in warnings from generated code.
 target_include_directories(stiction_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${stiction_idl_include_dir}>)
 target_link_libraries(stiction_idl PUBLIC fastcdr fastrtps PRIVATE stiction_warnings)
+
+# ROS 2 types (idl/ros2/<package>/msg/<Type>.idl, named as rosidl names them
+# on the wire) for the joint's ROS 2 mirror: a separate target, so the
+# control-loop types above stay fixed-size and untouched. Each file is
+# compiled on its own into generated_ros2/<package>/msg/, where the generated
+# includes ("std_msgs/msg/Header.h") expect it. fastddsgen also writes the
+# types a file includes next to it; only each file's own outputs are built.
+set(stiction_ros2_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/ros2)
+set(STICTION_ROS2_IDL_DIR ${stiction_ros2_idl_dir} PARENT_SCOPE)
+set(stiction_ros2_idl_types builtin_interfaces/msg/Time std_msgs/msg/Header
+                            sensor_msgs/msg/JointState)
+set(stiction_ros2_include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated_ros2)
+set(stiction_ros2_outputs)
+set(stiction_ros2_depends)
+foreach(type IN LISTS stiction_ros2_idl_types)
+  get_filename_component(type_dir ${type} DIRECTORY)
+  get_filename_component(type_name ${type} NAME)
+  set(out_dir ${stiction_ros2_include_dir}/${type_dir})
+  set(outputs ${out_dir}/${type_name}.h ${out_dir}/${type_name}.cxx
+              ${out_dir}/${type_name}PubSubTypes.h ${out_dir}/${type_name}PubSubTypes.cxx)
+  list(APPEND stiction_ros2_depends ${stiction_ros2_idl_dir}/${type}.idl)
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
+    COMMAND ${STICTION_FASTDDSGEN} -replace -I ${stiction_ros2_idl_dir} -d ${out_dir}
+            ${stiction_ros2_idl_dir}/${type}.idl
+    DEPENDS ${stiction_ros2_depends}
+    COMMENT "fastddsgen: generating the ROS 2 type ${type}"
+    VERBATIM)
+  list(APPEND stiction_ros2_outputs ${outputs})
+endforeach()
+
+add_library(stiction_ros2_idl STATIC ${stiction_ros2_outputs})
+set_target_properties(stiction_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(stiction_ros2_idl PUBLIC cxx_std_17)
+target_include_directories(stiction_ros2_idl SYSTEM
+                           PUBLIC $<BUILD_INTERFACE:${stiction_ros2_include_dir}>)
+target_link_libraries(stiction_ros2_idl PUBLIC fastcdr fastrtps PRIVATE stiction_warnings)

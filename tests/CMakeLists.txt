@@ -18,6 +18,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
 add_subdirectory(nodes)
+add_subdirectory(ecosystem)
 if(STICTION_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The installed package: `cmake --install` into a temporary prefix, then a
+# consumer project built against it with find_package(stiction).
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer_test.sh
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_consumer PROPERTIES LABELS unit TIMEOUT 600)

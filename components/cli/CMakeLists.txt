@@ -14,7 +14,8 @@ add_library(stiction_cli
 target_include_directories(stiction_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_cli PUBLIC cxx_std_17)
 target_compile_definitions(stiction_cli PRIVATE
-  STICTION_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  STICTION_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  STICTION_INSTALL_CONFIG_DIR="${STICTION_INSTALL_CONFIG_DIR}")
 target_link_libraries(stiction_cli
   PUBLIC stiction_core stiction_identification stiction_joint stiction_controller
          stiction_recorder spdlog::spdlog CLI11::CLI11

@@ -1,6 +1,8 @@
 # stiction::joint — the simulated joint as a DDS participant: the core plant,
-# its state writer and command reader, the lockstep and real-time loops.
-add_library(stiction_joint src/joint_node.cc)
+# its state writer and command reader, the lockstep and real-time loops, and
+# its ROS 2 mirror (sensor_msgs/msg/JointState on rt/joint_states).
+add_library(stiction_joint src/joint_node.cc src/ros_joint_states.cc)
 target_include_directories(stiction_joint PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_joint PUBLIC cxx_std_17)
-target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds PRIVATE stiction_warnings)
+target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds
+                                     PRIVATE stiction_ros2_idl stiction_warnings)

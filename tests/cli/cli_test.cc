@@ -197,6 +197,33 @@ TEST_F(Cli, CompareHelpShowsAnExample) {
   EXPECT_THAT(run.out, HasSubstr("--out"));
 }
 
+// Every subcommand's --help exits 0 and shows an example of itself: a line
+// "Example:" (or "Examples:") followed by an indented `stiction <subcommand>`.
+TEST_F(Cli, EverySubcommandHelpShowsAnExampleOfItself) {
+  const std::vector<std::vector<std::string>> commands = {
+      {},        {"compare"}, {"joint"},    {"control"},          {"record"},
+      {"bench"}, {"excite"},  {"fit"},      {"bench", "latency"},
+  };
+  for (const std::vector<std::string>& command : commands) {
+    std::vector<std::string> args = command;
+    args.push_back("--help");
+    std::string name = "stiction";
+    for (const std::string& word : command) name += " " + word;
+    SCOPED_TRACE(name);
+    const RunResult run = Run(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    const std::vector<std::string> lines = Lines(run.out);
+    bool example = false;
+    bool after_example_line = false;
+    for (const std::string& line : lines) {
+      if (after_example_line && line.rfind("  " + name + " ", 0) == 0) example = true;
+      if (line.find("Example") != std::string::npos) after_example_line = true;
+    }
+    EXPECT_TRUE(example) << "no 'Example' line followed by '  " << name << " ...' in:\n"
+                         << run.out;
+  }
+}
+
 TEST_F(Cli, CompareShortPaperRunWritesReport) {
   const std::string scenario = Write("short.yaml", ShortPaperScenario());
   const fs::path out_dir = dir_ / "out";

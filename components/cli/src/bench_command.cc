@@ -108,7 +108,10 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
 }  // namespace
 
 void AddBenchCommand(CLI::App& app, SubcommandList& list) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks of the DDS loop.");
+  CLI::App* bench = app.add_subcommand("bench",
+                                       "Benchmarks of the DDS loop.\n"
+                                       "Example:\n"
+                                       "  stiction bench latency --out out/bench --duration 10");
   bench->require_subcommand(1);
   auto o = std::make_shared<LatencyOptions>();
   o->scenario = DefaultConfigDir() + "/scenarios/paper.yaml";

@@ -15,6 +15,12 @@ int main(int argc, char** argv) {
   using namespace stiction::cli;  // NOLINT: main only
   CLI::App app{"stiction: friction compensators for low-speed servo joints, side by side"};
   app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  stiction compare --scenario config/scenarios/paper.yaml --out out/paper\n"
+      "  stiction excite --joint config/joints/nominal.yaml --out out/identification\n"
+      "  stiction joint --help\n"
+      "Exit codes: 0 ok, 1 run-time failure, 2 bad command line, configuration or data.");
   app.fallthrough();  // global options (--log-level) also after the subcommand
   app.set_version_flag("--version", std::string("stiction ") + STICTION_VERSION);
   std::string log_level = "info";

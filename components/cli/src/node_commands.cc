@@ -6,23 +6,35 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "stiction/cli/node_options.h"
+#include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/controller/controller_node.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/error.h"
+#include "stiction/dds/qos_profiles.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/joint/joint_node.h"
 #include "stiction/recorder/recorder_node.h"
 
 namespace stiction::cli {
 
-std::string DefaultConfigDir() { return STICTION_DEFAULT_CONFIG_DIR; }
+std::string DefaultConfigDir() {
+  // An installed binary (PREFIX/bin/stiction) reads PREFIX/share/stiction/config;
+  // the one in the build tree, the source tree's config/.
+  const std::filesystem::path installed =
+      std::filesystem::path(SelfExecutable()).parent_path().parent_path() /
+      STICTION_INSTALL_CONFIG_DIR;
+  std::error_code ec;
+  if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  return STICTION_DEFAULT_CONFIG_DIR;
+}
 
 void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default_qos,
                     const std::string& default_profile, bool lane_required) {
@@ -68,6 +80,19 @@ void ApplyRealtimePriority(int priority, spdlog::logger& log) {
 dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool reader) {
   try {
     return dds::LoadNodeQos(node.qos_file, node.profile, writer, reader);
+  } catch (const dds::DdsError& e) {
+    throw core::ConfigError(e.what());
+  }
+}
+
+// The ROS 2 mirror's writer profile (--ros-qos FILE --ros-profile NAME):
+// NAME_writer. A bad file or name is bad configuration too.
+std::string LoadMirrorQosOrConfigError(const std::string& file, const std::string& profile) {
+  try {
+    dds::LoadQosProfiles(file);
+    const std::string writer = profile + "_writer";
+    dds::RequireQosProfile(dds::ProfileKind::kDataWriter, writer, file);
+    return writer;
   } catch (const dds::DdsError& e) {
     throw core::ConfigError(e.what());
   }
@@ -131,13 +156,24 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     std::string record_dir;
     std::string stats_file;
     int rt_priority{0};
+    joint::RosMirrorOptions ros;
+    std::string ros_qos_file;
+    std::string ros_profile{"ros2_mirror"};
   };
   auto st = std::make_shared<State>();
+  st->ros_qos_file = DefaultConfigDir() + "/qos/ros2_mirror.xml";
   CLI::App* cmd = app.add_subcommand(
       "joint",
       "Run the simulated joint of a scenario as a DDS participant.\n"
       "Example:\n"
       "  stiction joint --config config/scenarios/paper.yaml --lane pd --mode realtime");
+  cmd->footer(
+      "ROS 2 mirror: the joint also publishes sensor_msgs/msg/JointState on rt/joint_states\n"
+      "(+ --topic-suffix) every round(servo rate / --ros-rate-hz) cycles: name = --ros-joint-name,\n"
+      "position = measured (encoder) position [rad], velocity [rad/s], effort = applied torque\n"
+      "[N·m]. header.stamp: simulated time in lockstep, the system clock (the scheduled tick) in\n"
+      "realtime. Example (ROS 2 tools see joint 'shoulder'):\n"
+      "  stiction joint --config config/scenarios/paper.yaml --lane pd --ros-joint-name shoulder");
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/control_loop.xml", "control_loop",
                  true);
   cmd->add_option("--mode", st->mode, "lockstep | realtime")
@@ -166,6 +202,20 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
+  cmd->add_option("--ros-rate-hz", st->ros.rate_hz,
+                  "ROS 2 mirror rate [Hz]: every round(servo rate / rate) cycles; 0 turns it off")
+      ->capture_default_str();
+  cmd->add_option("--ros-topic", st->ros.topic,
+                  "ROS 2 mirror topic (DDS name; ROS 2 adds the rt/ prefix to /joint_states)")
+      ->capture_default_str();
+  cmd->add_option("--ros-joint-name", st->ros.joint_name,
+                  "JointState.name of this joint (default: the lane name)");
+  cmd->add_option("--ros-frame-id", st->ros.frame_id, "JointState header.frame_id (default: empty)");
+  cmd->add_option("--ros-qos", st->ros_qos_file, "Fast DDS XML file with the mirror's profile")
+      ->capture_default_str();
+  cmd->add_option("--ros-profile", st->ros_profile,
+                  "mirror profile NAME: selects the data writer profile NAME_writer")
+      ->capture_default_str();
 
   list.push_back({cmd, [st](spdlog::logger& log) {
                     joint::JointNodeOptions o;
@@ -183,6 +233,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.state_readers = st->state_readers;
                     o.startup_timeout_s = st->startup_timeout_s;
                     o.qos = LoadQosOrConfigError(st->node, true, true);
+                    o.ros = st->ros;
+                    if (joint::RosMirrorDecimation(o.scenario.servo_period_s, o.ros.rate_hz) > 0) {
+                      o.ros.writer_profile = LoadMirrorQosOrConfigError(st->ros_qos_file, st->ros_profile);
+                    }
                     ApplyRealtimePriority(st->rt_priority, log);
                     dds::ShutdownSignal shutdown;
                     const joint::JointRunSummary s = joint::RunJointNode(

@@ -129,6 +129,7 @@ class JointLoop {
   // the whole run, so this does not allocate).
   void Publish(dds::Writer<JointStatePubSubType>& writer, const JointState& s) {
     writer.Write(s);
+    if (ros_mirror_ != nullptr) ros_mirror_->OnState(s);
     if (recording_ && record_.size() < record_.capacity()) record_.push_back(s);
   }
 
@@ -156,6 +157,7 @@ class JointLoop {
   JointRunSummary summary_;
   bool recording_{false};
   std::vector<JointState> record_;
+  RosJointStatesMirror* ros_mirror_{nullptr};  // null: no ROS 2 mirror
 };
 
 // Lockstep, event-driven: the command answering state k is handled on the
@@ -395,6 +397,17 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
       {options.domain_id, options.qos.participant_profile, "", options.drop_data_percent}, log);
   dds::Writer<JointStatePubSubType> state_writer(participant, topics.joint_state,
                                                  {options.qos.writer_profile, {}});
+  std::unique_ptr<RosJointStatesMirror> ros_mirror;  // outlives the command reader
+  if (RosMirrorDecimation(options.scenario.servo_period_s, options.ros.rate_hz) > 0) {
+    RosMirrorOptions ros = options.ros;
+    ros.stamp_clock = options.mode == TimingMode::kLockstep ? RosStampClock::kSimulated
+                                                            : RosStampClock::kSystem;
+    ros_mirror = std::make_unique<RosJointStatesMirror>(
+        participant, ros, options.topic_suffix, options.scenario.servo_period_s, options.lane);
+    loop.ros_mirror_ = ros_mirror.get();
+    log->info("lane {}: ROS 2 mirror on {} at {} Hz", options.lane, ros_mirror->topic(),
+              options.ros.rate_hz);
+  }
   std::unique_ptr<LockstepDriver> lockstep;
   dds::ReaderOptions reader_options;
   reader_options.profile = options.qos.reader_profile;

@@ -9,6 +9,7 @@
 #include "stiction/core/scenario.h"
 #include "stiction/dds/lane_topics.h"
 #include "stiction/dds/shutdown_signal.h"
+#include "stiction/joint/ros_joint_states.h"
 
 namespace stiction::joint {
 
@@ -53,6 +54,9 @@ struct JointNodeOptions {
   /// Non-empty: keep every published state in memory (preallocated, no I/O in
   /// the loop) and write DIR/<lane>.joint_state.csv when the run ends.
   std::string record_dir;
+  /// The ROS 2 mirror (rate 0: off). Its stamp clock follows the mode:
+  /// simulated time in lockstep, the system clock in real time.
+  RosMirrorOptions ros;
 };
 
 /// What the run ended with (also printed by `stiction joint`).

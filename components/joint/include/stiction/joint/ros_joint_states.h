@@ -1,0 +1,97 @@
+#pragma once
+
+// The joint's ROS 2 mirror: sensor_msgs/msg/JointState (DDS type
+// sensor_msgs::msg::dds_::JointState_, idl/ros2/) on rt/joint_states, so ROS 2
+// tools see the stiction joints. Published beside the fixed-size control-loop
+// state, decimated, from the same publish path.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace spdlog {
+class logger;
+}
+
+namespace stiction::wire {
+class JointState;
+}
+
+namespace stiction::dds {
+class Participant;
+}
+
+namespace stiction::joint {
+
+/// Which clock the header stamp is on.
+enum class RosStampClock {
+  /// The simulated time of the state (lockstep: the run is not on the wall
+  /// clock; a ROS tool sees time from 0, as with use_sim_time).
+  kSimulated,
+  /// The system clock (CLOCK_REALTIME, as a ROS node's clock) at the state's
+  /// scheduled tick: the wall time of the first published state plus the
+  /// simulated time (real time: ticks are start + k·Ts).
+  kSystem,
+};
+
+/// `stiction joint --ros-*`.
+struct RosMirrorOptions {
+  double rate_hz{100.0};                // 0 turns the mirror off
+  std::string topic{"rt/joint_states"};  // the node's --topic-suffix is appended
+  std::string joint_name;               // JointState.name[0]; empty: the lane name
+  std::string frame_id;                 // header.frame_id; may be empty
+  std::string writer_profile;           // a loaded <data_writer> profile; empty: defaults
+  RosStampClock stamp_clock{RosStampClock::kSimulated};
+};
+
+/// Every how many servo cycles the mirror publishes: round(servo rate /
+/// rate_hz), 0 when rate_hz is 0 (off). Throws core::ConfigError naming
+/// --ros-rate-hz if the rate is negative, not finite, or above the servo rate.
+std::uint64_t RosMirrorDecimation(double servo_period_s, double rate_hz);
+
+/// builtin_interfaces/msg/Time of `time_ns` nanoseconds: sec = floor(t / 1 s),
+/// nanosec = the rest (always 0 .. 999999999, also for negative times).
+struct RosTime {
+  std::int32_t sec{0};
+  std::uint32_t nanosec{0};
+};
+RosTime ToRosTime(std::int64_t time_ns) noexcept;
+
+/// Simulated seconds to nanoseconds, rounded to the nearest nanosecond.
+std::int64_t SimTimeNs(double sim_time_s) noexcept;
+
+/// The writer of the mirror, on the joint's participant. Holds one
+/// preallocated message (one joint: the name set once, the three value
+/// sequences sized 1), so OnState() does not allocate.
+///
+/// Published fields: name[0] = joint_name, position[0] = the measured
+/// (encoder) position [rad] — what a ROS user of a real drive sees —,
+/// velocity[0] = the joint's velocity [rad/s], effort[0] = the applied torque
+/// [N·m], header.stamp per RosStampClock, header.frame_id.
+class RosJointStatesMirror {
+ public:
+  /// Throws dds::DdsError if the writer cannot be created, core::ConfigError
+  /// for a bad rate (see RosMirrorDecimation). Not constructed when the rate
+  /// is 0.
+  RosJointStatesMirror(dds::Participant& participant, const RosMirrorOptions& options,
+                       const std::string& topic_suffix, double servo_period_s,
+                       const std::string& lane);
+  ~RosJointStatesMirror();
+  RosJointStatesMirror(const RosJointStatesMirror&) = delete;
+  RosJointStatesMirror& operator=(const RosJointStatesMirror&) = delete;
+
+  /// Called with every state the joint publishes, in order; publishes the
+  /// states whose sequence is a multiple of the decimation. Never throws.
+  void OnState(const wire::JointState& state) noexcept;
+
+  /// The topic it writes ("rt/joint_states" + suffix).
+  const std::string& topic() const noexcept;
+  /// Samples written so far.
+  std::uint64_t published() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stiction::joint
