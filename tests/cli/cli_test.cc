@@ -201,8 +201,8 @@ TEST_F(Cli, CompareHelpShowsAnExample) {
 // "Example:" (or "Examples:") followed by an indented `stiction <subcommand>`.
 TEST_F(Cli, EverySubcommandHelpShowsAnExampleOfItself) {
   const std::vector<std::vector<std::string>> commands = {
-      {},        {"compare"}, {"joint"},    {"control"},          {"record"},
-      {"bench"}, {"excite"},  {"fit"},      {"bench", "latency"},
+      {},        {"compare"}, {"joint"}, {"control"},          {"record"},
+      {"bench"}, {"excite"},  {"fit"},   {"bench", "latency"},
   };
   for (const std::vector<std::string>& command : commands) {
     std::vector<std::string> args = command;
@@ -219,8 +219,7 @@ TEST_F(Cli, EverySubcommandHelpShowsAnExampleOfItself) {
       if (after_example_line && line.rfind("  " + name + " ", 0) == 0) example = true;
       if (line.find("Example") != std::string::npos) after_example_line = true;
     }
-    EXPECT_TRUE(example) << "no 'Example' line followed by '  " << name << " ...' in:\n"
-                         << run.out;
+    EXPECT_TRUE(example) << "no 'Example' line followed by '  " << name << " ...' in:\n" << run.out;
   }
 }
 

@@ -86,15 +86,14 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
   // 3 s at 1 kHz with a noisy encoder, so the measured position (what the
   // mirror publishes) differs from the true one.
   const fs::path scenario = dir_ / "scenario.yaml";
-  std::ofstream(scenario)
-      << "name: cyclone-interop\nservo_period_s: 0.001\nduration_s: 3.0\n"
-         "steady_state_from_s: 0.5\nseed: 5\njoint: "
-      << kConfig
-      << "/joints/nominal.yaml\n"
-         "encoder: {counts_per_rev: 1048576, noise_std_rad: 1.0e-5}\n"
-         "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
-         "lanes:\n  - name: pd\n    compensator: "
-      << kConfig << "/compensators/pd.yaml\n";
+  std::ofstream(scenario) << "name: cyclone-interop\nservo_period_s: 0.001\nduration_s: 3.0\n"
+                             "steady_state_from_s: 0.5\nseed: 5\njoint: "
+                          << kConfig
+                          << "/joints/nominal.yaml\n"
+                             "encoder: {counts_per_rev: 1048576, noise_std_rad: 1.0e-5}\n"
+                             "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
+                             "lanes:\n  - name: pd\n    compensator: "
+                          << kConfig << "/compensators/pd.yaml\n";
   // Cyclone on the loopback interface only, unicast discovery to 127.0.0.1.
   const fs::path cyclone_xml = dir_ / "cyclone.xml";
   std::ofstream(cyclone_xml)
@@ -103,7 +102,7 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
          "<ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
          "</Discovery></Domain></CycloneDDS>\n";
   const std::string topic = "rt/joint_states" + suffix_;
-  const std::uint64_t states = 3001;  // states 0 .. 3000
+  const std::uint64_t states = 3001;                     // states 0 .. 3000
   const std::uint64_t expected = (states - 1) / 10 + 1;  // 100 Hz of 1 kHz: every 10th
   const std::string domain = std::to_string(domain_);
   const std::string udp = kConfig + "/qos/udp_only.xml";
@@ -114,10 +113,28 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
                (dir_ / "reader.log").string());
   // reader.log has both streams; the samples go to their own file.
   group_.Start("joint",
-               {kBinary, "joint", "--config", scenario.string(), "--lane", "pd", "--mode",
-                "lockstep", "--domain", domain, "--topic-suffix", suffix_, "--qos", udp,
-                "--profile", "udp_only", "--record", (dir_ / "record").string(),
-                "--ros-joint-name", "shoulder", "--ros-frame-id", "base_link"},
+               {kBinary,
+                "joint",
+                "--config",
+                scenario.string(),
+                "--lane",
+                "pd",
+                "--mode",
+                "lockstep",
+                "--domain",
+                domain,
+                "--topic-suffix",
+                suffix_,
+                "--qos",
+                udp,
+                "--profile",
+                "udp_only",
+                "--record",
+                (dir_ / "record").string(),
+                "--ros-joint-name",
+                "shoulder",
+                "--ros-frame-id",
+                "base_link"},
                (dir_ / "joint.log").string());
   // The run starts when the controller matches; start it once Cyclone has
   // matched the mirror writer, so no mirrored state goes out before.
@@ -135,7 +152,8 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
   ASSERT_EQ(status["joint"], 0) << ReadAll(dir_ / "joint.log");
   ASSERT_EQ(status["reader"], 0) << reader_log;
 
-  const core::CsvTable record = core::ReadCsvTable((dir_ / "record" / "pd.joint_state.csv").string());
+  const core::CsvTable record =
+      core::ReadCsvTable((dir_ / "record" / "pd.joint_state.csv").string());
   ASSERT_EQ(record.rows.size(), states);
   const std::size_t time_col = record.Column("time_s");
   const std::size_t seq_col = record.Column("sequence");

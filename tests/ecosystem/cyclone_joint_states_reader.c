@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
   const dds_entity_t participant = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   if (participant < 0) return Fail("dds_create_participant", participant);
   int status = 2;
-  const dds_entity_t topic = dds_create_topic(participant, &sensor_msgs_msg_dds__JointState__desc,
-                                              topic_name, NULL, NULL);
+  const dds_entity_t topic =
+      dds_create_topic(participant, &sensor_msgs_msg_dds__JointState__desc, topic_name, NULL, NULL);
   if (topic < 0) {
     status = Fail("dds_create_topic", topic);
     goto done;

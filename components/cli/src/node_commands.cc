@@ -85,17 +85,21 @@ dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool 
   }
 }
 
-// The ROS 2 mirror's writer profile (--ros-qos FILE --ros-profile NAME):
-// NAME_writer. A bad file or name is bad configuration too.
-std::string LoadMirrorQosOrConfigError(const std::string& file, const std::string& profile) {
+// The ROS 2 mirror's options with its writer profile (--ros-qos FILE
+// --ros-profile NAME: NAME_writer) loaded, when the mirror is on. A bad rate,
+// file or name is bad configuration too.
+joint::RosMirrorOptions WithMirrorQos(joint::RosMirrorOptions ros,
+                                      const core::ScenarioParams& scenario, const std::string& file,
+                                      const std::string& profile) {
+  if (joint::RosMirrorDecimation(scenario.servo_period_s, ros.rate_hz) == 0) return ros;
   try {
     dds::LoadQosProfiles(file);
-    const std::string writer = profile + "_writer";
-    dds::RequireQosProfile(dds::ProfileKind::kDataWriter, writer, file);
-    return writer;
+    ros.writer_profile = profile + "_writer";
+    dds::RequireQosProfile(dds::ProfileKind::kDataWriter, ros.writer_profile, file);
   } catch (const dds::DdsError& e) {
     throw core::ConfigError(e.what());
   }
+  return ros;
 }
 
 const core::LaneSpec* FindLane(const core::ScenarioParams& s, const std::string& name) {
@@ -169,10 +173,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       "  stiction joint --config config/scenarios/paper.yaml --lane pd --mode realtime");
   cmd->footer(
       "ROS 2 mirror: the joint also publishes sensor_msgs/msg/JointState on rt/joint_states\n"
-      "(+ --topic-suffix) every round(servo rate / --ros-rate-hz) cycles: name = --ros-joint-name,\n"
-      "position = measured (encoder) position [rad], velocity [rad/s], effort = applied torque\n"
-      "[N·m]. header.stamp: simulated time in lockstep, the system clock (the scheduled tick) in\n"
-      "realtime. Example (ROS 2 tools see joint 'shoulder'):\n"
+      "(+ --topic-suffix) every round(servo rate / --ros-rate-hz) cycles: name =\n"
+      "--ros-joint-name, position = measured (encoder) position [rad], velocity [rad/s],\n"
+      "effort = applied torque [N·m]. header.stamp: simulated time in lockstep, the system\n"
+      "clock (the scheduled tick) in realtime. Example (ROS 2 tools see joint 'shoulder'):\n"
       "  stiction joint --config config/scenarios/paper.yaml --lane pd --ros-joint-name shoulder");
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/control_loop.xml", "control_loop",
                  true);
@@ -210,7 +214,8 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--ros-joint-name", st->ros.joint_name,
                   "JointState.name of this joint (default: the lane name)");
-  cmd->add_option("--ros-frame-id", st->ros.frame_id, "JointState header.frame_id (default: empty)");
+  cmd->add_option("--ros-frame-id", st->ros.frame_id,
+                  "JointState header.frame_id (default: empty)");
   cmd->add_option("--ros-qos", st->ros_qos_file, "Fast DDS XML file with the mirror's profile")
       ->capture_default_str();
   cmd->add_option("--ros-profile", st->ros_profile,
@@ -233,10 +238,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.state_readers = st->state_readers;
                     o.startup_timeout_s = st->startup_timeout_s;
                     o.qos = LoadQosOrConfigError(st->node, true, true);
-                    o.ros = st->ros;
-                    if (joint::RosMirrorDecimation(o.scenario.servo_period_s, o.ros.rate_hz) > 0) {
-                      o.ros.writer_profile = LoadMirrorQosOrConfigError(st->ros_qos_file, st->ros_profile);
-                    }
+                    o.ros = WithMirrorQos(st->ros, o.scenario, st->ros_qos_file, st->ros_profile);
                     ApplyRealtimePriority(st->rt_priority, log);
                     dds::ShutdownSignal shutdown;
                     const joint::JointRunSummary s = joint::RunJointNode(

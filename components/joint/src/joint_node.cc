@@ -400,8 +400,8 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   std::unique_ptr<RosJointStatesMirror> ros_mirror;  // outlives the command reader
   if (RosMirrorDecimation(options.scenario.servo_period_s, options.ros.rate_hz) > 0) {
     RosMirrorOptions ros = options.ros;
-    ros.stamp_clock = options.mode == TimingMode::kLockstep ? RosStampClock::kSimulated
-                                                            : RosStampClock::kSystem;
+    ros.stamp_clock =
+        options.mode == TimingMode::kLockstep ? RosStampClock::kSimulated : RosStampClock::kSystem;
     ros_mirror = std::make_unique<RosJointStatesMirror>(
         participant, ros, options.topic_suffix, options.scenario.servo_period_s, options.lane);
     loop.ros_mirror_ = ros_mirror.get();

@@ -39,8 +39,7 @@ int main() {
   id::RunVelocitySweep(joint, sweep, 1, [&](const core::LaneSample& s) { samples.push_back(s); });
   id::FitOptions options;
   options.model = core::FrictionModelType::kStribeck;
-  const id::FitResult fit =
-      id::FitFriction({id::RecordingFromSamples(samples, "sweep")}, options);
+  const id::FitResult fit = id::FitFriction({id::RecordingFromSamples(samples, "sweep")}, options);
   std::printf("fit_usable %d\n", fit.usable ? 1 : 0);
   std::printf("fit_coulomb_nm %.9g\n", fit.friction.coulomb_nm);
   std::printf("fit_static_nm %.9g\n", fit.friction.static_nm);

@@ -36,11 +36,11 @@ enum class RosStampClock {
 
 /// `stiction joint --ros-*`.
 struct RosMirrorOptions {
-  double rate_hz{100.0};                // 0 turns the mirror off
+  double rate_hz{100.0};                 // 0 turns the mirror off
   std::string topic{"rt/joint_states"};  // the node's --topic-suffix is appended
-  std::string joint_name;               // JointState.name[0]; empty: the lane name
-  std::string frame_id;                 // header.frame_id; may be empty
-  std::string writer_profile;           // a loaded <data_writer> profile; empty: defaults
+  std::string joint_name;                // JointState.name[0]; empty: the lane name
+  std::string frame_id;                  // header.frame_id; may be empty
+  std::string writer_profile;            // a loaded <data_writer> profile; empty: defaults
   RosStampClock stamp_clock{RosStampClock::kSimulated};
 };
 
