@@ -94,18 +94,42 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
                              "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
                              "lanes:\n  - name: pd\n    compensator: "
                           << kConfig << "/compensators/pd.yaml\n";
-  // Cyclone on the loopback interface only, unicast discovery to 127.0.0.1.
+  // Both vendors on the loopback interface only, with unicast discovery to
+  // 127.0.0.1 (lo has no multicast): Cyclone through CYCLONEDDS_URI, Fast DDS
+  // through udp_only.xml (the shipped UDP-only QoS, no SHM) with its UDP
+  // transport restricted to 127.0.0.1 and 127.0.0.1 as initial peer.
   const fs::path cyclone_xml = dir_ / "cyclone.xml";
   std::ofstream(cyclone_xml)
       << "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
          "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-         "<ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
-         "</Discovery></Domain></CycloneDDS>\n";
+         "<ParticipantIndex>auto</ParticipantIndex><SPDPInterval>1s</SPDPInterval>"
+         "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>\n";
+  const fs::path fastdds_xml = dir_ / "udp_loopback.xml";
+  {
+    std::string xml = ReadAll(kConfig + "/qos/udp_only.xml");
+    const auto replace = [&xml](const std::string& from, const std::string& to) {
+      std::size_t at = xml.find(from);
+      ASSERT_NE(at, std::string::npos) << "udp_only.xml has no '" << from << "'";
+      for (; at != std::string::npos; at = xml.find(from, at + to.size())) {
+        xml.replace(at, from.size(), to);
+      }
+    };
+    replace("<type>UDPv4</type>",
+            "<type>UDPv4</type><interfaceWhiteList><address>127.0.0.1</address>"
+            "</interfaceWhiteList>");
+    replace("<useBuiltinTransports>false</useBuiltinTransports>",
+            "<useBuiltinTransports>false</useBuiltinTransports><builtin><initialPeersList>"
+            "<locator><udpv4><address>127.0.0.1</address></udpv4></locator>"
+            "</initialPeersList></builtin>");
+    replace("profile_name=\"udp_only_", "profile_name=\"udp_loopback_");
+    std::ofstream(fastdds_xml) << xml;
+  }
+  fs::create_directories(dir_ / "record");
   const std::string topic = "rt/joint_states" + suffix_;
   const std::uint64_t states = 3001;                     // states 0 .. 3000
   const std::uint64_t expected = (states - 1) / 10 + 1;  // 100 Hz of 1 kHz: every 10th
   const std::string domain = std::to_string(domain_);
-  const std::string udp = kConfig + "/qos/udp_only.xml";
+  const std::string udp = fastdds_xml.string();
 
   group_.Start("reader",
                {"/usr/bin/env", "CYCLONEDDS_URI=file://" + cyclone_xml.string(), kReader, domain,
@@ -128,7 +152,7 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
                 "--qos",
                 udp,
                 "--profile",
-                "udp_only",
+                "udp_loopback",
                 "--record",
                 (dir_ / "record").string(),
                 "--ros-joint-name",
@@ -145,7 +169,7 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
   group_.Start("control",
                {kBinary, "control", "--config", scenario.string(), "--lane", "pd", "--mode",
                 "lockstep", "--domain", domain, "--topic-suffix", suffix_, "--qos", udp,
-                "--profile", "udp_only", "--idle-exit", "5"},
+                "--profile", "udp_loopback", "--idle-exit", "5"},
                (dir_ / "control.log").string());
   std::map<std::string, int> status = WaitAll(std::chrono::seconds(90));
   const std::string reader_log = ReadAll(dir_ / "reader.log");

@@ -2,6 +2,9 @@
 // and the builtin_interfaces/msg/Time conversion.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "stiction/core/errors.h"
 #include "stiction/joint/ros_joint_states.h"
 
