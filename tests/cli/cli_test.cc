@@ -197,6 +197,41 @@ TEST_F(Cli, CompareHelpShowsAnExample) {
   EXPECT_THAT(run.out, HasSubstr("--out"));
 }
 
+// Bad ROS 2 mirror options are bad input: one line naming the option and the
+// value, exit 2, before any DDS entity exists.
+TEST_F(Cli, JointWithBadRosMirrorOptionsFailsBeforeStarting) {
+  const std::string scenario = Write("short.yaml", ShortPaperScenario());
+  const std::vector<std::string> joint = {"joint", "--config",          scenario, "--lane",
+                                          "pd",    "--startup-timeout", "1"};
+  const auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = joint;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Run(args);
+  };
+  {
+    const RunResult r = run({"--ros-rate-hz", "2000"});
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("--ros-rate-hz = 2000"));
+    EXPECT_THAT(r.err, HasSubstr("must be <= the servo rate 1000"));
+  }
+  {
+    const RunResult r = run({"--ros-rate-hz=-5"});
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("--ros-rate-hz = -5"));
+  }
+  {
+    const RunResult r = run({"--ros-profile", "nope"});
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("unknown QoS profile 'nope_writer'"));
+    EXPECT_THAT(r.err, HasSubstr("ros2_mirror.xml"));
+  }
+  {
+    const RunResult r = run({"--ros-topic", ""});
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("--ros-topic must not be empty"));
+  }
+}
+
 // Every subcommand's --help exits 0 and shows an example of itself: a line
 // "Example:" (or "Examples:") followed by an indented `stiction <subcommand>`.
 TEST_F(Cli, EverySubcommandHelpShowsAnExampleOfItself) {

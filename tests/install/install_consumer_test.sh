@@ -27,7 +27,7 @@ timeout 120 cmake -S "$source_dir/tests/install/consumer" -B "$work/consumer" -G
   { cat "$work/configure.log"; fail "configuring the consumer against $prefix"; }
 timeout 400 cmake --build "$work/consumer" >"$work/build.log" 2>&1 ||
   { cat "$work/build.log"; fail "building the consumer"; }
-timeout 120 "$work/consumer/stiction_consumer" >"$work/out.txt" ||
+timeout 120 "$work/consumer/stiction_consumer" "$prefix/share/stiction/config" >"$work/out.txt" ||
   { cat "$work/out.txt"; fail "the consumer exited non-zero"; }
 cat "$work/out.txt"
 
@@ -41,7 +41,7 @@ near() {
     fail "$1 = $v, expected $2 ± $3"
 }
 near lugre_friction_nm 0.88 1e-6         # Stribeck curve at 0.1 rad/s
-near srwnn_torque_nm 20 1e-9             # kv·Λ·e = 40·5·0.01 (ė = 0 on the first step)
+near srwnn_torque_nm 2 1e-9              # kv·Λ·e = 40·5·0.01 (ė = 0 on the first step)
 near srwnn_tracking_error_rad 0.01 1e-12
 near fit_usable 1 0
 near fit_coulomb_nm 0.85 0.0085          # the nominal joint, within 1 %

@@ -92,6 +92,7 @@ joint::RosMirrorOptions WithMirrorQos(joint::RosMirrorOptions ros,
                                       const core::ScenarioParams& scenario, const std::string& file,
                                       const std::string& profile) {
   if (joint::RosMirrorDecimation(scenario.servo_period_s, ros.rate_hz) == 0) return ros;
+  if (ros.topic.empty()) throw core::ConfigError("--ros-topic must not be empty");
   try {
     dds::LoadQosProfiles(file);
     ros.writer_profile = profile + "_writer";

@@ -1,17 +1,26 @@
-// Uses the installed stiction libraries: the LuGre model, one SRWNN
-// compensator step and a Stribeck fit (Ceres) of an in-process velocity sweep
-// of the nominal joint. Prints one "key value" line per result.
+// Uses the installed stiction libraries: the LuGre model, one step of the
+// paper's SRWNN compensator (read from the installed config) and a Stribeck
+// fit (Ceres) of an in-process velocity sweep of the nominal joint. Prints one
+// "key value" line per result.
+//   stiction_consumer PREFIX/share/stiction/config
 #include <cstdio>
+#include <string>
 #include <vector>
 
+#include "stiction/core/compensator_factory.h"
+#include "stiction/core/config.h"
 #include "stiction/core/friction.h"
 #include "stiction/core/scenario.h"
-#include "stiction/core/srwnn.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 #include "stiction/identification/recording.h"
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s CONFIG_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::string config_dir = argv[1];
   namespace core = stiction::core;
   namespace id = stiction::identification;
 
@@ -23,11 +32,12 @@ int main() {
   for (int i = 0; i < 2000; ++i) f_nm = lugre->StepAtVelocity(0.1, 1e-3);
   std::printf("lugre_friction_nm %.9g\n", f_nm);
 
-  // One SRWNN step (the paper's law, weights from zero): τ = kv·r at first.
-  core::SrwnnCompensator srwnn{core::SrwnnParams{}};
+  // One step of the paper's SRWNN (weights from zero, so f̂ = 0): τ = kv·r.
+  const auto srwnn = core::MakeCompensator(
+      core::LoadCompensatorFile(config_dir + "/compensators/srwnn_paper.yaml"));
   core::ControlInput in;
   in.desired.position_rad = 0.01;
-  const core::ControlOutput out = srwnn.Update(in, 1e-3);
+  const core::ControlOutput out = srwnn->Update(in, 1e-3);
   std::printf("srwnn_torque_nm %.9g\n", out.torque_nm);
   std::printf("srwnn_tracking_error_rad %.9g\n", out.tracking_error_rad);
 
