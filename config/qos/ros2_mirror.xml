@@ -44,6 +44,19 @@
           <kind>OFF</kind>
         </data_sharing>
       </qos>
+      <times>
+        <!-- Heartbeats every 50 ms (Fast DDS default: 3 s), so a sample lost
+             on UDP is repaired while the writer still holds it: keep-last 10
+             is 100 ms of history at 100 Hz in real time. -->
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>50000000</nanosec>
+        </heartbeatPeriod>
+        <nackResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </nackResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
   </profiles>

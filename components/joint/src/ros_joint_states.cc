@@ -88,7 +88,11 @@ RosJointStatesMirror::RosJointStatesMirror(dds::Participant& participant,
   m.effort({0.0});
 }
 
-RosJointStatesMirror::~RosJointStatesMirror() = default;
+RosJointStatesMirror::~RosJointStatesMirror() {
+  // Give reliable ROS readers the last samples (bounded; returns at once
+  // without readers).
+  impl_->writer.entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+}
 
 void RosJointStatesMirror::OnState(const wire::JointState& state) noexcept {
   Impl& s = *impl_;
