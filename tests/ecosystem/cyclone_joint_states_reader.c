@@ -5,8 +5,9 @@
  *   cyclone_joint_states_reader DOMAIN TOPIC COUNT TIMEOUT_S
  *
  * Joins DOMAIN with the ROS 2 default reader QoS (reliable, volatile, keep
- * last 10), reads up to COUNT samples of TOPIC within TIMEOUT_S seconds and
- * prints one CSV line per joint of each sample:
+ * last 10), reads up to COUNT samples of TOPIC within TIMEOUT_S seconds (and
+ * stops early once samples have come and then none for 3 s) and prints one
+ * CSV line per joint of each sample:
  *
  *   sec,nanosec,frame_id,name,position,velocity,effort
  *
@@ -81,11 +82,16 @@ int main(int argc, char** argv) {
   long got = 0;
   int matched = 0;
   const dds_time_t deadline = dds_time() + (dds_duration_t)(timeout_s * 1e9);
+  const dds_duration_t idle_limit = DDS_SECS(3);
+  dds_time_t last_sample = 0;
   status = 1;
   while (got < count) {
     const dds_time_t now = dds_time();
     if (now >= deadline) break;
-    dds_waitset_wait_until(waitset, NULL, 0, deadline);
+    if (got > 0 && now - last_sample >= idle_limit) break;
+    const dds_time_t wake =
+        got > 0 && last_sample + idle_limit < deadline ? last_sample + idle_limit : deadline;
+    dds_waitset_wait_until(waitset, NULL, 0, wake);
     uint32_t changed = 0;
     dds_take_status(reader, &changed, DDS_SUBSCRIPTION_MATCHED_STATUS);
     if (!matched && (changed & DDS_SUBSCRIPTION_MATCHED_STATUS)) {
@@ -109,6 +115,7 @@ int main(int argc, char** argv) {
                j < m->effort._length ? m->effort._buffer[j] : nan);
       }
       ++got;
+      last_sample = dds_time();
     }
     if (n > 0) dds_return_loan(reader, samples, n);
   }
