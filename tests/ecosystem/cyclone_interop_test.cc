@@ -144,7 +144,8 @@ class CycloneInterop : public ::testing::Test {
                                       "--topic-suffix", suffix_,
                                       "--qos",          qos,
                                       "--profile",      "udp_loopback",
-                                      "--record",       (dir_ / "record").string()};
+                                      "--record",       (dir_ / "record").string(),
+                                      "--ros-readers",  "1"};
     joint.insert(joint.end(), joint_args.begin(), joint_args.end());
 
     run.wall_start_ns = SystemNs();
@@ -154,12 +155,9 @@ class CycloneInterop : public ::testing::Test {
                   topic, std::to_string(expected), "60"},
                  (dir_ / "reader.log").string());
     group_.Start("joint", joint, (dir_ / "joint.log").string());
-    // The run starts when the controller matches; start it once Cyclone has
-    // matched the mirror writer, so no mirrored state goes out before.
-    EXPECT_TRUE(WaitForLog("reader", "# matched", std::chrono::seconds(30)))
-        << "Cyclone never matched the mirror writer:\n"
-        << ReadAll(dir_ / "reader.log") << ReadAll(dir_ / "joint.log");
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the writer side matches too
+    // --ros-readers 1: the run starts only when the mirror writer has matched
+    // the Cyclone reader (and the controller), so no mirrored state goes out
+    // before.
     group_.Start("control",
                  {kBinary, "control", "--config", scenario.string(), "--lane", "pd", "--mode", mode,
                   "--domain", domain, "--topic-suffix", suffix_, "--qos", qos, "--profile",

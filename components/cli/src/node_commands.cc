@@ -217,6 +217,9 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                   "JointState.name of this joint (default: the lane name)");
   cmd->add_option("--ros-frame-id", st->ros.frame_id,
                   "JointState header.frame_id (default: empty)");
+  cmd->add_option("--ros-readers", st->ros.readers,
+                  "start when this many readers of the mirror matched too (default 0)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--ros-qos", st->ros_qos_file, "Fast DDS XML file with the mirror's profile")
       ->capture_default_str();
   cmd->add_option("--ros-profile", st->ros_profile,

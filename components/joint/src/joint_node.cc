@@ -434,7 +434,8 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   const auto startup_deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(options.startup_timeout_s);
   while (state_writer.MatchedReaders() < options.state_readers ||
-         command_reader.MatchedWriters() < 1) {
+         command_reader.MatchedWriters() < 1 ||
+         (ros_mirror && ros_mirror->MatchedReaders() < options.ros.readers)) {
     if (shutdown.requested()) {
       loop.summary_.stop_reason = "shutdown requested before start";
       return loop.summary_;

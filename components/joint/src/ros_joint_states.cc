@@ -119,4 +119,6 @@ const std::string& RosJointStatesMirror::topic() const noexcept { return impl_->
 
 std::uint64_t RosJointStatesMirror::published() const noexcept { return impl_->published; }
 
+int RosJointStatesMirror::MatchedReaders() const noexcept { return impl_->writer.MatchedReaders(); }
+
 }  // namespace stiction::joint

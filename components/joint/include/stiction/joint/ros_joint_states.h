@@ -41,6 +41,7 @@ struct RosMirrorOptions {
   std::string joint_name;                // JointState.name[0]; empty: the lane name
   std::string frame_id;                  // header.frame_id; may be empty
   std::string writer_profile;            // a loaded <data_writer> profile; empty: defaults
+  int readers{0};  // the joint starts when this many mirror readers matched too
   RosStampClock stamp_clock{RosStampClock::kSimulated};
 };
 
@@ -88,6 +89,8 @@ class RosJointStatesMirror {
   const std::string& topic() const noexcept;
   /// Samples written so far.
   std::uint64_t published() const noexcept;
+  /// Readers matched now (ROS tools, other vendors' readers).
+  int MatchedReaders() const noexcept;
 
  private:
   struct Impl;
