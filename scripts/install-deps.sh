@@ -11,6 +11,7 @@ packages=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   gnuplot-nox
   openssl iproute2
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
