@@ -153,15 +153,21 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
     all.insert(all.end(), common.begin(), common.end());
     return all;
   };
-  group.Start("recorder",
-              argv({"record", "--out", wire_dir, "--timeout", std::to_string(timeout_s)}),
-              logs_dir + "/recorder.log");
   // Real time on a shared machine needs the scheduler's help: as root the
   // nodes run SCHED_FIFO unless told otherwise (measured on 2 cores, 3 lanes:
   // 99.2 % of commands applied with it, under 2 % without).
   const int rt_priority = options.rt_priority >= 0               ? options.rt_priority
                           : (options.realtime && geteuid() == 0) ? 50
                                                                  : 0;
+  // The recorder one step below the loop: at normal priority, SCHED_FIFO
+  // lanes on a loaded 2-core machine delayed its start by 19 s, and the
+  // joints, which wait for it, gave up.
+  std::vector<std::string> recorder = {"record", "--out", wire_dir, "--timeout",
+                                       std::to_string(timeout_s)};
+  if (rt_priority > 1) {
+    recorder.insert(recorder.end(), {"--rt-priority", std::to_string(rt_priority - 1)});
+  }
+  group.Start("recorder", argv(recorder), logs_dir + "/recorder.log");
   std::vector<std::string> priority;
   if (rt_priority > 0) priority = {"--rt-priority", std::to_string(rt_priority)};
   if (!options.qos_file.empty()) {

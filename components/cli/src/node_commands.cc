@@ -379,6 +379,7 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
     std::string out_dir{"out/record"};
     double duration_s{0.0};
     double timeout_s{0.0};
+    int rt_priority{0};
   };
   auto st = std::make_shared<State>();
   CLI::App* cmd =
@@ -393,6 +394,10 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", st->timeout_s, "stop after this many wall seconds")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--rt-priority", st->rt_priority,
+                  "SCHED_FIFO priority for the recorder's threads (1..99; needs root), so "
+                  "real-time nodes cannot starve it")
+      ->check(CLI::Range(0, 99));
   list.push_back(
       {cmd, [st](spdlog::logger& log) {
          const core::ScenarioParams scenario = core::LoadScenarioFile(st->node.config_file);
@@ -415,6 +420,7 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
          o.out_dir = st->out_dir;
          o.timeout_s = st->timeout_s;
          o.qos = LoadQosOrConfigError(st->node, false, true);
+         ApplyRealtimePriority(st->rt_priority, log);
          std::error_code ec;
          std::filesystem::create_directories(o.out_dir, ec);
          if (ec) {
