@@ -10,3 +10,14 @@ target_compile_definitions(nodes_test PRIVATE
 add_dependencies(nodes_test stiction)
 gtest_discover_tests(nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180
                                                       FIXTURES_REQUIRED fitted_friction)
+
+# Faults on the wire (issue 6): killed peers, injected loss, a rogue writer.
+# Scenarios with pd lanes only: no fitted friction needed.
+add_executable(fault_test fault_test.cc)
+target_link_libraries(fault_test PRIVATE stiction_cli stiction_dds nlohmann_json::nlohmann_json
+                                         GTest::gtest_main stiction_warnings)
+target_compile_definitions(fault_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(fault_test stiction)
+gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 120)

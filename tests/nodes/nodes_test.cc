@@ -1,99 +1,27 @@
 // Integration tests of the DDS participants (issue "DDS participants").
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spdlog/sinks/null_sink.h>
-#include <spdlog/spdlog.h>
-#include <stiction/wire/stictionPubSubTypes.h>
-#include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
-#include "stiction/cli/process_group.h"
+#include "node_test_support.h"
 #include "stiction/core/csv_table.h"
-#include "stiction/dds/lane_topics.h"
-#include "stiction/dds/participant.h"
 #include "stiction/dds/qos_profiles.h"
-#include "stiction/dds/reader.h"
-#include "stiction/dds/test_ids.h"
 
 namespace stiction {
 namespace {
 
 namespace fs = std::filesystem;
-using cli::ProcessGroup;
+using nodetest::kConfig;
+using nodetest::StateProbe;
+using nodetest::WaitForState;
 
-const std::string kBinary = STICTION_BINARY;
-const std::string kConfig = STICTION_CONFIG_DIR;
-
-class Nodes : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("stiction_nodes_" + std::to_string(getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    domain_ = dds::PidBasedDomainId(7);
-    suffix_ = dds::PidTopicSuffix();
-  }
-  void TearDown() override { group_.StopAll(); }
-
-  // A short copy of the paper scenario with absolute paths.
-  std::string Scenario(double duration_s, const std::string& lanes) {
-    std::ostringstream y;
-    y << "name: nodes-test\nservo_period_s: 0.001\nduration_s: " << duration_s
-      << "\nsteady_state_from_s: 0.5\nseed: 3\njoint: " << kConfig
-      << "/joints/nominal.yaml\n"
-         "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\nlanes:\n"
-      << lanes;
-    const std::string path = (dir_ / "scenario.yaml").string();
-    std::ofstream(path) << y.str();
-    return path;
-  }
-  static std::string Lane(const std::string& name, const std::string& file) {
-    return "  - name: " + name + "\n    compensator: " + kConfig + "/compensators/" + file + "\n";
-  }
-
-  std::vector<std::string> Node(std::vector<std::string> args) {
-    std::vector<std::string> all = {kBinary, "--log-level", "info"};
-    all.insert(all.end(), args.begin(), args.end());
-    return all;
-  }
-
-  // Waits (bounded) for every started process to exit; returns name → status.
-  std::map<std::string, int> WaitAll(std::chrono::seconds bound) {
-    std::map<std::string, int> status;
-    const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (group_.running() > 0 && std::chrono::steady_clock::now() < deadline) {
-      for (const ProcessGroup::Exit& e : group_.Poll()) status[e.name] = e.status;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    EXPECT_EQ(group_.running(), 0u) << "processes still running after the bound";
-    return status;
-  }
-
-  std::string Log(const std::string& name) {
-    std::ifstream in(dir_ / (name + ".log"));
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
-
-  int RunCommand(const std::vector<std::string>& args, const std::string& name,
-                 std::chrono::seconds bound) {
-    group_.Start(name, Node(args), (dir_ / (name + ".log")).string());
-    auto status = WaitAll(bound);
-    return status.count(name) ? status[name] : -1;
-  }
-
-  fs::path dir_;
-  std::uint32_t domain_{0};
-  std::string suffix_;
-  ProcessGroup group_;
-};
+class Nodes : public nodetest::NodeTest {};
 
 // The headline property of lockstep: a run over DDS, one process per
 // participant, reproduces the in-process run sample for sample.
@@ -159,34 +87,6 @@ TEST_F(Nodes, RealtimeLoopReportsLateAndMissingCounts) {
   }
   EXPECT_GT(j.at("applied_commands").get<std::uint64_t>(), 0u);
   EXPECT_NE(Log("joint").find("late"), std::string::npos);
-}
-
-// Reads the joint's state topic from the test process.
-class StateProbe {
- public:
-  StateProbe(std::uint32_t domain, const std::string& lane, const std::string& suffix)
-      : log_(std::make_shared<spdlog::logger>("probe",
-                                              std::make_shared<spdlog::sinks::null_sink_mt>())),
-        participant_({domain, "control_loop_participant", ""}, log_),
-        reader_(participant_, dds::LaneTopicsFor(lane, suffix).joint_state,
-                {"control_loop_reader", dds::ReceiveMode::kLatestBox, {}}) {}
-  bool Latest(wire::JointState& s) { return reader_.latest().Get(s); }
-
- private:
-  std::shared_ptr<spdlog::logger> log_;
-  dds::Participant participant_;
-  dds::Reader<wire::JointStatePubSubType> reader_;
-};
-
-template <typename Predicate>
-bool WaitForState(StateProbe& probe, wire::JointState& s, std::chrono::seconds bound,
-                  Predicate done) {
-  const auto deadline = std::chrono::steady_clock::now() + bound;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (probe.Latest(s) && done(s)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return false;
 }
 
 TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {

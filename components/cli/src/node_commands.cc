@@ -113,6 +113,9 @@ void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
       {"round_trip_p99_us", s.round_trip_p99_us},
       {"round_trip_max_us", s.round_trip_max_us},
       {"loop_wall_s", s.loop_wall_s},
+      {"drop_data_percent", o.drop_data_percent},
+      {"transport_data_messages", s.transport_data_messages},
+      {"transport_dropped_messages", s.transport_dropped_messages},
       {"rate_hz", s.loop_wall_s > 0.0 ? static_cast<double>(s.cycles) / s.loop_wall_s : 0.0}};
   WriteFileAtomically(path, stats.dump(2) + "\n");
 }

@@ -62,6 +62,13 @@ std::size_t ProcessGroup::running() const {
   return n;
 }
 
+pid_t ProcessGroup::Pid(const std::string& name) const {
+  for (const Child& c : children_) {
+    if (c.running && c.name == name) return c.pid;
+  }
+  return -1;
+}
+
 bool ProcessGroup::Signal(const std::string& name, int signal) {
   for (Child& c : children_) {
     if (c.running && c.name == name) return kill(c.pid, signal) == 0;

@@ -51,6 +51,9 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   std::uint64_t previous = 0;
   std::atomic<bool> completed{false};
   std::atomic<std::int64_t> last_state_ns{dds::SteadyClockNs()};
+  // Set by the main thread when the joint is lost; a state with an older
+  // sequence number after that is a restarted joint (see below).
+  std::atomic<bool> joint_lost{false};
   // The state is answered on the Fast DDS delivery thread, the moment it
   // arrives (no hand-off to another thread: one wake-up less per cycle). The
   // mutex only orders the callback against the final read of the summary.
@@ -65,6 +68,14 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
       diagnostics_writer.Write(diagnostics);
       ++summary.repeated_answers;
       return;
+    }
+    if (s.lane_id() == lane_id && have_previous && s.sequence() < previous && joint_lost.load()) {
+      // The joint was lost and one is back from an earlier cycle: a new run.
+      // Start over as for the first state (ė must not difference across it).
+      compensator->Reset();
+      have_previous = false;
+      ++summary.joint_restarts;
+      joint_lost.store(false);
     }
     if (s.lane_id() != lane_id || (have_previous && s.sequence() <= previous)) {
       ++summary.ignored_states;
@@ -133,25 +144,34 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
                         std::to_string(options.startup_timeout_s) + " s");
   }
 
-  // The main thread only watches: shutdown, the end of the run, a silent joint.
-  bool silent = false;
-  std::uint64_t last_seen = 0;
+  // The main thread only watches: shutdown, the end of the run, a lost joint.
+  // The joint is lost when its state writer loses liveliness (lease of the
+  // QoS profile, 50 ms in control_loop.xml) or no state came for
+  // joint_silence_s. The controller then idles — nothing to answer, the main
+  // thread sleeps in bounded waits — and answers again when a joint is back
+  // (a restarted joint from its first state on), or exits after idle_exit_s.
+  bool lost = false;
   while (!shutdown.requested() && !completed.load()) {
     shutdown.WaitFor(std::chrono::milliseconds(50), std::chrono::milliseconds(10));
     const double quiet_s = static_cast<double>(dds::SteadyClockNs() - last_state_ns.load()) * 1e-9;
-    if (quiet_s < 0.1) {
-      if (silent) log->warn("lane {}: joint is back", options.lane);
-      silent = false;
+    const dds::EndpointCounters& c = state_reader.counters();
+    const bool liveliness_lost = c.not_alive_writers.load() > 0 && c.alive_writers.load() == 0;
+    if (quiet_s < 0.1 && !liveliness_lost) {
+      if (lost) log->warn("lane {}: joint is back", options.lane);
+      lost = false;
       continue;
     }
-    if (!silent && quiet_s > options.joint_silence_s) {
-      silent = true;
+    if (!lost && (liveliness_lost || quiet_s > options.joint_silence_s)) {
+      lost = true;
+      joint_lost.store(true);
+      ++summary.joint_losses;
+      std::uint64_t last_seen = 0;
       {
         std::lock_guard<std::mutex> lock(answering);
         last_seen = previous;
       }
-      log->warn("lane {}: no joint state for {:.1f} s (last {}); idling", options.lane, quiet_s,
-                last_seen);
+      log->warn("lane {}: joint lost ({}; no state for {:.3f} s, last {}); idling", options.lane,
+                liveliness_lost ? "liveliness lost" : "silent", quiet_s, last_seen);
     }
     if (options.idle_exit_s > 0.0 && quiet_s > options.idle_exit_s) {
       summary.stop_reason = "joint silent";
@@ -164,6 +184,13 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     summary.stop_reason = summary.completed ? "joint finished" : "shutdown requested";
   }
   summary.rejected_inputs = compensator->rejected_inputs();
+  const dds::InjectedLoss loss = participant.injected_loss();
+  summary.transport_data_messages = loss.data_messages;
+  summary.transport_dropped_messages = loss.dropped_messages;
+  if (options.drop_data_percent > 0) {
+    log->warn("lane {}: fault injection dropped {} of {} outgoing DATA messages", options.lane,
+              loss.dropped_messages, loss.data_messages);
+  }
   if (recording) {
     dds::WriteTorqueCommandCsv(dds::TorqueCommandCsv(options.record_dir, options.lane),
                                recorded_commands, ts);
@@ -174,9 +201,10 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   diagnostics_writer.entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   log->info(
       "lane {}: controller stopped ({}): answered {}, repeated {}, skipped {}, ignored "
-      "{}, rejected inputs {}",
+      "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s)",
       options.lane, summary.stop_reason, summary.answered_states, summary.repeated_answers,
-      summary.skipped_states, summary.ignored_states, summary.rejected_inputs);
+      summary.skipped_states, summary.ignored_states, summary.rejected_inputs,
+      summary.joint_losses, summary.joint_restarts);
   return summary;
 }
 

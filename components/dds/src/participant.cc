@@ -4,12 +4,14 @@
 #include <fastrtps/types/TypesBase.h>
 #include <spdlog/logger.h>
 
+#include <atomic>
 #include <cassert>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <random>
 #include <utility>
 
 #include "stiction/dds/error.h"
@@ -18,6 +20,33 @@ namespace stiction::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+// A well-mixed 64-bit hash of x (SplitMix64's finaliser).
+std::uint64_t SplitMix64(std::uint64_t x) noexcept {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+struct Participant::LossCounter {
+  std::uint64_t seed{0};
+  std::atomic<std::uint64_t> data_messages{0};
+  std::atomic<std::uint64_t> dropped_messages{0};
+};
+
+InjectedLoss Participant::injected_loss() const noexcept {
+  InjectedLoss loss;
+  if (loss_ != nullptr) {
+    loss.data_messages = loss_->data_messages.load(std::memory_order_relaxed);
+    loss.dropped_messages = loss_->dropped_messages.load(std::memory_order_relaxed);
+  }
+  return loss;
+}
 
 Participant::Participant(const ParticipantOptions& options, std::shared_ptr<spdlog::logger> logger)
     : logger_(std::move(logger)), domain_id_(options.domain_id), partition_(options.partition) {
@@ -40,7 +69,20 @@ Participant::Participant(const ParticipantOptions& options, std::shared_ptr<spdl
                      "' (no loaded <participant> profile of that name)");
     }
     auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-    lossy->dropDataMessagesPercentage = options.drop_data_percent;
+    // The transport's own percentage (dropDataMessagesPercentage) keeps no
+    // count; its DATA filter hook sees the same messages, so the decision is
+    // made there, counted, from a per-participant seeded hash of the message
+    // index (thread-safe: Fast DDS sends from several threads).
+    loss_ = std::make_shared<LossCounter>();
+    loss_->seed = std::random_device{}();
+    lossy->dropDataMessagesPercentage = 0;
+    lossy->drop_data_messages_filter_ = [loss = loss_, percent = options.drop_data_percent](
+                                            eprosima::fastrtps::rtps::CDRMessage_t&) {
+      const std::uint64_t n = loss->data_messages.fetch_add(1, std::memory_order_relaxed);
+      const bool drop = SplitMix64(n ^ loss->seed) % 100 < percent;
+      if (drop) loss->dropped_messages.fetch_add(1, std::memory_order_relaxed);
+      return drop;
+    };
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports.clear();
     qos.transport().user_transports.push_back(lossy);

@@ -118,6 +118,9 @@ class JointLoop {
       flags |= wire::kFaultNonFiniteState;
     }
     s.fault_flags(flags);
+    // The per-cycle flags describe the cycle that just ended; once published
+    // they start over for the next one.
+    rejected_this_cycle_ = late_this_cycle_ = missing_this_cycle_ = false;
     s.lane_id(lane_id_);
     s.late_commands(summary_.late_commands);
     s.missing_commands(summary_.missing_commands);
@@ -136,7 +139,6 @@ class JointLoop {
     plant_.Step(torque_nm, options_.scenario.servo_period_s);
     ++sequence_;
     ++summary_.cycles;
-    rejected_this_cycle_ = late_this_cycle_ = missing_this_cycle_ = false;
   }
 
   const JointNodeOptions& options_;
@@ -451,6 +453,13 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   // Let reliable readers (the recorder) get the last samples before leaving.
   state_writer.entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  const dds::InjectedLoss loss = participant.injected_loss();
+  loop.summary_.transport_data_messages = loss.data_messages;
+  loop.summary_.transport_dropped_messages = loss.dropped_messages;
+  if (options.drop_data_percent > 0) {
+    log->warn("lane {}: fault injection dropped {} of {} outgoing DATA messages", options.lane,
+              loss.dropped_messages, loss.data_messages);
+  }
   if (loop.recording_) {
     dds::WriteJointStateCsv(dds::JointStateCsv(options.record_dir, options.lane), loop.record_);
   }

@@ -39,6 +39,9 @@ class ProcessGroup {
   void StopAll(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
   /// Sends `signal` to one running child by name (fault injection in tests).
   bool Signal(const std::string& name, int signal);
+  /// The process id of a running child by name, -1 if there is none (tests
+  /// read /proc/<pid>/stat).
+  pid_t Pid(const std::string& name) const;
 
  private:
   struct Child {

@@ -23,7 +23,7 @@ struct ControllerNodeOptions {
   std::uint8_t drop_data_percent{0};  // fault injection, see dds::ParticipantOptions
   bool realtime{false};               // the joint ticks on the wall clock (states may be missed)
   double startup_timeout_s{30.0};     // discovery bound
-  double joint_silence_s{1.0};        // after this long without a state: log, idle
+  double joint_silence_s{1.0};        // after this long without a state: joint lost, idle
   double idle_exit_s{0.0};            // > 0: exit after this long without a state
   /// Non-empty: keep every command and diagnostics sample (preallocated) and
   /// write DIR/<lane>.torque_command.csv and .diagnostics.csv at the end.
@@ -36,15 +36,22 @@ struct ControllerRunSummary {
   std::uint64_t ignored_states{0};    // other lane, duplicate or out of order
   std::uint64_t repeated_answers{0};  // lockstep: the joint resent a state
   std::uint64_t rejected_inputs{0};   // non-finite measurements (compensator)
-  bool completed{false};              // saw the joint's final state
+  std::uint64_t joint_losses{0};      // times the joint was lost (liveliness or silence)
+  std::uint64_t joint_restarts{0};    // times a lost joint came back from an earlier cycle
+  std::uint64_t transport_data_messages{0};     // --drop-data-percent: outgoing DATA
+  std::uint64_t transport_dropped_messages{0};  // ... and how many were dropped
+  bool completed{false};                        // saw the joint's final state
   std::string stop_reason;
 };
 
 /// Runs one compensator as a DDS participant: for each joint state k it
 /// computes τ(k) from θd(k·Ts) and the measured position, and publishes the
-/// command (answering k) and its diagnostics. When the joint goes silent it
-/// says so once and idles in bounded waits (no busy loop). Throws before the
-/// loop starts; never inside it.
+/// command (answering k) and its diagnostics. When the joint is lost (its
+/// writer's liveliness, or no state for joint_silence_s) it logs "joint lost"
+/// once and idles in bounded waits (no busy loop), ready for the joint to come
+/// back: a joint that restarts from an earlier cycle is answered from a reset
+/// compensator. With idle_exit_s > 0 it exits after that long without a state.
+/// Throws before the loop starts; never inside it.
 ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
                                        dds::ShutdownSignal& shutdown,
                                        std::shared_ptr<spdlog::logger> log);

@@ -31,9 +31,19 @@ struct ParticipantOptions {
   std::string partition;
   /// Fault injection: > 0 replaces the profile's transports by Fast DDS's test
   /// UDPv4 transport (test_UDPv4TransportDescriptor) dropping this percentage
-  /// of DATA messages. Shared memory and data-sharing bypass it, so use it with
-  /// a profile without data-sharing (udp_only.xml).
+  /// of the user DATA messages it sends (discovery is never dropped). Shared
+  /// memory and data-sharing bypass it, so use it with a profile without
+  /// data-sharing (udp_only.xml). The drop decision is made in the
+  /// transport's DATA filter hook so that it can be counted (InjectedLoss).
   std::uint8_t drop_data_percent{0};
+};
+
+/// What the lossy test transport of a Participant did (drop_data_percent > 0):
+/// user DATA messages it was asked to send (including reliable repairs and
+/// liveliness assertions) and how many of them it dropped.
+struct InjectedLoss {
+  std::uint64_t data_messages{0};
+  std::uint64_t dropped_messages{0};
 };
 
 /// RAII owner of one DomainParticipant with one Publisher and one Subscriber.
@@ -62,6 +72,8 @@ class Participant {
   const std::shared_ptr<spdlog::logger>& logger() const noexcept { return logger_; }
   std::uint32_t domain_id() const noexcept { return domain_id_; }
   const std::string& partition() const noexcept { return partition_; }
+  /// Counts of the injected loss so far (zeros without drop_data_percent).
+  InjectedLoss injected_loss() const noexcept;
 
   /// Registers `type` (once per type name) and returns the topic `topic_name`
   /// of that type, creating it on first use. Topics are reference-counted so
@@ -88,6 +100,11 @@ class Participant {
   // Deletes everything created so far; used by the destructor and by a
   // failing constructor.
   void DestroyAll() noexcept;
+
+  // Shared with the transport's filter, which Fast DDS copies and may call
+  // from several of its threads.
+  struct LossCounter;
+  std::shared_ptr<LossCounter> loss_;
 
   std::shared_ptr<spdlog::logger> logger_;
   std::uint32_t domain_id_{0};

@@ -71,7 +71,12 @@ struct JointRunSummary {
   double round_trip_p99_us{0.0};
   double round_trip_max_us{0.0};
   double loop_wall_s{0.0};  // time in the loop (after discovery)
-  bool completed{false};    // ran the whole duration
+  /// --drop-data-percent: the joint's outgoing user DATA messages and how many
+  /// the lossy test transport dropped (its incoming loss shows as missing and
+  /// late commands).
+  std::uint64_t transport_data_messages{0};
+  std::uint64_t transport_dropped_messages{0};
+  bool completed{false};  // ran the whole duration
   std::string stop_reason;
 };
 
