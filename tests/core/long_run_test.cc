@@ -109,10 +109,11 @@ TEST(LongRun, SrwnnHourUnderNoiseAndLoadStaysBoundedWithFlatMemory) {
   }
   EXPECT_LE(peak_weight_norm.back(), 1.1 * early_weight);
   // Error bounded: after the first minute (the weights start at zero), every
-  // minute's peak error stays below the PD-type law's peak on this joint
-  // without any disturbance (4.85e-3 rad): the load steps are absorbed.
+  // minute's peak error stays below 1.5e-3 rad, under a third of the PD-type
+  // law's peak on this joint without any disturbance (4.85e-3 rad); measured
+  // 2.8e-4 rad without the brake, 6.1e-4 rad with it.
   for (std::size_t m = 1; m < kMinutes; ++m) {
-    EXPECT_LT(peak_error_rad[m], 4.85e-3) << "minute " << m;
+    EXPECT_LT(peak_error_rad[m], 1.5e-3) << "minute " << m;
   }
   // The last minute (brake on) is no worse than the minutes after the first
   // brake step (10-20 min) by more than 20 %: no slow degradation.

@@ -100,6 +100,21 @@ class Faults : public nodetest::NodeTest {
     return false;
   }
 
+  // SCHED_FIFO for the real-time nodes when the test runs as root (as
+  // `compare --transport dds-realtime` does): on a loaded 2-core machine a
+  // joint without it can stall past the command timeout on its own.
+  static std::vector<std::string> Realtime(std::vector<std::string> args) {
+    args.insert(args.end(), {"--mode", "realtime"});
+    if (geteuid() == 0) args.insert(args.end(), {"--rt-priority", "50"});
+    return args;
+  }
+
+  // The lane's peak tracking error in process (same scenario, no transport).
+  static double InProcessPeakError(const std::string& scenario) {
+    const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+    return core::RunLane(params, params.lanes[0]).metrics.peak_error_rad;
+  }
+
   nlohmann::json Stats(const std::string& file) {
     return nlohmann::json::parse(std::ifstream(dir_ / file));
   }
@@ -111,12 +126,13 @@ class Faults : public nodetest::NodeTest {
 TEST_F(Faults, ControllerKilledAndRestarted) {
   const std::string scenario = Scenario(10.0, Lane("pd", "pd_robust.yaml"));
   const fs::path record = dir_ / "record";
+  fs::create_directories(record);
   StateProbe probe(domain_, "pd", suffix_);
-  Start("joint", With({"joint", "--mode", "realtime", "--state-readers", "2",
-                       "--command-timeout-ms", "50", "--record", record.string(), "--stats",
-                       (dir_ / "stats.json").string()},
+  Start("joint", With(Realtime({"joint", "--state-readers", "2", "--command-timeout-ms", "50",
+                                "--record", record.string(), "--stats",
+                                (dir_ / "stats.json").string()}),
                       scenario));
-  Start("control1", With({"control", "--mode", "realtime"}, scenario));
+  Start("control1", With(Realtime({"control"}), scenario));
 
   wire::JointState s;
   ASSERT_TRUE(WaitForState(probe, s, seconds(30), [](const wire::JointState& x) {
@@ -139,7 +155,7 @@ TEST_F(Faults, ControllerKilledAndRestarted) {
   EXPECT_EQ(s.applied_commands(), applied_at_safe);
   EXPECT_EQ(s.applied_torque_nm(), 0.0);
 
-  Start("control2", With({"control", "--mode", "realtime"}, scenario));
+  Start("control2", With(Realtime({"control"}), scenario));
   ASSERT_TRUE(WaitForState(probe, s, seconds(20), [&](const wire::JointState& x) {
     return !Safe(x) && x.applied_commands() >= applied_at_safe + 10;
   })) << "the joint did not re-arm after the controller came back\n"
@@ -176,8 +192,8 @@ TEST_F(Faults, ControllerKilledAndRestarted) {
       << "re-armed after 10 on-time commands";
   // After the re-arm: commands applied again, torque non-zero, and once the
   // joint has caught up with the sine (1 s), tracking as before the fault:
-  // pd_robust's peak error in this scenario is 1.6e-3 rad in process, 2.1e-3
-  // in real time here; 5e-3 allows for a loaded machine.
+  // within twice the lane's in-process peak error (5.3e-3 rad; real time adds
+  // a period of transport delay and a loaded machine's late commands).
   EXPECT_GT(r.At(r.size() - 1, "applied_commands"), r.At(armed_again, "applied_commands") + 1000);
   double peak_torque = 0.0;
   double peak_error = 0.0;
@@ -186,9 +202,12 @@ TEST_F(Faults, ControllerKilledAndRestarted) {
     if (k > armed_again + 1000) peak_error = std::max(peak_error, std::abs(TrackingError(r, k)));
   }
   EXPECT_GT(peak_torque, 0.5);
-  EXPECT_LT(peak_error, 5e-3);
-  std::printf("[ measured ] safe at cycle %zu, re-armed at %zu; peak error after re-arm %.3g rad\n",
-              first_safe, armed_again, peak_error);
+  const double inproc = InProcessPeakError(scenario);
+  EXPECT_LT(peak_error, 2.0 * inproc);
+  std::printf(
+      "[ measured ] killed at cycle %llu, safe at %zu, re-armed at %zu; peak error after re-arm "
+      "%.3g rad (in process %.3g rad)\n",
+      static_cast<unsigned long long>(killed_at), first_safe, armed_again, peak_error, inproc);
 }
 
 // The joint is killed (-9): the controller logs that it lost the joint, within
@@ -235,6 +254,7 @@ TEST_F(Faults, JointKilled) {
 TEST_F(Faults, RecorderKilled) {
   const std::string scenario = Scenario(4.0, Lane("pd", "pd.yaml"));
   const fs::path record = dir_ / "record";
+  fs::create_directories(record);
   StateProbe probe(domain_, "pd", suffix_);
   // Three state readers: controller, recorder and this probe.
   Start("joint", With({"joint", "--mode", "lockstep", "--state-readers", "3", "--record",
@@ -282,15 +302,14 @@ TEST_F(Faults, RecorderKilled) {
 TEST_F(Faults, TenPercentLoss) {
   const std::string scenario = Scenario(10.0, Lane("pd", "pd_robust.yaml"));
   const fs::path record = dir_ / "record";
+  fs::create_directories(record);
   const std::vector<std::string> lossy = {"--qos", kConfig + "/qos/udp_only.xml", "--profile",
                                           "udp_only", "--drop-data-percent", "10"};
-  std::vector<std::string> joint = With({"joint", "--mode", "realtime", "--record",
-                                         record.string(), "--stats",
-                                         (dir_ / "stats.json").string()},
-                                        scenario);
+  std::vector<std::string> joint = With(
+      Realtime({"joint", "--record", record.string(), "--stats", (dir_ / "stats.json").string()}),
+      scenario);
   joint.insert(joint.end(), lossy.begin(), lossy.end());
-  std::vector<std::string> control = With({"control", "--mode", "realtime", "--idle-exit", "3"},
-                                          scenario);
+  std::vector<std::string> control = With(Realtime({"control", "--idle-exit", "3"}), scenario);
   control.insert(control.end(), lossy.begin(), lossy.end());
   Start("joint", joint);
   Start("control", control);
@@ -331,18 +350,20 @@ TEST_F(Faults, TenPercentLoss) {
   EXPECT_TRUE(finite);
   EXPECT_FALSE(Has(r.Flags(r.size() - 1), wire::kFaultSafeState)) << "armed at the end";
   EXPECT_LT(safe_rows, 900u) << "the joint spends most of the run armed";
-  // A lost command leaves the previous torque on for another period (or two,
-  // when the repair is late too); for pd_robust that is a small perturbation:
-  // its peak error here is 1.6e-3 rad in process and 2.1e-3 rad in real time
-  // without loss. Bound: 5e-3 rad, a tenth of the amplitude.
-  EXPECT_LT(peak_error, 5e-3);
+  // A lost command leaves the previous torque on for another period (or a
+  // few, until the reliable repair lands); for pd_robust that is a small
+  // perturbation of a loop whose error is set by friction: bound, twice the
+  // lane's in-process peak error (5.3e-3 rad), a fifth of the amplitude.
+  const double inproc = InProcessPeakError(scenario);
+  EXPECT_LT(peak_error, 2.0 * inproc);
   std::printf(
       "[ measured ] 10 %% loss: joint sent %llu DATA, dropped %llu (%.2f %%); applied %llu, late "
-      "%llu, missing %llu, safe-state entries %d, safe cycles %zu; peak error %.3g rad\n",
+      "%llu, missing %llu, safe-state entries %d, safe cycles %zu; peak error %.3g rad (in "
+      "process %.3g rad)\n",
       static_cast<unsigned long long>(sent), static_cast<unsigned long long>(dropped),
       fraction * 100.0, static_cast<unsigned long long>(applied),
       static_cast<unsigned long long>(late), static_cast<unsigned long long>(missing),
-      j.at("safe_state_entries").get<int>(), safe_rows, peak_error);
+      j.at("safe_state_entries").get<int>(), safe_rows, peak_error, inproc);
 }
 
 // A rogue DataWriter in the test process writes bad commands to a running
@@ -351,12 +372,13 @@ TEST_F(Faults, TenPercentLoss) {
 TEST_F(Faults, WireInputRejection) {
   const std::string scenario = Scenario(8.0, Lane("pd", "pd_robust.yaml"));
   const fs::path record = dir_ / "record";
+  fs::create_directories(record);
   StateProbe probe(domain_, "pd", suffix_);
   const dds::LaneTopics topics = dds::LaneTopicsFor("pd", suffix_);
-  Start("joint", With({"joint", "--mode", "realtime", "--state-readers", "2", "--record",
-                       record.string(), "--stats", (dir_ / "stats.json").string()},
+  Start("joint", With(Realtime({"joint", "--state-readers", "2", "--record", record.string(),
+                                "--stats", (dir_ / "stats.json").string()}),
                       scenario));
-  Start("control", With({"control", "--mode", "realtime"}, scenario));
+  Start("control", With(Realtime({"control"}), scenario));
   wire::JointState s;
   ASSERT_TRUE(WaitForState(probe, s, seconds(30), [](const wire::JointState& x) {
     return x.sequence() > 1000 && !Safe(x);
