@@ -36,33 +36,31 @@ double ResidentBytes() {
 }
 
 std::string LongRunScenario() {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("stiction_long_run_" +
-                                                 std::to_string(getpid()) + ".yaml"))
-          .string();
-  std::ofstream(path)
-      << "name: long-run\n"
-         "servo_period_s: 0.001\n"
-         "duration_s: 3600.0\n"
-         "steady_state_from_s: 60.0\n"
-         "seed: 11\n"
-         "joint: "
-      << kConfig
-      << "/joints/nominal.yaml\n"
-         "encoder: {counts_per_rev: 262144, noise_std_rad: 2.0e-6}\n"
-         "load:\n"
-         "  brake_smoothing_rad_s: 0.001\n"
-         "  steps:\n"
-         "    - {at_s: 600.0, brake_nm: 0.4}\n"
-         "    - {at_s: 1200.0, constant_nm: 0.2}\n"
-         "    - {at_s: 1800.0, constant_nm: -0.2, brake_nm: 0.4}\n"
-         "    - {at_s: 2400.0}\n"
-         "    - {at_s: 3000.0, brake_nm: 0.4}\n"
-         "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
-         "lanes:\n"
-         "  - name: srwnn\n"
-         "    compensator: "
-      << kConfig << "/compensators/srwnn_paper.yaml\n";
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("stiction_long_run_" + std::to_string(getpid()) + ".yaml"))
+                               .string();
+  std::ofstream(path) << "name: long-run\n"
+                         "servo_period_s: 0.001\n"
+                         "duration_s: 3600.0\n"
+                         "steady_state_from_s: 60.0\n"
+                         "seed: 11\n"
+                         "joint: "
+                      << kConfig
+                      << "/joints/nominal.yaml\n"
+                         "encoder: {counts_per_rev: 262144, noise_std_rad: 2.0e-6}\n"
+                         "load:\n"
+                         "  brake_smoothing_rad_s: 0.001\n"
+                         "  steps:\n"
+                         "    - {at_s: 600.0, brake_nm: 0.4}\n"
+                         "    - {at_s: 1200.0, constant_nm: 0.2}\n"
+                         "    - {at_s: 1800.0, constant_nm: -0.2, brake_nm: 0.4}\n"
+                         "    - {at_s: 2400.0}\n"
+                         "    - {at_s: 3000.0, brake_nm: 0.4}\n"
+                         "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
+                         "lanes:\n"
+                         "  - name: srwnn\n"
+                         "    compensator: "
+                      << kConfig << "/compensators/srwnn_paper.yaml\n";
   return path;
 }
 

@@ -9,7 +9,8 @@ target_compile_definitions(nodes_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(nodes_test stiction)
 gtest_discover_tests(nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180
-                                                      FIXTURES_REQUIRED fitted_friction)
+                                                      FIXTURES_REQUIRED fitted_friction
+                                                      RESOURCE_LOCK stiction_realtime_pair)
 
 # Faults on the wire (issue 6): killed peers, injected loss, a rogue writer.
 # Scenarios with pd lanes only: no fitted friction needed.
@@ -20,4 +21,8 @@ target_compile_definitions(fault_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(fault_test stiction)
-gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 120)
+# One at a time with nodes_test (RESOURCE_LOCK): each runs a real-time joint
+# and controller (SCHED_FIFO as root), and two such pairs on 2 cores stall or
+# starve each other past the command timeout.
+gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 120
+                                                       RESOURCE_LOCK stiction_realtime_pair)

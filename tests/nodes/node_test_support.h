@@ -65,7 +65,7 @@ class NodeTest : public ::testing::Test {
 
   // `stiction <args>` with the lane's --config, --lane, --domain and --topic-suffix.
   std::vector<std::string> LaneArgs(const std::string& scenario, const std::string& lane) const {
-    return {"--config", scenario, "--lane", lane, "--domain", std::to_string(domain_),
+    return {"--config",       scenario, "--lane", lane, "--domain", std::to_string(domain_),
             "--topic-suffix", suffix_};
   }
 

@@ -203,8 +203,8 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
       "lane {}: controller stopped ({}): answered {}, repeated {}, skipped {}, ignored "
       "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s)",
       options.lane, summary.stop_reason, summary.answered_states, summary.repeated_answers,
-      summary.skipped_states, summary.ignored_states, summary.rejected_inputs,
-      summary.joint_losses, summary.joint_restarts);
+      summary.skipped_states, summary.ignored_states, summary.rejected_inputs, summary.joint_losses,
+      summary.joint_restarts);
   return summary;
 }
 

@@ -32,13 +32,13 @@ struct ControllerNodeOptions {
 
 struct ControllerRunSummary {
   std::uint64_t answered_states{0};
-  std::uint64_t skipped_states{0};    // real-time: states superseded before we saw them
-  std::uint64_t ignored_states{0};    // other lane, duplicate or out of order
-  std::uint64_t repeated_answers{0};  // lockstep: the joint resent a state
-  std::uint64_t rejected_inputs{0};   // non-finite measurements (compensator)
-  std::uint64_t joint_losses{0};      // times the joint was lost (liveliness or silence)
-  std::uint64_t joint_restarts{0};    // times a lost joint came back from an earlier cycle
-  std::uint64_t transport_data_messages{0};     // --drop-data-percent: outgoing DATA
+  std::uint64_t skipped_states{0};           // real-time: states superseded before we saw them
+  std::uint64_t ignored_states{0};           // other lane, duplicate or out of order
+  std::uint64_t repeated_answers{0};         // lockstep: the joint resent a state
+  std::uint64_t rejected_inputs{0};          // non-finite measurements (compensator)
+  std::uint64_t joint_losses{0};             // times the joint was lost (liveliness or silence)
+  std::uint64_t joint_restarts{0};           // times a lost joint came back from an earlier cycle
+  std::uint64_t transport_data_messages{0};  // --drop-data-percent: outgoing DATA
   std::uint64_t transport_dropped_messages{0};  // ... and how many were dropped
   bool completed{false};                        // saw the joint's final state
   std::string stop_reason;
