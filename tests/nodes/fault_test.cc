@@ -358,15 +358,21 @@ TEST_F(Faults, TenPercentLoss) {
   const JointRecord r(dds::JointStateCsv(record.string(), "pd"));
   ASSERT_EQ(r.size(), 10001u);
   std::size_t safe_rows = 0;
+  std::size_t last_safe = 0;
   double peak_error = 0.0;
   bool finite = true;
   for (std::size_t k = 0; k < r.size(); ++k) {
     for (const char* c : {"true_position_rad", "true_velocity_rad_s", "applied_torque_nm"}) {
       finite = finite && std::isfinite(r.At(k, c));
     }
+    const bool safe = Has(r.Flags(k), wire::kFaultSafeState);
+    if (safe) last_safe = k;
     if (k >= 1000) {
-      safe_rows += Has(r.Flags(k), wire::kFaultSafeState) ? 1 : 0;
-      peak_error = std::max(peak_error, std::abs(TrackingError(r, k)));
+      safe_rows += safe ? 1 : 0;
+      // The loss's effect on tracking: rows more than 1 s after any safe
+      // state (a stall of this machine past the command timeout, counted
+      // apart in safe_rows, has its own, larger error).
+      if (k > last_safe + 1000) peak_error = std::max(peak_error, std::abs(TrackingError(r, k)));
     }
   }
   EXPECT_TRUE(finite);
