@@ -219,8 +219,8 @@ TEST_F(Faults, ControllerKilledAndRestarted) {
 }
 
 // The joint is killed (-9): the controller logs that it lost the joint, within
-// the liveliness lease, and idles without spinning; it stays up, ready for a
-// joint to come back, and exits cleanly on SIGTERM.
+// the liveliness lease, and idles without spinning; it stays up, answers a
+// joint started again, and exits cleanly on SIGTERM.
 TEST_F(Faults, JointKilled) {
   const std::string scenario = Scenario(60.0, Lane("pd", "pd_robust.yaml"));
   StateProbe probe(domain_, "pd", suffix_);
@@ -231,6 +231,7 @@ TEST_F(Faults, JointKilled) {
     return x.sequence() > 500 && !Safe(x);
   })) << Log("joint");
 
+  const std::uint64_t killed_at = s.sequence();
   ASSERT_TRUE(group_.Signal("joint", SIGKILL));
   const auto killed = std::chrono::steady_clock::now();
   ASSERT_TRUE(WaitForLog("control", "joint lost", seconds(5))) << Log("control");
@@ -263,12 +264,25 @@ TEST_F(Faults, JointKilled) {
       "idle CPU %.2f %% of a core\n",
       noticed_ms, waited_ms, cpu_fraction * 100.0);
 
+  // A joint started again (from cycle 0) is answered: it arms and runs.
+  Start("joint2", With({"joint", "--mode", "realtime", "--state-readers", "2"}, scenario));
+  // (The probe still holds the killed joint's last state, near killed_at.)
+  ASSERT_TRUE(WaitForState(
+      probe, s, seconds(30),
+      [&](const wire::JointState& x) { return x.sequence() > killed_at + 1000 && !Safe(x); }))
+      << "the controller did not answer a restarted joint\n"
+      << Log("joint2") << Log("control");
+  EXPECT_TRUE(WaitForLog("control", "joint is back", seconds(2))) << Log("control");
+
   // Seen once in about ten runs on a loaded machine: the controller aborts
   // (134) ~10 s after the kill, "Interprocess mutex timeout when locking":
   // the joint died holding a Fast DDS shared-memory (data-sharing/SHM) mutex
   // of the controller's reader. A real defect of the control_loop profile.
   ASSERT_TRUE(group_.Signal("control", SIGTERM));
+  ASSERT_TRUE(group_.Signal("joint2", SIGTERM));
   EXPECT_EQ(WaitFor("control", seconds(15)), 0) << Log("control");
+  EXPECT_EQ(WaitFor("joint2", seconds(15)), 0) << Log("joint2");
+  EXPECT_NE(Log("control").find("restarted 1 time(s)"), std::string::npos) << Log("control");
 }
 
 // The recorder is killed (-9) mid-run: the lockstep loop does not notice — the

@@ -159,6 +159,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     if (quiet_s < 0.1 && !liveliness_lost) {
       if (lost) log->warn("lane {}: joint is back", options.lane);
       lost = false;
+      joint_lost.store(false);  // (a restarted joint was seen by its first state)
       continue;
     }
     if (!lost && (liveliness_lost || quiet_s > options.joint_silence_s)) {
