@@ -2,6 +2,7 @@
 
 #include <stiction/wire/stictionPubSubTypes.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -54,6 +55,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   // Set by the main thread when the joint is lost; a state with an older
   // sequence number after that is a restarted joint (see below).
   std::atomic<bool> joint_lost{false};
+  std::atomic<bool> seen_state{false};  // a joint state of this lane arrived
   // The state is answered on the Fast DDS delivery thread, the moment it
   // arrives (no hand-off to another thread: one wake-up less per cycle). The
   // mutex only orders the callback against the final read of the summary.
@@ -131,6 +133,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     if (completed.load()) return;
     handle(*static_cast<const JointState*>(sample));
     last_state_ns.store(dds::SteadyClockNs());
+    seen_state.store(true);
     if (summary.completed) completed.store(true);
   };
   dds::Reader<wire::JointStatePubSubType> state_reader(participant, topics.joint_state,
@@ -154,6 +157,16 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   while (!shutdown.requested() && !completed.load()) {
     shutdown.WaitFor(std::chrono::milliseconds(50), std::chrono::milliseconds(10));
     const double quiet_s = static_cast<double>(dds::SteadyClockNs() - last_state_ns.load()) * 1e-9;
+    if (!seen_state.load()) {
+      // Matched, but the joint has not started: it waits for its other state
+      // readers (a recorder can take many seconds to come up). Not a lost
+      // joint; the bound is the start-up one.
+      if (quiet_s > std::max(options.idle_exit_s, options.startup_timeout_s)) {
+        summary.stop_reason = "joint never started";
+        break;
+      }
+      continue;
+    }
     const dds::EndpointCounters& c = state_reader.counters();
     const bool liveliness_lost = c.not_alive_writers.load() > 0 && c.alive_writers.load() == 0;
     if (quiet_s < 0.1 && !liveliness_lost) {

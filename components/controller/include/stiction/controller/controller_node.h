@@ -24,7 +24,8 @@ struct ControllerNodeOptions {
   bool realtime{false};               // the joint ticks on the wall clock (states may be missed)
   double startup_timeout_s{30.0};     // discovery bound
   double joint_silence_s{1.0};        // after this long without a state: joint lost, idle
-  double idle_exit_s{0.0};            // > 0: exit after this long without a state
+  double idle_exit_s{0.0};            // > 0: exit after this long without a state (before the
+                                      // first state: after max(idle_exit_s, startup_timeout_s))
   /// Non-empty: keep every command and diagnostics sample (preallocated) and
   /// write DIR/<lane>.torque_command.csv and .diagnostics.csv at the end.
   std::string record_dir;
