@@ -10,6 +10,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(STICTION_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STICTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(STICTION_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(STICTION_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "STICTION_BUILD_FUZZERS needs clang (libFuzzer); use the `fuzz` preset")
+endif()
 
 # Warnings live on an INTERFACE target that every project target links.
 add_library(stiction_warnings INTERFACE)
@@ -45,4 +49,6 @@ add_subdirectory(components/cli)
 if(STICTION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(STICTION_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -8,6 +8,7 @@ add_library(stiction_core
   src/config.cc
   src/csv_table.cc
   src/friction.cc
+  src/input_file.cc
   src/joint.cc
   src/metrics.cc
   src/model_compensator.cc

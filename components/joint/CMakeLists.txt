@@ -1,6 +1,15 @@
 # stiction::joint — the simulated joint as a DDS participant: the core plant,
 # its state writer and command reader, the lockstep and real-time loops.
+
+# The command gate (which wire commands are applied, the safe state): plain
+# values, no DDS, so the unit tests and the fuzzer link it alone.
+add_library(stiction_command_gate src/command_gate.cc)
+target_include_directories(stiction_command_gate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(stiction_command_gate PUBLIC cxx_std_17)
+target_link_libraries(stiction_command_gate PRIVATE stiction_warnings)
+
 add_library(stiction_joint src/joint_node.cc)
 target_include_directories(stiction_joint PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_joint PUBLIC cxx_std_17)
-target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds PRIVATE stiction_warnings)
+target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds stiction_command_gate
+                                     PRIVATE stiction_warnings)

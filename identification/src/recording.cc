@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/input_file.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::identification {
@@ -56,6 +57,7 @@ std::string Recording::Where(std::size_t i) const {
 }
 
 Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
+  core::RequireRegularFileIfExists(path, "data");
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     throw core::ConfigError("cannot open data file '" + path + "': " + std::strerror(errno));

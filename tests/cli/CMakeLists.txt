@@ -9,6 +9,18 @@ add_dependencies(cli_test stiction)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit
                                                     FIXTURES_REQUIRED fitted_friction)
 
+# The catalogue of bad input: the real binary on bad files and arguments, one
+# ctest test per case (README "Bad input").
+add_executable(bad_input_catalogue_test bad_input_catalogue_test.cc)
+target_link_libraries(bad_input_catalogue_test PRIVATE stiction_dds GTest::gmock GTest::gtest_main
+                                                       stiction_warnings)
+target_compile_definitions(bad_input_catalogue_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(bad_input_catalogue_test stiction)
+gtest_discover_tests(bad_input_catalogue_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit
+                                                                  TIMEOUT 60)
+
 # `stiction compare --suite` on a copy of config/ (in process, short durations).
 add_executable(suite_test suite_test.cc)
 target_link_libraries(suite_test PRIVATE stiction_cli nlohmann_json::nlohmann_json GTest::gmock

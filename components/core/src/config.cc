@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/input_file.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::core {
@@ -228,10 +228,7 @@ class StrictMap {
 };
 
 YAML::Node LoadYaml(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ConfigError("cannot read config file '" + path + "': is a directory");
-  }
+  RequireRegularFileIfExists(path, "config");
   std::ifstream stream(path);
   if (!stream) {
     throw ConfigError("cannot open config file '" + path + "': " + std::strerror(errno));

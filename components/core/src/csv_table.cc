@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/input_file.h"
 
 namespace stiction::core {
 
@@ -34,6 +35,7 @@ std::size_t CsvTable::Column(const std::string& name) const {
 }
 
 CsvTable ReadCsvTable(const std::string& path) {
+  RequireRegularFileIfExists(path, "CSV");
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot open CSV file '" + path + "': " + std::strerror(errno));
   CsvTable table;

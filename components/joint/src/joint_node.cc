@@ -17,6 +17,7 @@
 #include "stiction/dds/waiter.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/dds/writer.h"
+#include "stiction/joint/command_gate.h"
 
 namespace stiction::joint {
 
@@ -27,28 +28,8 @@ using wire::JointStatePubSubType;
 using wire::TorqueCommand;
 using wire::TorqueCommandPubSubType;
 
-constexpr double kRejectAboveLimitFactor = 2.0;
-
-// Why a command is refused; it is counted and never applied.
-enum class Verdict { kAccept, kOtherLane, kNotFinite, kBeyondLimit, kStale };
-
-const char* VerdictName(Verdict v) {
-  switch (v) {
-    case Verdict::kAccept:
-      return "accepted";
-    case Verdict::kOtherLane:
-      return "from another lane";
-    case Verdict::kNotFinite:
-      return "not finite";
-    case Verdict::kBeyondLimit:
-      return "beyond twice the torque limit";
-    case Verdict::kStale:
-      return "stale or duplicate sequence";
-  }
-  return "?";
-}
-
-// The joint's side of the loop: the plant, the counters and the state message.
+// The joint's side of the loop: the plant, the command gate and the state
+// message.
 class JointLoop {
  public:
   JointLoop(const JointNodeOptions& options, std::shared_ptr<spdlog::logger> log)
@@ -57,40 +38,35 @@ class JointLoop {
         plant_(options.scenario.joint, options.scenario.load, options.scenario.drift,
                options.scenario.seed),
         lane_id_(dds::LaneId(options.lane)),
-        cycles_(options.scenario.Cycles()) {}
+        cycles_(options.scenario.Cycles()),
+        gate_(CommandGateParams{
+            lane_id_, options.scenario.joint.torque_limit_nm,
+            static_cast<std::int64_t>(std::llround(options.safety.command_timeout_s * 1e9)),
+            options.safety.rearm_after_commands}) {}
 
-  Verdict Check(const TorqueCommand& cmd, bool require_newer) const {
-    if (cmd.lane_id() != lane_id_) return Verdict::kOtherLane;
-    if (!std::isfinite(cmd.torque_nm())) return Verdict::kNotFinite;
-    // Up to twice the limit a command is a controller in saturation: the
-    // drive applies the limit (the plant clamps; kFaultTorqueSaturated says
-    // so). Rejecting it would leave a joint that comes out of its safe state
-    // with a large error unable ever to re-arm. Beyond that it is garbage.
-    if (std::abs(cmd.torque_nm()) >
-        kRejectAboveLimitFactor * options_.scenario.joint.torque_limit_nm) {
-      return Verdict::kBeyondLimit;
-    }
-    if (require_newer && have_applied_ && cmd.answers_sequence() <= last_answered_) {
-      return Verdict::kStale;
-    }
-    if (cmd.answers_sequence() > sequence_) return Verdict::kStale;  // answers the future
-    return Verdict::kAccept;
+  static GateCommand Plain(const TorqueCommand& cmd) {
+    return {cmd.lane_id(), cmd.answers_sequence(), cmd.torque_nm()};
   }
 
-  void Reject(const TorqueCommand& cmd, Verdict verdict) {
-    ++summary_.rejected_commands;
-    rejected_this_cycle_ = true;
-    if (summary_.rejected_commands <= 10) {
+  // Screens a command through the gate; a rejected one is counted and logged
+  // (the first 10), never applied.
+  CommandVerdict Screen(const TorqueCommand& cmd) {
+    const CommandVerdict verdict = gate_.Screen(Plain(cmd), sequence_);
+    if (verdict != CommandVerdict::kAccept && gate_.counters().rejected <= 10) {
       log_->warn("lane {}: command answering {} rejected ({}): torque {}", options_.lane,
-                 cmd.answers_sequence(), VerdictName(verdict), cmd.torque_nm());
+                 cmd.answers_sequence(), CommandVerdictName(verdict), cmd.torque_nm());
     }
+    return verdict;
   }
 
-  void Accept(const TorqueCommand& cmd) {
-    held_torque_nm_ = cmd.torque_nm();
-    last_answered_ = cmd.answers_sequence();
-    have_applied_ = true;
-    ++summary_.applied_commands;
+  // Copies the gate's counters into the summary.
+  void SyncSummary() {
+    const GateCounters& c = gate_.counters();
+    summary_.applied_commands = c.applied;
+    summary_.rejected_commands = c.rejected;
+    summary_.late_commands = c.late;
+    summary_.missing_commands = c.missing;
+    summary_.safe_state_entries = c.safe_state_entries;
   }
 
   // Fills the state message for the current cycle (draws the encoder noise).
@@ -108,21 +84,22 @@ class JointLoop {
     s.bristle_state_rad(p.bristle_state_rad);
     s.load_torque_nm(p.load_torque_nm);
     std::uint32_t flags = 0;
-    if (safe_) flags |= wire::kFaultSafeState;
+    if (gate_.safe()) flags |= wire::kFaultSafeState;
     if (p.torque_saturated) flags |= wire::kFaultTorqueSaturated;
-    if (rejected_this_cycle_) flags |= wire::kFaultCommandRejectedLastCycle;
-    if (late_this_cycle_) flags |= wire::kFaultCommandLate;
-    if (missing_this_cycle_) flags |= wire::kFaultCommandMissing;
-    if (controller_lost_) flags |= wire::kFaultControllerLost;
+    if (gate_.rejected_this_cycle()) flags |= wire::kFaultCommandRejectedLastCycle;
+    if (gate_.late_this_cycle()) flags |= wire::kFaultCommandLate;
+    if (gate_.missing_this_cycle()) flags |= wire::kFaultCommandMissing;
+    if (gate_.controller_lost()) flags |= wire::kFaultControllerLost;
     if (!std::isfinite(p.position_rad) || !std::isfinite(p.velocity_rad_s)) {
       flags |= wire::kFaultNonFiniteState;
     }
     s.fault_flags(flags);
     s.lane_id(lane_id_);
-    s.late_commands(summary_.late_commands);
-    s.missing_commands(summary_.missing_commands);
-    s.rejected_commands(summary_.rejected_commands);
-    s.applied_commands(summary_.applied_commands);
+    const GateCounters& c = gate_.counters();
+    s.late_commands(c.late);
+    s.missing_commands(c.missing);
+    s.rejected_commands(c.rejected);
+    s.applied_commands(c.applied);
   }
 
   // Publishes and, with --record, keeps the state (the vector is reserved for
@@ -136,7 +113,7 @@ class JointLoop {
     plant_.Step(torque_nm, options_.scenario.servo_period_s);
     ++sequence_;
     ++summary_.cycles;
-    rejected_this_cycle_ = late_this_cycle_ = missing_this_cycle_ = false;
+    gate_.NextCycle();
   }
 
   const JointNodeOptions& options_;
@@ -144,15 +121,8 @@ class JointLoop {
   core::JointPlant plant_;
   std::uint32_t lane_id_;
   std::uint64_t cycles_;
+  CommandGate gate_;
   std::uint64_t sequence_{0};
-  std::uint64_t last_answered_{0};
-  bool have_applied_{false};
-  double held_torque_nm_{0.0};
-  bool safe_{false};
-  bool controller_lost_{false};
-  bool rejected_this_cycle_{false};
-  bool late_this_cycle_{false};
-  bool missing_this_cycle_{false};
   JointRunSummary summary_;
   bool recording_{false};
   std::vector<JointState> record_;
@@ -174,20 +144,16 @@ class LockstepDriver {
   void OnCommand(const TorqueCommand& cmd) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_ || !started_) return;
-    const Verdict v = loop_.Check(cmd, true);
-    if (v != Verdict::kAccept) {
-      loop_.Reject(cmd, v);
-      return;
-    }
+    if (loop_.Screen(cmd) != CommandVerdict::kAccept) return;
     if (cmd.answers_sequence() != loop_.sequence_) {  // an older, unseen answer
-      ++loop_.summary_.late_commands;
+      loop_.gate_.CountLateUnapplied();
       return;
     }
-    loop_.Accept(cmd);
+    loop_.gate_.Apply(JointLoop::Plain(cmd));
     const auto now = std::chrono::steady_clock::now();
     round_trips_us_.push_back(
         static_cast<float>(std::chrono::duration<double, std::micro>(now - sent_).count()));
-    loop_.Step(loop_.held_torque_nm_);
+    loop_.Step(loop_.gate_.TorqueToApply());
     PublishCurrent(now);
     if (loop_.sequence_ >= loop_.cycles_) {  // that was the final state N
       done_ = true;
@@ -272,14 +238,9 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
       static_cast<std::int64_t>(std::llround(o.scenario.servo_period_s * 1e9));
   const std::int64_t window_ns = static_cast<std::int64_t>(
       std::llround(o.answer_window_fraction * static_cast<double>(period_ns)));
-  const std::int64_t timeout_ns =
-      static_cast<std::int64_t>(std::llround(o.safety.command_timeout_s * 1e9));
   JointState state;
-  TorqueCommand cmd;
-  int fresh_streak = 0;
-  loop.safe_ = true;  // disarmed until the re-arm rule is met
   const std::int64_t start_ns = dds::SteadyClockNs();
-  std::int64_t last_valid_ns = start_ns;
+  loop.gate_.StartDisarmed(start_ns);  // disarmed until the re-arm rule is met
   while (loop.sequence_ < loop.cycles_ && !shutdown.requested()) {
     // Tick k on an absolute schedule (start + k·Ts), however long the
     // previous cycle took: sample and publish state k, give the controller
@@ -305,20 +266,15 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
 
     // Wait (bounded by the window) for the answer to this state.
     const std::uint64_t k = loop.sequence_;
+    GateCommand newest;
     bool have_new = false;
-    bool on_time = false;
     while (true) {
       TorqueCommand candidate;
       if (command_reader.latest().Take(candidate)) {
-        const Verdict v = loop.Check(candidate, true);
-        if (v != Verdict::kAccept) {
-          loop.Reject(candidate, v);
-          fresh_streak = 0;
-        } else {
-          cmd = candidate;
+        if (loop.Screen(candidate) == CommandVerdict::kAccept) {
+          newest = JointLoop::Plain(candidate);
           have_new = true;
-          on_time = candidate.answers_sequence() == k;
-          if (on_time) break;
+          if (newest.answers_sequence == k) break;  // on time
         }
       }
       const std::int64_t left_ns = tick_ns + window_ns - dds::SteadyClockNs();
@@ -326,38 +282,21 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
       waiter.Wait(std::chrono::nanoseconds(left_ns));
     }
     const std::int64_t now_ns = dds::SteadyClockNs();
-    if (have_new) {
-      if (!on_time) {
-        ++loop.summary_.late_commands;  // answers an older state
-        loop.late_this_cycle_ = true;
-      }
-      loop.Accept(cmd);
-      last_valid_ns = now_ns;
-      fresh_streak = on_time ? fresh_streak + 1 : 0;
-    } else {
-      ++loop.summary_.missing_commands;
-      loop.missing_this_cycle_ = true;
-      fresh_streak = 0;
-    }
-
     const bool liveliness_lost = command_reader.counters().not_alive_writers.load() > 0 &&
                                  command_reader.counters().alive_writers.load() == 0;
-    loop.controller_lost_ = liveliness_lost || now_ns - last_valid_ns > timeout_ns;
-    if (!loop.safe_ && loop.controller_lost_) {
-      loop.safe_ = true;
-      ++loop.summary_.safe_state_entries;
+    const SafetyTransition transition =
+        loop.gate_.CloseWindow(have_new ? &newest : nullptr, k, now_ns, liveliness_lost);
+    if (transition == SafetyTransition::kEnteredSafeState) {
       loop.log_->error(
           "lane {}: SAFE STATE at cycle {}: no valid command for {:.1f} ms{}; applying zero "
           "torque until {} consecutive fresh commands arrive",
-          o.lane, k, static_cast<double>(now_ns - last_valid_ns) * 1e-6,
+          o.lane, k, static_cast<double>(now_ns - loop.gate_.last_valid_ns()) * 1e-6,
           liveliness_lost ? " (controller liveliness lost)" : "", o.safety.rearm_after_commands);
-    } else if (loop.safe_ && !loop.controller_lost_ &&
-               fresh_streak >= o.safety.rearm_after_commands) {
-      loop.safe_ = false;
+    } else if (transition == SafetyTransition::kArmed) {
       loop.log_->warn("lane {}: armed at cycle {} after {} fresh commands", o.lane, k,
-                      fresh_streak);
+                      loop.gate_.fresh_streak());
     }
-    loop.Step(loop.safe_ ? 0.0 : loop.held_torque_nm_);
+    loop.Step(loop.gate_.TorqueToApply());
   }
   if (loop.sequence_ >= loop.cycles_) {
     loop.FillState(state);  // the final state N
@@ -454,6 +393,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   if (loop.recording_) {
     dds::WriteJointStateCsv(dds::JointStateCsv(options.record_dir, options.lane), loop.record_);
   }
+  loop.SyncSummary();
   const JointRunSummary& s = loop.summary_;
   log->info(
       "lane {}: joint stopped ({}) after {} cycles: applied {}, late {}, missing {}, "

@@ -1,0 +1,118 @@
+#pragma once
+
+// The joint's command gate: which torque commands from the wire are applied,
+// which are rejected (counted, never applied), and when the joint is in its
+// safe state. Plain values only — no DDS, no clock, no logging — so the
+// lockstep and real-time drivers, the unit tests and the fuzzer all run the
+// same rules.
+
+#include <cstdint>
+
+namespace stiction::joint {
+
+/// Why a command is refused (anything but kAccept is counted and never
+/// applied). The order is the order of the checks.
+enum class CommandVerdict {
+  kAccept,
+  kOtherLane,    // lane_id is not the joint's
+  kNotFinite,    // NaN or ±inf torque
+  kBeyondLimit,  // |torque| > 2 × torque limit
+  kStale,        // answers a state at or before the last applied command's
+  kFuture,       // answers a state the joint has not published yet
+};
+const char* CommandVerdictName(CommandVerdict verdict);
+
+/// A torque command as the gate sees it (the fields of wire::TorqueCommand).
+struct GateCommand {
+  std::uint32_t lane_id{0};
+  std::uint64_t answers_sequence{0};  // the JointState.sequence it answers
+  double torque_nm{0.0};              // [N·m]
+};
+
+struct CommandGateParams {
+  std::uint32_t lane_id{0};
+  double torque_limit_nm{0.0};  // [N·m] the joint's limit; commands up to 2× it are accepted
+  /// Real time: no valid command for longer than this is a lost controller [ns].
+  std::int64_t command_timeout_ns{20'000'000};
+  /// Real time: consecutive on-time commands that re-arm the joint.
+  int rearm_after_commands{10};
+};
+
+struct GateCounters {
+  std::uint64_t applied{0};
+  std::uint64_t rejected{0};
+  std::uint64_t late{0};     // answered an older state (lockstep: dropped; real time: applied)
+  std::uint64_t missing{0};  // real time: no valid command in a cycle's answer window
+  std::uint64_t safe_state_entries{0};
+};
+
+/// What the end of a real-time answer window changed.
+enum class SafetyTransition { kNone, kEnteredSafeState, kArmed };
+
+class CommandGate {
+ public:
+  explicit CommandGate(const CommandGateParams& params) : params_(params) {}
+
+  static constexpr double kRejectAboveLimitFactor = 2.0;
+
+  /// The verdict on `cmd` while the joint's latest published state is
+  /// `current_sequence`. Changes nothing.
+  CommandVerdict Check(const GateCommand& cmd, std::uint64_t current_sequence) const;
+
+  /// Check(), and a rejected command is counted, flagged for this cycle and
+  /// breaks the run of on-time commands. Nothing is applied either way.
+  CommandVerdict Screen(const GateCommand& cmd, std::uint64_t current_sequence);
+
+  /// Holds the torque of an accepted command (zero-order hold) and counts it.
+  void Apply(const GateCommand& cmd);
+
+  /// Lockstep: an accepted command that answers an older state than the
+  /// current one is counted late and not applied.
+  void CountLateUnapplied() { ++counters_.late; }
+
+  /// Real time: the joint starts disarmed at `now_ns`; the first commands arm
+  /// it by the re-arm rule.
+  void StartDisarmed(std::int64_t now_ns);
+
+  /// Real time: the end of cycle k's answer window. `newest` is the newest
+  /// accepted command taken in the window (nullptr: none). Applies it (late
+  /// when it does not answer k), or counts the cycle missing; then the safe
+  /// state is entered when the controller is lost (liveliness lost, or no
+  /// valid command for longer than the timeout) and left after
+  /// rearm_after_commands consecutive on-time commands.
+  SafetyTransition CloseWindow(const GateCommand* newest, std::uint64_t k, std::int64_t now_ns,
+                               bool liveliness_lost);
+
+  /// The torque to apply over the next period [N·m]: zero in the safe state,
+  /// otherwise the held command's (the plant clamps it to the limit).
+  double TorqueToApply() const { return safe_ ? 0.0 : held_torque_nm_; }
+
+  /// Clears the per-cycle flags (after the plant stepped).
+  void NextCycle() { rejected_this_cycle_ = late_this_cycle_ = missing_this_cycle_ = false; }
+
+  const GateCounters& counters() const { return counters_; }
+  double held_torque_nm() const { return held_torque_nm_; }
+  bool safe() const { return safe_; }
+  bool controller_lost() const { return controller_lost_; }
+  bool rejected_this_cycle() const { return rejected_this_cycle_; }
+  bool late_this_cycle() const { return late_this_cycle_; }
+  bool missing_this_cycle() const { return missing_this_cycle_; }
+  int fresh_streak() const { return fresh_streak_; }
+  std::int64_t last_valid_ns() const { return last_valid_ns_; }
+
+ private:
+  CommandGateParams params_;
+  GateCounters counters_;
+  std::uint64_t last_answered_{0};
+  bool have_applied_{false};
+  double held_torque_nm_{0.0};
+  bool safe_{false};
+  bool controller_lost_{false};
+  bool rejected_this_cycle_{false};
+  bool late_this_cycle_{false};
+  bool missing_this_cycle_{false};
+  int fresh_streak_{0};
+  std::int64_t last_valid_ns_{0};
+};
+
+}  // namespace stiction::joint

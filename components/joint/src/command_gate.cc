@@ -1,0 +1,92 @@
+#include "stiction/joint/command_gate.h"
+
+#include <cmath>
+
+namespace stiction::joint {
+
+const char* CommandVerdictName(CommandVerdict verdict) {
+  switch (verdict) {
+    case CommandVerdict::kAccept:
+      return "accepted";
+    case CommandVerdict::kOtherLane:
+      return "from another lane";
+    case CommandVerdict::kNotFinite:
+      return "not finite";
+    case CommandVerdict::kBeyondLimit:
+      return "beyond twice the torque limit";
+    case CommandVerdict::kStale:
+      return "stale or duplicate sequence";
+    case CommandVerdict::kFuture:
+      return "answers a state not yet published";
+  }
+  return "?";
+}
+
+CommandVerdict CommandGate::Check(const GateCommand& cmd, std::uint64_t current_sequence) const {
+  if (cmd.lane_id != params_.lane_id) return CommandVerdict::kOtherLane;
+  if (!std::isfinite(cmd.torque_nm)) return CommandVerdict::kNotFinite;
+  // Up to twice the limit a command is a controller in saturation: the drive
+  // applies the limit (the plant clamps; kFaultTorqueSaturated says so).
+  // Rejecting it would leave a joint that comes out of its safe state with a
+  // large error unable ever to re-arm. Beyond that it is garbage.
+  if (std::abs(cmd.torque_nm) > kRejectAboveLimitFactor * params_.torque_limit_nm) {
+    return CommandVerdict::kBeyondLimit;
+  }
+  if (have_applied_ && cmd.answers_sequence <= last_answered_) return CommandVerdict::kStale;
+  if (cmd.answers_sequence > current_sequence) return CommandVerdict::kFuture;
+  return CommandVerdict::kAccept;
+}
+
+CommandVerdict CommandGate::Screen(const GateCommand& cmd, std::uint64_t current_sequence) {
+  const CommandVerdict verdict = Check(cmd, current_sequence);
+  if (verdict != CommandVerdict::kAccept) {
+    ++counters_.rejected;
+    rejected_this_cycle_ = true;
+    fresh_streak_ = 0;
+  }
+  return verdict;
+}
+
+void CommandGate::Apply(const GateCommand& cmd) {
+  held_torque_nm_ = cmd.torque_nm;
+  last_answered_ = cmd.answers_sequence;
+  have_applied_ = true;
+  ++counters_.applied;
+}
+
+void CommandGate::StartDisarmed(std::int64_t now_ns) {
+  safe_ = true;
+  fresh_streak_ = 0;
+  last_valid_ns_ = now_ns;
+}
+
+SafetyTransition CommandGate::CloseWindow(const GateCommand* newest, std::uint64_t k,
+                                          std::int64_t now_ns, bool liveliness_lost) {
+  if (newest != nullptr) {
+    const bool on_time = newest->answers_sequence == k;
+    if (!on_time) {
+      ++counters_.late;
+      late_this_cycle_ = true;
+    }
+    Apply(*newest);
+    last_valid_ns_ = now_ns;
+    fresh_streak_ = on_time ? fresh_streak_ + 1 : 0;
+  } else {
+    ++counters_.missing;
+    missing_this_cycle_ = true;
+    fresh_streak_ = 0;
+  }
+  controller_lost_ = liveliness_lost || now_ns - last_valid_ns_ > params_.command_timeout_ns;
+  if (!safe_ && controller_lost_) {
+    safe_ = true;
+    ++counters_.safe_state_entries;
+    return SafetyTransition::kEnteredSafeState;
+  }
+  if (safe_ && !controller_lost_ && fresh_streak_ >= params_.rearm_after_commands) {
+    safe_ = false;
+    return SafetyTransition::kArmed;
+  }
+  return SafetyTransition::kNone;
+}
+
+}  // namespace stiction::joint

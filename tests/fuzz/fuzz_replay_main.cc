@@ -1,0 +1,51 @@
+// Without libFuzzer (GCC builds): runs a fuzz target once on every file given
+// on the command line, or in the directories given, so the normal test run
+// keeps the targets compiling and their seed corpora passing.
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+namespace {
+
+int RunFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "fuzz replay: cannot open %s\n", path.c_str());
+    return 1;
+  }
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int inputs = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::filesystem::path arg(argv[i]);
+    if (std::filesystem::is_directory(arg)) {
+      for (const auto& entry : std::filesystem::directory_iterator(arg)) {
+        if (!entry.is_regular_file()) continue;
+        if (RunFile(entry.path()) != 0) return 1;
+        ++inputs;
+      }
+    } else {
+      if (RunFile(arg) != 0) return 1;
+      ++inputs;
+    }
+  }
+  if (inputs == 0) {
+    std::fprintf(stderr, "fuzz replay: no inputs\n");
+    return 1;
+  }
+  std::printf("fuzz replay: %d inputs, no finding\n", inputs);
+  return 0;
+}

@@ -1,0 +1,5 @@
+# Unit tests of the joint's command gate (no DDS).
+add_executable(command_gate_test command_gate_test.cc)
+target_link_libraries(command_gate_test PRIVATE stiction_command_gate GTest::gtest_main
+                                                stiction_warnings)
+gtest_discover_tests(command_gate_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
