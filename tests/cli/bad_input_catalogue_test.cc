@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <ostream>
 #include <set>
 #include <string>
 #include <utility>
@@ -46,6 +47,9 @@ struct Case {
   // Substrings of the one error line (same placeholders).
   std::vector<std::string> messages;
 };
+
+// gtest prints a failing case by its name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
@@ -119,9 +123,9 @@ std::vector<std::string> Fit() {
 }
 // `stiction joint` on the valid scenario with extra arguments; it must fail
 // before any DDS entity exists, so it records and writes stats into {out}.
-std::vector<std::string> Joint(std::vector<std::string> extra) {
+std::vector<std::string> Joint(std::vector<std::string> extra, const std::string& lane = "pd") {
   std::vector<std::string> args = {"joint", "--config", "{dir}/s.yaml",     "--lane",
-                                   "pd",    "--domain", "{domain}",         "--record",
+                                   lane,    "--domain", "{domain}",         "--record",
                                    "{out}", "--stats",  "{out}/stats.json", "--startup-timeout",
                                    "5"};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -162,7 +166,7 @@ std::vector<Case> Catalogue() {
        {{"s.yaml", ScenarioWith("duration_s: 1.0", "duration_s: one")}, {"joint.yaml", kJoint}},
        Compare(),
        2,
-       {bad_scenario + "3: duration_s = one must be a number"}},
+       {bad_scenario + "3: duration_s = 'one' must be a number"}},
       {"yaml_wrong_type_quoted_number",
        {{"s.yaml", Scenario()},
         {"joint.yaml", JointWith("inertia_kg_m2: 0.02", "inertia_kg_m2: \"0.02\"")}},
@@ -215,7 +219,7 @@ std::vector<Case> Catalogue() {
         {"joint.yaml", kJoint}},
        Compare(),
        2,
-       {bad_scenario + "8: lanes[0].compensator.type = pid"}},
+       {bad_scenario + "8: lanes[0].compensator.type = 'pid' must be one of: pd, srwnn, model"}},
       {"yaml_syntax_error",
        {{"s.yaml", ScenarioWith("period_s: 0.5}", "period_s: 0.5")}, {"joint.yaml", kJoint}},
        Compare(),
@@ -227,7 +231,7 @@ std::vector<Case> Catalogue() {
        {{"s.yaml", Scenario()}},
        Compare(),
        2,
-       {bad_scenario + "4: joint: cannot open config file '{dir}/./joint.yaml'",
+       {bad_scenario + "4: joint: cannot open config file '{dir}/joint.yaml'",
         "No such file or directory"}},
       // Unreadable as root too: a directory where a file is expected (read()
       // fails with EISDIR), and a FIFO (open() would block forever).
@@ -235,19 +239,22 @@ std::vector<Case> Catalogue() {
        {{"s.yaml", Scenario()}, {"joint.yaml", kMakeDirectory}},
        Compare(),
        2,
-       {bad_scenario + "4: joint: cannot read config file '{dir}/./joint.yaml': is a directory"}},
+       {bad_scenario + "4: joint: cannot read config file '{dir}/joint.yaml': is a directory"}},
       {"yaml_unreadable_fifo",
        {{"s.yaml", Scenario()}, {"joint.yaml", kMakeFifo}},
        Compare(),
        2,
-       {bad_scenario +
-        "4: joint: cannot read config file '{dir}/./joint.yaml': not a regular file"}},
+       {bad_scenario + "4: joint: cannot read config file '{dir}/joint.yaml': not a regular file"}},
       {"yaml_bad_joint_file_for_excite",
        {{"joint.yaml", JointWith("inertia_kg_m2: 0.02", "inertia_kg_m2: 0")}},
        {"excite", "--joint", "{dir}/joint.yaml", "--out", "{out}"},
        2,
        {bad_joint + "1: inertia_kg_m2 = 0 must be > 0"}},
-      {"yaml_lane_not_in_scenario", kValidScenario, Joint({"--lane", "nope"}), 2, {"nope"}},
+      {"cli_lane_not_in_scenario",
+       kValidScenario,
+       Joint({}, "nope"),
+       2,
+       {"--lane nope is not a lane of {dir}/s.yaml (pd)"}},
       // ---- QoS XML --------------------------------------------------------
       {"qos_malformed",
        {{"s.yaml", Scenario()},
@@ -312,7 +319,7 @@ std::vector<Case> Catalogue() {
        {{"data.csv", LaneCsvWithLine(4, "0.002,0.01,0.0")}},
        Fit(),
        2,
-       {"{dir}/data.csv:4: column 'measured_position_rad'"}},
+       {"{dir}/data.csv:4: column 'desired_acceleration_rad_s2': missing cell"}},
       {"csv_empty_cell",
        {{"data.csv", LaneCsvWithLine(6, "0.004,0.01,,0.0,0.0,0.5")}},
        Fit(),
@@ -361,7 +368,11 @@ std::vector<Case> Catalogue() {
        {"compare", "--scenario", "{dir}/s.yaml", "--out", "{out}", "--transport", "carrier-pigeon"},
        2,
        {"--transport: carrier-pigeon not in {inproc,dds-lockstep,dds-realtime}"}},
-      {"cli_bad_log_level", {}, {"--log-level", "loud", "--version"}, 2, {"--log-level", "loud"}},
+      {"cli_bad_log_level",
+       {},
+       {"--log-level", "loud", "compare", "--scenario", "{dir}/s.yaml", "--out", "{out}"},
+       2,
+       {"--log-level", "loud"}},
   };
 }
 
@@ -421,6 +432,8 @@ TEST_P(BadInput, IsRefusedWithOneLineAndNothingWritten) {
     if (line.rfind("stiction: error: ", 0) == 0) error_lines.push_back(line);
   }
   ASSERT_EQ(error_lines.size(), 1u) << "stderr:\n" << run.err << "stdout:\n" << run.out;
+  // In the XML report (--gtest_output=xml): what the user saw.
+  ::testing::Test::RecordProperty("error_line", error_lines[0]);
   for (const std::string& message : c.messages) {
     EXPECT_THAT(error_lines[0], HasSubstr(Expand(message, dir_, domain)));
   }
@@ -437,8 +450,8 @@ TEST_P(BadInput, IsRefusedWithOneLineAndNothingWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(Catalogue()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.name;
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           return param.param.name;
                          });
 
 TEST(BadInputCatalogue, HasAtLeastThirtyDistinctCases) {

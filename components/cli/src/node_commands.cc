@@ -94,6 +94,15 @@ std::string LaneNames(const core::ScenarioParams& s) {
   return names;
 }
 
+// --lane must name a lane of the scenario: a typo would start a node that no
+// peer ever meets.
+void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& node) {
+  if (FindLane(s, node.lane) == nullptr) {
+    throw core::ConfigError("--lane " + node.lane + " is not a lane of " + node.config_file + " (" +
+                            LaneNames(s) + ")");
+  }
+}
+
 void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
                      const joint::JointRunSummary& s) {
   const nlohmann::json stats = {
@@ -172,6 +181,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.record_dir = st->record_dir;
                     o.scenario = core::LoadScenarioFile(st->node.config_file);
                     OverrideDuration(o.scenario, st->duration_s);
+                    RequireLaneOfScenario(o.scenario, st->node);
                     o.lane = st->node.lane;
                     o.topic_suffix = st->node.topic_suffix;
                     o.domain_id = st->node.domain_id;
@@ -325,10 +335,7 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
          const core::ScenarioParams scenario = core::LoadScenarioFile(st->node.config_file);
          recorder::RecorderOptions o;
          if (!st->node.lane.empty()) {
-           if (FindLane(scenario, st->node.lane) == nullptr) {
-             throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
-                                     st->node.config_file + " (" + LaneNames(scenario) + ")");
-           }
+           RequireLaneOfScenario(scenario, st->node);
            o.lanes = {st->node.lane};
          } else {
            for (const core::LaneSpec& lane : scenario.lanes) o.lanes.push_back(lane.name);
