@@ -10,6 +10,7 @@ add_library(stiction_cli
   src/node_commands.cc
   src/identify_commands.cc
   src/report.cc
+  src/validators.cc
 )
 target_include_directories(stiction_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_cli PUBLIC cxx_std_17)

@@ -121,7 +121,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       "  stiction bench latency --out out/bench --duration 10");
   latency->add_option("--out", o->out_dir, "output directory")->capture_default_str();
   latency->add_option("--duration", o->duration_s, "simulated seconds (1 kHz cycles)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   latency->add_option("--domain", o->domain_id, "DDS domain id")
       ->check(CLI::Range(0, 232))
@@ -133,7 +133,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
                    "SCHED_FIFO priority of both nodes (0: none; default 50 as root)")
       ->check(CLI::Range(0, 99));
   latency->add_option("--timeout", o->timeout_s, "bound on the whole run [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   list.push_back({latency, [o](spdlog::logger& log) { return RunLatency(*o, log); }});
 }

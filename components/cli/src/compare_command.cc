@@ -145,7 +145,7 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
           ->capture_default_str();
   cmd->add_option("--timeout", options->timeout_s,
                   "bound on a DDS run [s wall] (default 60 + duration·2)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--rt-priority", options->rt_priority,
                   "DDS transports: SCHED_FIFO priority of joints and controllers (1..99, needs "
                   "root: 0: none; default: 50 for dds-realtime when run as root)")
@@ -163,7 +163,7 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
       cmd->add_option("--duration-scale", suite->duration_scale,
                       "with --suite: multiply every duration (and the steady-state start, drift "
                       "and load-step times) by X; for quick looks")
-          ->check(CLI::PositiveNumber)
+          ->check(PositiveNumber())
           ->needs(suite_opt);
   cmd->add_flag("--short", *short_run, "with --suite: the same as --duration-scale 0.1")
       ->needs(suite_opt)

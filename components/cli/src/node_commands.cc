@@ -153,21 +153,21 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--command-timeout-ms", st->command_timeout_ms,
                   "real-time: safe state after this long without a valid command")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--rearm-after", st->rearm_after,
                   "real-time: consecutive fresh commands that re-arm the joint")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--state-readers", st->state_readers,
                   "start when this many state readers matched (controller + recorder)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--startup-timeout", st->startup_timeout_s, "discovery bound [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every published state to DIR/<lane>.joint_state.csv at the end");
@@ -248,12 +248,12 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--idle-exit", st->idle_exit_s,
                   "exit after this many seconds without joint state (default: keep idling)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--startup-timeout", st->startup_timeout_s, "discovery bound [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every command and diagnostics sample to DIR/<lane>.{torque_command,"
@@ -327,9 +327,9 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/recorder.xml", "recorder", false);
   cmd->add_option("--out", st->out_dir, "output directory")->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--timeout", st->timeout_s, "stop after this many wall seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   list.push_back(
       {cmd, [st](spdlog::logger& log) {
          const core::ScenarioParams scenario = core::LoadScenarioFile(st->node.config_file);

@@ -15,6 +15,11 @@ constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;  // run-time failure: I/O, a peer lost, a fit unusable
 constexpr int kExitUsage = 2;    // bad command line, configuration or data
 
+/// CLI11 check for options that take a positive number: "'ten' is not a
+/// number" / "-20 must be > 0" (CLI11's own PositiveNumber reports a range up
+/// to DBL_MAX, printed in full).
+const CLI::Validator& PositiveNumber();
+
 /// One `stiction <name>` subcommand: its CLI11 app (options bound to state the
 /// run function owns) and what runs when it is selected. `run` returns an exit
 /// code or throws: core::ConfigError → kExitUsage, anything else → kExitRuntime.
