@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox
   openssl iproute2
   cyclonedds-dev cyclonedds-tools
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

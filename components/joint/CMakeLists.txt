@@ -1,8 +1,16 @@
 # stiction::joint — the simulated joint as a DDS participant: the core plant,
 # its state writer and command reader, the lockstep and real-time loops, and
 # its ROS 2 mirror (sensor_msgs/msg/JointState on rt/joint_states).
+
+# The command gate (which wire commands are applied, the safe state): plain
+# values, no DDS, so the unit tests and the fuzzer link it alone.
+add_library(stiction_command_gate src/command_gate.cc)
+target_include_directories(stiction_command_gate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(stiction_command_gate PUBLIC cxx_std_17)
+target_link_libraries(stiction_command_gate PRIVATE stiction_warnings)
+
 add_library(stiction_joint src/joint_node.cc src/ros_joint_states.cc)
 target_include_directories(stiction_joint PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_joint PUBLIC cxx_std_17)
-target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds
+target_link_libraries(stiction_joint PUBLIC stiction_core stiction_dds stiction_command_gate
                                      PRIVATE stiction_ros2_idl stiction_warnings)

@@ -207,7 +207,7 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--timeout", options->timeout_s,
                   "bound on each DDS run [s wall] (default 60 + duration·2)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   list.push_back({cmd, [options](spdlog::logger& log) {
                     RunExcite(*options, log);
                     return kExitOk;

@@ -124,6 +124,15 @@ std::string LaneNames(const core::ScenarioParams& s) {
   return names;
 }
 
+// --lane must name a lane of the scenario: a typo would start a node that no
+// peer ever meets.
+void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& node) {
+  if (FindLane(s, node.lane) == nullptr) {
+    throw core::ConfigError("--lane " + node.lane + " is not a lane of " + node.config_file + " (" +
+                            LaneNames(s) + ")");
+  }
+}
+
 void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
                      const joint::JointRunSummary& s) {
   const nlohmann::json stats = {
@@ -188,21 +197,21 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--command-timeout-ms", st->command_timeout_ms,
                   "real-time: safe state after this long without a valid command")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--rearm-after", st->rearm_after,
                   "real-time: consecutive fresh commands that re-arm the joint")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--state-readers", st->state_readers,
                   "start when this many state readers matched (controller + recorder)")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--startup-timeout", st->startup_timeout_s, "discovery bound [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every published state to DIR/<lane>.joint_state.csv at the end");
@@ -234,6 +243,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.record_dir = st->record_dir;
                     o.scenario = core::LoadScenarioFile(st->node.config_file);
                     OverrideDuration(o.scenario, st->duration_s);
+                    RequireLaneOfScenario(o.scenario, st->node);
                     o.lane = st->node.lane;
                     o.topic_suffix = st->node.topic_suffix;
                     o.domain_id = st->node.domain_id;
@@ -303,7 +313,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--command-readers", st->command_readers,
                   "answer nothing before the command topic has this many readers (joint, "
                   "recorder)")
@@ -315,9 +325,9 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--idle-exit", st->idle_exit_s,
                   "exit after this many seconds without joint state (default: keep idling)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--startup-timeout", st->startup_timeout_s, "discovery bound [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every command and diagnostics sample to DIR/<lane>.{torque_command,"
@@ -394,9 +404,9 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/recorder.xml", "recorder", false);
   cmd->add_option("--out", st->out_dir, "output directory")->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--timeout", st->timeout_s, "stop after this many wall seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the recorder's threads (1..99; needs root), so "
                   "real-time nodes cannot starve it")
@@ -406,10 +416,7 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
          const core::ScenarioParams scenario = core::LoadScenarioFile(st->node.config_file);
          recorder::RecorderOptions o;
          if (!st->node.lane.empty()) {
-           if (FindLane(scenario, st->node.lane) == nullptr) {
-             throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
-                                     st->node.config_file + " (" + LaneNames(scenario) + ")");
-           }
+           RequireLaneOfScenario(scenario, st->node);
            o.lanes = {st->node.lane};
          } else {
            for (const core::LaneSpec& lane : scenario.lanes) o.lanes.push_back(lane.name);
