@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -436,7 +437,6 @@ CompensatorParams ReadCompensator(StrictMap map) {
                                            {"srwnn", CompensatorType::kSrwnn},
                                            {"model", CompensatorType::kModel},
                                            {"torque-profile", CompensatorType::kTorqueProfile}});
-  FileContext& context = map.context();
   if (p.type == CompensatorType::kTorqueProfile) {  // open loop: no feedback section
     StrictMap profile = map.Section("torque_profile");
     p.torque_profile.peak_torque_nm = profile.Number("peak_torque_nm");
