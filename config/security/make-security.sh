@@ -7,7 +7,8 @@
 #   governance.xml/.p7s       every stiction/* topic encrypted and authenticated,
 #                             unauthenticated participants refused
 #   <role>/permissions.xml/.p7s
-#                             joint: publish joint_state, subscribe torque_command;
+#                             joint: publish joint_state (and the ROS 2 mirror
+#                             rt/joint_states), subscribe torque_command;
 #                             controller: the reverse (+ publish diagnostics);
 #                             recorder: subscribe only; operator: subscribe
 #                             joint_state and diagnostics only
@@ -98,6 +99,17 @@ cat > "$out/governance.xml" <<'XML'
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
         <topic_rule>
+          <!-- The joint's ROS 2 mirror (sensor_msgs/msg/JointState): the
+               state is no less private on the ROS topic. -->
+          <topic_expression>rt/joint_states*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+        <topic_rule>
           <topic_expression>stiction/*/*</topic_expression>
           <enable_discovery_protection>true</enable_discovery_protection>
           <enable_liveliness_protection>true</enable_liveliness_protection>
@@ -124,14 +136,17 @@ topics() {  # <publish|subscribe> topic...
   done
   echo "        </topics></$kind>"
 }
+mirror() {  # <publish|subscribe>: the joint's ROS 2 mirror, rt/joint_states[suffix]
+  echo "        <$1><topics><topic>rt/joint_states*</topic></topics></$1>"
+}
 for role in "${roles[@]}"; do
   # The subject exactly as Fast DDS prints a certificate's (RFC 2253).
   subject="$(openssl x509 -in "$out/$role/cert.pem" -noout -subject -nameopt RFC2253 | sed 's/^subject=//')"
   case "$role" in
-    joint)      rules="$(topics publish joint_state; topics subscribe torque_command)" ;;
+    joint)      rules="$(topics publish joint_state; mirror publish; topics subscribe torque_command)" ;;
     controller) rules="$(topics publish torque_command diagnostics; topics subscribe joint_state)" ;;
-    recorder)   rules="$(topics subscribe joint_state torque_command diagnostics)" ;;
-    operator)   rules="$(topics subscribe joint_state diagnostics)" ;;
+    recorder)   rules="$(topics subscribe joint_state torque_command diagnostics; mirror subscribe)" ;;
+    operator)   rules="$(topics subscribe joint_state diagnostics; mirror subscribe)" ;;
   esac
   cat > "$out/$role/permissions.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>

@@ -189,9 +189,12 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
     return args;
   };
   for (const core::LaneSpec& lane : scenario.lanes) {
-    group.Start("joint " + lane.name,
-                with_priority(argv({"joint", "--lane", lane.name, "--mode", mode, "--state-readers",
-                                    "2", "--record", nodes_dir})),
+    std::vector<std::string> joint = {"joint", "--lane",  lane.name, "--mode",    mode,
+                                      "--state-readers", "2", "--record", nodes_dir};
+    if (options.lanes_from_recorder) {  // the recorder must get every state before the joint goes
+      joint.insert(joint.end(), {"--drain-timeout", "60"});
+    }
+    group.Start("joint " + lane.name, with_priority(argv(joint)),
                 logs_dir + "/joint_" + lane.name + ".log");
     std::vector<std::string> control = {"control",     "--lane", lane.name,  "--mode", mode,
                                         "--idle-exit", "10",     "--record", nodes_dir};
@@ -218,7 +221,10 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
       if (e.name != "recorder" && e.status == 0 && --loop_processes == 0) {
         // The loops are done: the recorder gets a moment for the last
         // samples, then is told to write what it has.
-        recorder_grace = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+        // (Data that must come from the recorder: it stops by itself once
+        // every final state is in; the grace only bounds a stuck one.)
+        recorder_grace = std::chrono::steady_clock::now() +
+                         std::chrono::seconds(options.lanes_from_recorder ? 60 : 3);
       }
       if (e.name == "recorder" && e.status != 0 && !options.lanes_from_recorder) {
         // The recorder checks the wire; the report comes from the nodes.

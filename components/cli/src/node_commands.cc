@@ -169,6 +169,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     double command_timeout_ms{20.0};
     int rearm_after{10};
     int state_readers{1};
+    double drain_timeout_s{2.0};
     double startup_timeout_s{30.0};
     std::string record_dir;
     std::string stats_file;
@@ -204,6 +205,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--rearm-after", st->rearm_after,
                   "real-time: consecutive fresh commands that re-arm the joint")
+      ->check(PositiveNumber())
+      ->capture_default_str();
+  cmd->add_option("--drain-timeout", st->drain_timeout_s,
+                  "at the end, wait up to this long for readers to acknowledge every state [s]")
       ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--state-readers", st->state_readers,
@@ -253,6 +258,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.safety.command_timeout_s = st->command_timeout_ms * 1e-3;
                     o.safety.rearm_after_commands = st->rearm_after;
                     o.state_readers = st->state_readers;
+                    o.drain_timeout_s = st->drain_timeout_s;
                     o.startup_timeout_s = st->startup_timeout_s;
                     o.qos = LoadQosOrConfigError(st->node, true, true);
                     o.ros = WithMirrorQos(st->ros, o.scenario, st->ros_qos_file, st->ros_profile);

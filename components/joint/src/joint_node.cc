@@ -405,7 +405,8 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   loop.summary_.loop_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   // Let reliable readers (the recorder) get the last samples before leaving.
-  state_writer.entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  state_writer.entity().wait_for_acknowledgments(
+      eprosima::fastrtps::Duration_t(static_cast<long double>(options.drain_timeout_s)));
   const dds::InjectedLoss loss = participant.injected_loss();
   loop.summary_.transport_data_messages = loss.data_messages;
   loop.summary_.transport_dropped_messages = loss.dropped_messages;

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   // A velocity sweep of the nominal joint, fitted with the Stribeck model.
   const core::JointParams joint;
   id::VelocitySweepParams sweep;
-  sweep.speeds_per_decade = 2;
+  sweep.profile.speeds_per_decade = 2;
   std::vector<core::LaneSample> samples;
   id::RunVelocitySweep(joint, sweep, 1, [&](const core::LaneSample& s) { samples.push_back(s); });
   id::FitOptions options;

@@ -45,6 +45,9 @@ struct JointNodeOptions {
   TimingMode mode{TimingMode::kLockstep};
   SafetyParams safety;
   int state_readers{1};            // wait for this many state readers before starting
+  /// At the end, wait up to this long for reliable readers (the recorder) to
+  /// acknowledge every state before the writer goes [s].
+  double drain_timeout_s{2.0};
   double startup_timeout_s{30.0};  // discovery bound
   double lockstep_timeout_s{5.0};  // lockstep: bound on waiting for one answer
   /// Real time: after publishing state k the joint waits at most this
