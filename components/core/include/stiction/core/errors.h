@@ -10,9 +10,30 @@ namespace stiction::core {
 /// constraint, e.g.
 ///   "config/joints/nominal.yaml:12: friction.static_nm = 0.5 must be >= friction.coulomb_nm =
 ///   0.85".
+/// Control characters that reached the message from the input (a YAML value
+/// or a parser message quoting the file) are written as \xNN, so the message
+/// stays one printable line.
 class ConfigError : public std::runtime_error {
  public:
-  explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
+  explicit ConfigError(const std::string& message) : std::runtime_error(OneLine(message)) {}
+
+ private:
+  static std::string OneLine(const std::string& text) {
+    static const char kHex[] = "0123456789abcdef";
+    std::string line;
+    line.reserve(text.size());
+    for (const char c : text) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (byte < 0x20 || byte == 0x7f) {
+        line += "\\x";
+        line += kHex[byte >> 4];
+        line += kHex[byte & 0xf];
+      } else {
+        line += c;
+      }
+    }
+    return line;
+  }
 };
 
 /// A value violates a constraint. `key` is the dotted path of the field that a
