@@ -189,8 +189,8 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
     return args;
   };
   for (const core::LaneSpec& lane : scenario.lanes) {
-    std::vector<std::string> joint = {"joint", "--lane",  lane.name, "--mode",    mode,
-                                      "--state-readers", "2", "--record", nodes_dir};
+    std::vector<std::string> joint = {"joint",           "--lane", lane.name,  "--mode", mode,
+                                      "--state-readers", "2",      "--record", nodes_dir};
     if (options.lanes_from_recorder) {  // the recorder must get every state before the joint goes
       joint.insert(joint.end(), {"--drain-timeout", "60"});
     }

@@ -44,7 +44,7 @@ struct JointNodeOptions {
   std::uint8_t drop_data_percent{0};  // fault injection, see dds::ParticipantOptions
   TimingMode mode{TimingMode::kLockstep};
   SafetyParams safety;
-  int state_readers{1};            // wait for this many state readers before starting
+  int state_readers{1};  // wait for this many state readers before starting
   /// At the end, wait up to this long for reliable readers (the recorder) to
   /// acknowledge every state before the writer goes [s].
   double drain_timeout_s{2.0};
