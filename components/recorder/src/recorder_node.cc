@@ -82,9 +82,28 @@ RecorderSummary RunRecorderNode(const RecorderOptions& options, dds::ShutdownSig
     for (auto& lane : lanes) {
       const std::size_t had =
           lane->states.size() + lane->commands.size() + lane->diagnostics_rows.size();
-      while (lane->state.TakeNext(state)) lane->states.push_back(state);
-      while (lane->command.TakeNext(command)) lane->commands.push_back(command);
-      while (lane->diagnostics.TakeNext(diagnostics)) lane->diagnostics_rows.push_back(diagnostics);
+      // A lockstep joint resends a state that got no answer within 100 ms,
+      // and the controller repeats its answer: reliable delivery from one
+      // writer is in order, so a sequence not above the last one recorded is
+      // such a repeat. Counting it would make a recording with holes look
+      // complete.
+      while (lane->state.TakeNext(state)) {
+        if (lane->states.empty() || state.sequence() > lane->states.back().sequence()) {
+          lane->states.push_back(state);
+        }
+      }
+      while (lane->command.TakeNext(command)) {
+        if (lane->commands.empty() ||
+            command.answers_sequence() > lane->commands.back().answers_sequence()) {
+          lane->commands.push_back(command);
+        }
+      }
+      while (lane->diagnostics.TakeNext(diagnostics)) {
+        if (lane->diagnostics_rows.empty() ||
+            diagnostics.answers_sequence() > lane->diagnostics_rows.back().answers_sequence()) {
+          lane->diagnostics_rows.push_back(diagnostics);
+        }
+      }
       // A lane is complete with its final state and the N − 1 answers before
       // it; they come from different writers, so their order is not fixed.
       const std::uint64_t answers = options.expected_states > 0 ? options.expected_states - 1 : 0;
