@@ -3,6 +3,9 @@
 # (config/scenarios/identification/), then the Ceres fits the model-based
 # lanes read (config/compensators/model_*.yaml):
 #   out/identification/fitted_lugre.yaml, fitted_stribeck.yaml
+# and the whole-trajectory LuGre fit beside them (σ0, σ1, M, Fs from the 30 s
+# PD run instead of the presliding run; no lane reads it):
+#   out/identification/fitted_lugre_trajectory.yaml
 # Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT]
 #   TRANSPORT inproc (default; the test fixture) or dds-lockstep (the main job:
 #   the data are what the recorder saw on the wire, byte-identical to inproc).
@@ -18,3 +21,5 @@ out=out/identification
   --model lugre --out "$out/fitted_lugre.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" \
   --model stribeck --out "$out/fitted_stribeck.yaml"
+"$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/trajectory.csv" \
+  --model lugre --out "$out/fitted_lugre_trajectory.yaml"

@@ -336,6 +336,13 @@ void FitOptions::Validate() const {
         "simulation_substeps = " + std::to_string(simulation_substeps) + " must be in [1, 1000]");
   }
   core::RequirePositive("position_scale_rad", position_scale_rad);
+  if (trajectory_observer_hz.empty()) {
+    throw core::ValidationError("trajectory_observer_hz",
+                                "trajectory_observer_hz is empty: give at least one bandwidth");
+  }
+  for (const double hz : trajectory_observer_hz) {
+    core::RequireNonNegative("trajectory_observer_hz", hz);
+  }
   if (known_inertia_kg_m2) core::RequirePositive("known_inertia_kg_m2", *known_inertia_kg_m2);
   core::RequirePositive("initial_inertia_kg_m2", initial_inertia_kg_m2);
 }
@@ -504,48 +511,91 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     log_dynamic[1] = std::log(0.6 * std::sqrt(sigma0_0 * inertia0));
     log_dynamic[2] = std::log(inertia0);
 
-    ceres::Problem dynamic_problem(problem_options);
+    // One solve per observer bandwidth of the schedule, each from the last
+    // one's estimate (continuation: a high bandwidth keeps the prediction
+    // error smooth and convex enough from the start values; the lower final
+    // one injects less encoder noise into the simulated state). Presliding
+    // runs are pure simulation error in every solve.
     std::size_t samples = 0;
+    std::size_t trajectories = 0;
     for (const Recording* r : dynamic) {
-      std::vector<double> periods(r->size());
-      for (std::size_t k = 0; k + 1 < r->size(); ++k) periods[k] = r->time_s[k + 1] - r->time_s[k];
-      periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
-      dynamic_problem.AddResidualBlock(
-          LuGreSimulationResidual::Create(r->applied_torque_nm, r->measured_position_rad,
-                                          std::move(periods), options.simulation_substeps,
-                                          options.position_scale_rad),
-          nullptr, log_static, log_dynamic);
       samples += r->size();
+      if (ClassifyRecording(*r, options.min_plateau_samples) == RecordingKind::kTrajectory) {
+        ++trajectories;
+      }
     }
+    const std::vector<double> schedule =
+        trajectories > 0 ? options.trajectory_observer_hz : std::vector<double>{0.0};
     std::size_t free_parameters = 3;
-    if (options.refine_static_in_dynamic_stage) {
-      free_parameters += 4;
-    } else if (options.static_level_from_dynamic_data) {
-      // Only ln(Fs − Fc) moves: Fs from the break-away behaviour.
-      dynamic_problem.SetManifold(log_static, new ceres::SubsetManifold(4, {0, 2, 3}));
+    if (options.refine_static_in_dynamic_stage) free_parameters += 4;
+    if (!options.refine_static_in_dynamic_stage && options.static_level_from_dynamic_data) {
       free_parameters += 1;
-    } else {
-      dynamic_problem.SetParameterBlockConstant(log_static);
     }
-    if (options.known_inertia_kg_m2) {
-      dynamic_problem.SetManifold(log_dynamic, new ceres::SubsetManifold(3, {2}));
-      --free_parameters;
-    }
-    ProgressCallback dynamic_callback("dynamic", options.on_progress);
+    if (options.known_inertia_kg_m2) --free_parameters;
+    std::unique_ptr<ceres::Problem> dynamic_problem;
     ceres::Solver::Summary dynamic_summary;
-    ceres::Solve(SolverOptions(options, &dynamic_callback), &dynamic_problem, &dynamic_summary);
+    int schedule_iterations = 0;
+    double schedule_time_s = 0.0;
+    for (std::size_t step = 0; step < schedule.size(); ++step) {
+      const double observer_hz = schedule[step];
+      dynamic_problem = std::make_unique<ceres::Problem>(problem_options);
+      for (const Recording* r : dynamic) {
+        std::vector<double> periods(r->size());
+        for (std::size_t k = 0; k + 1 < r->size(); ++k) {
+          periods[k] = r->time_s[k + 1] - r->time_s[k];
+        }
+        periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
+        const bool trajectory =
+            ClassifyRecording(*r, options.min_plateau_samples) == RecordingKind::kTrajectory;
+        dynamic_problem->AddResidualBlock(
+            LuGreSimulationResidual::Create(r->applied_torque_nm, r->measured_position_rad,
+                                            std::move(periods), options.simulation_substeps,
+                                            options.position_scale_rad,
+                                            trajectory ? observer_hz : 0.0),
+            nullptr, log_static, log_dynamic);
+      }
+      if (options.refine_static_in_dynamic_stage) {
+        // all four static parameters move
+      } else if (options.static_level_from_dynamic_data) {
+        // Only ln(Fs − Fc) moves: Fs from the break-away behaviour.
+        dynamic_problem->SetManifold(log_static, new ceres::SubsetManifold(4, {0, 2, 3}));
+      } else {
+        dynamic_problem->SetParameterBlockConstant(log_static);
+      }
+      if (options.known_inertia_kg_m2) {
+        dynamic_problem->SetManifold(log_dynamic, new ceres::SubsetManifold(3, {2}));
+      }
+      ProgressCallback dynamic_callback(
+          trajectories > 0 ? "dynamic, observer " + core::FormatValue(observer_hz) + " Hz"
+                           : std::string("dynamic"),
+          options.on_progress);
+      ceres::Solve(SolverOptions(options, &dynamic_callback), dynamic_problem.get(),
+                   &dynamic_summary);
+      schedule_iterations += static_cast<int>(dynamic_summary.iterations.size()) - 1;
+      schedule_time_s += dynamic_summary.total_time_in_seconds;
+      if (!dynamic_summary.IsSolutionUsable()) break;
+    }
+    std::string observers;
+    for (const double hz : schedule) {
+      observers += (observers.empty() ? "" : " → ") + core::FormatValue(hz);
+    }
     StageReport stage;
     stage.name = "dynamic";
-    stage.data = "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
-                 std::to_string(samples) + " samples" +
-                 (options.refine_static_in_dynamic_stage   ? ", static part refined"
-                  : options.static_level_from_dynamic_data ? ", with static_nm"
-                                                           : "");
+    stage.data =
+        "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
+        std::to_string(samples) + " samples" +
+        (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + " Hz)"
+                          : std::string()) +
+        (options.refine_static_in_dynamic_stage   ? ", static part refined"
+         : options.static_level_from_dynamic_data ? ", with static_nm"
+                                                  : "");
     stage.files = dynamic_files;
     stage.residual_unit = "rad";
     std::size_t n = 0;
-    const double rss = ResidualSumOfSquares(dynamic_problem, &n);
+    const double rss = ResidualSumOfSquares(*dynamic_problem, &n);
     FillStage(stage, dynamic_summary, rss, n, free_parameters, options.position_scale_rad);
+    stage.iterations = schedule_iterations;
+    stage.time_s = schedule_time_s;
 
     // Covariance over the free parameters (a held M is left out).
     std::optional<Eigen::MatrixXd> cov;
@@ -554,7 +604,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
         options.refine_static_in_dynamic_stage || options.static_level_from_dynamic_data;
     if (static_moves) blocks.push_back({log_static, 4});
     blocks.push_back({log_dynamic, 3});
-    cov = Covariance(dynamic_problem, blocks, rss, n);
+    cov = Covariance(*dynamic_problem, blocks, rss, n);
     stage.covariance_ok = cov.has_value();
     result.stages.push_back(stage);
 

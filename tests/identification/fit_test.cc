@@ -128,6 +128,64 @@ TEST(FitFriction, RecoversNominalLuGreThroughAQuantisedNoisyEncoder) {
   ExpectCovers(r, "inertia_kg_m2", joint.inertia_kg_m2);
 }
 
+Recording TrajectoryRun(const core::JointParams& joint, std::uint64_t seed) {
+  std::vector<core::LaneSample> samples;
+  RunTrajectoryExperiment(joint, TrajectoryExperimentParams{}, seed,
+                          [&](const core::LaneSample& s) { samples.push_back(s); });
+  return RecordingFromSamples(samples, "trajectory");
+}
+
+// The whole-trajectory LuGre fit: static part from the sweep, σ0, σ1, M and
+// Fs from the prediction error of the 30 s paper run (30 000 samples) under
+// the PD loop, with no presliding data.
+TEST(FitFriction, WholeTrajectoryRecoversLuGreDynamicsFromNoiseFreeData) {
+  const core::JointParams joint = Nominal();
+  const Data data = Excite(joint, 1);
+  const Recording trajectory = TrajectoryRun(joint, 1);
+  ASSERT_EQ(trajectory.size(), 30000u);
+  const FitResult r = FitFriction({data.sweep, trajectory}, FitOptions{});
+  ASSERT_TRUE(r.usable) << r.failure;
+  const core::FrictionParams& t = joint.friction;
+  ExpectWithin(r, "static_nm", t.static_nm, 0.02);
+  ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, 0.02);
+  ExpectWithin(r, "sigma1_nm_s_rad", t.sigma1_nm_s_rad, 0.02);
+  ExpectWithin(r, "inertia_kg_m2", joint.inertia_kg_m2, 0.02);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_TRUE(r.stages[1].covariance_ok);
+  EXPECT_NE(r.stages[1].data.find("prediction error (observer 100 → 40 Hz)"), std::string::npos)
+      << r.stages[1].data;
+}
+
+TEST(FitFriction, WholeTrajectoryThroughAQuantisedNoisyEncoder) {
+  core::JointParams joint = Nominal();
+  joint.encoder.counts_per_rev = 1 << 20;
+  joint.encoder.noise_std_rad = kNoiseStdRad;
+  const Data data = Excite(joint, 7);
+  const FitResult r = FitFriction({data.sweep, TrajectoryRun(joint, 7)}, FitOptions{});
+  ASSERT_TRUE(r.usable) << r.failure;
+  const core::FrictionParams& t = joint.friction;
+  ExpectWithin(r, "static_nm", t.static_nm, 0.10);
+  ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, 0.25);
+  ExpectWithin(r, "sigma1_nm_s_rad", t.sigma1_nm_s_rad, 0.25);
+  ExpectWithin(r, "inertia_kg_m2", joint.inertia_kg_m2, 0.10);
+  // Standard errors (white-residual formula) are reported; the encoder noise
+  // enters the simulated state through the observer, so they are not
+  // asserted to cover the truth here (see the presliding test for that).
+  for (const char* name : {"static_nm", "sigma0_nm_rad", "sigma1_nm_s_rad", "inertia_kg_m2"}) {
+    const ParameterEstimate* p = r.Find(name);
+    ASSERT_NE(p, nullptr);
+    EXPECT_TRUE(p->identifiable) << name;
+  }
+}
+
+TEST(FitOptions, RejectsAnEmptyOrNegativeObserverSchedule) {
+  FitOptions options;
+  options.trajectory_observer_hz = {};
+  EXPECT_THROW(options.Validate(), core::ValidationError);
+  options.trajectory_observer_hz = {100.0, -1.0};
+  EXPECT_THROW(options.Validate(), core::ValidationError);
+}
+
 TEST(FitFriction, AbortedSolveIsUnusableAndNeverWritten) {
   const Data data = Excite(Nominal(), 1);
   FitOptions options;
@@ -203,17 +261,22 @@ TEST(CostFunctors, AutodiffMatchesNumericDifferences) {
       torque.push_back(0.002 * k);
       position.push_back(1e-7 * k);
     }
-    std::unique_ptr<ceres::CostFunction> cost(
-        LuGreSimulationResidual::Create(torque, position, std::vector<double>(200, 1e-3), 4, 1e-6));
-    const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-    ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
-    double log_static[4] = {std::log(0.85), std::log(0.35), std::log(0.01), std::log(0.3)};
-    double log_dynamic[3] = {std::log(1500.0), std::log(1.5), std::log(0.02)};
-    const double* parameters[] = {log_static, log_dynamic};
-    ceres::GradientChecker::ProbeResults results;
-    // Entries span ~12 decades (∂θ/∂M is 1e-12 rad at the first samples), so
-    // the relative tolerance is looser here (worst seen: 5.6e-3 on a 1e-12 entry).
-    EXPECT_TRUE(checker.Probe(parameters, 1e-2, &results)) << results.error_log;
+    // Open loop (output error) and with the 100 Hz output-injection observer
+    // of the trajectory fits (prediction error).
+    for (const double observer_hz : {0.0, 100.0}) {
+      std::unique_ptr<ceres::CostFunction> cost(LuGreSimulationResidual::Create(
+          torque, position, std::vector<double>(200, 1e-3), 4, 1e-6, observer_hz));
+      const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
+      ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
+      double log_static[4] = {std::log(0.85), std::log(0.35), std::log(0.01), std::log(0.3)};
+      double log_dynamic[3] = {std::log(1500.0), std::log(1.5), std::log(0.02)};
+      const double* parameters[] = {log_static, log_dynamic};
+      ceres::GradientChecker::ProbeResults results;
+      // Entries span ~12 decades (∂θ/∂M is 1e-12 rad at the first samples), so
+      // the relative tolerance is looser here (worst seen: 5.6e-3 on a 1e-12 entry).
+      EXPECT_TRUE(checker.Probe(parameters, 1e-2, &results))
+          << "observer " << observer_hz << " Hz: " << results.error_log;
+    }
   }
 }
 

@@ -141,6 +141,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.huber_scale_nm = options.huber_scale_nm;
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
   fit.max_iterations = options.max_iterations;
+  fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -238,6 +239,12 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   CLI::Option* inertia_option = cmd->add_option(
       "--inertia-kg-m2", *inertia, "known inertia, held fixed in the lugre fit (default: fitted)");
   cmd->add_option("--max-iterations", options->max_iterations, "Ceres iterations per stage")
+      ->capture_default_str();
+  cmd->add_option("--trajectory-observer-hz", options->trajectory_observer_hz,
+                  "trajectory runs enter the lugre fit as prediction error through an\n"
+                  "output-injection observer: one solve per bandwidth [Hz], each from the last\n"
+                  "one's estimate (e.g. 100,20); 0 = pure simulation error")
+      ->delimiter(',')
       ->capture_default_str();
   list.push_back({cmd, [options, inertia, inertia_option](spdlog::logger& log) {
                     if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;

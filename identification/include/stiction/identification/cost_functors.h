@@ -87,28 +87,46 @@ class StribeckSweepResidual {
   const double mean_torque_nm_;
 };
 
-/// Simulation (output) error of a whole recorded run under LuGre friction: the
-/// joint M·θ̈ = τ − F(θ̇, z) is driven from rest (θ(0) = θm(0), θ̇ = z = 0) by
-/// the recorded applied torque τ_k, held over [t_k, t_k+1] and integrated in
+/// Simulation error of a recorded run under LuGre friction: the joint
+/// M·θ̈ = τ − F(θ̇, z) is driven from rest (θ(0) = θm(0), θ̇ = z = 0) by the
+/// recorded applied torque τ_k, held over [t_k, t_k+1] and integrated in
 /// `substeps` implicit sub-steps per sample exactly as the plant does
 /// (core::LuGreImplicitSubstep), and
-///   r_k = (θ_sim(t_k) − θm(t_k)) / position_scale_rad       k = 0..N−1  [-]
-/// with θm the encoder reading. Parameter blocks: the static block (4) and the
-/// dynamic block (3); either may be held constant (the two-stage fit holds the
-/// static block, fitted to the sweep). Presliding runs expose σ0 (quasi-static
-/// stiffness of the hysteresis) and σ1, M (the damped bristle mode after the
-/// torque steps); whole trajectories expose everything.
+///   r_k = (θm(t_k) − θ̂(t_k)) / position_scale_rad       k = 0..N−1  [-]
+/// with θm the encoder reading.
+///
+/// observer_bandwidth_hz = 0: pure output (simulation) error, open loop. Right
+/// for presliding runs (open-loop torque below break-away, where the joint is
+/// held by its bristles).
+/// observer_bandwidth_hz > 0: prediction error. Before each sample is
+/// integrated, the innovation e_k = θm_k − θ̂_k corrects the simulated
+/// position and velocity with the fixed gains of a double-integrator
+/// observer whose two poles sit at exp(−2π·bandwidth·Ts) (output injection;
+/// the bristle state is not corrected). A closed-loop trajectory needs it:
+/// where the loop's torque ramps through break-away the open-loop joint is
+/// unstable (the Stribeck dip is negative damping), so an open-loop replay of
+/// the torque diverges from the record at every reversal even with the true
+/// parameters (µm jumps from 1e-16 rad differences on the nominal joint),
+/// which leaves the output error non-smooth and full of wrong minima. With
+/// the true parameters and noise-free data the innovation is still zero.
+///
+/// Parameter blocks: the static block (4) and the dynamic block (3); either
+/// may be held constant (the two-stage fit holds the static block, fitted to
+/// the sweep). Presliding runs expose σ0 (quasi-static stiffness of the
+/// hysteresis) and σ1, M (the damped bristle mode after the torque steps);
+/// trajectories σ0, σ1 and M through the reversals and the accelerations.
 class LuGreSimulationResidual {
  public:
   LuGreSimulationResidual(std::vector<double> applied_torque_nm,
                           std::vector<double> measured_position_rad,
                           std::vector<double> sample_period_s, int substeps,
-                          double position_scale_rad)
+                          double position_scale_rad, double observer_bandwidth_hz)
       : applied_torque_nm_(std::move(applied_torque_nm)),
         measured_position_rad_(std::move(measured_position_rad)),
         sample_period_s_(std::move(sample_period_s)),
         substeps_(substeps),
-        position_scale_rad_(position_scale_rad) {}
+        position_scale_rad_(position_scale_rad),
+        observer_bandwidth_hz_(observer_bandwidth_hz) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* log_dynamic, T* residual) const {
@@ -124,8 +142,20 @@ class LuGreSimulationResidual {
     T friction = T(0);
     const std::size_t n = measured_position_rad_.size();
     for (std::size_t k = 0; k < n; ++k) {
-      residual[k] = (theta - T(measured_position_rad_[k])) / T(position_scale_rad_);
+      const T innovation = T(measured_position_rad_[k]) - theta;
+      residual[k] = innovation / T(position_scale_rad_);
       if (k + 1 == n) break;
+      if (observer_bandwidth_hz_ > 0.0) {
+        // Gains [l1, l2] placing both poles of the sampled double integrator
+        // at p: l1 = 2 − 2p on θ, l2 = (1 − p)²/Ts on θ̇. θ takes l1 − Ts·l2
+        // here because it integrates the corrected θ̇ below.
+        const double ts = sample_period_s_[k];
+        constexpr double kTwoPi = 6.283185307179586;
+        const double p = std::exp(-kTwoPi * observer_bandwidth_hz_ * ts);
+        const double l2 = (1.0 - p) * (1.0 - p) / ts;
+        theta += T(2.0 - 2.0 * p - ts * l2) * innovation;
+        velocity += T(l2) * innovation;
+      }
       const T h = T(sample_period_s_[k] / substeps_);
       const T m_over_h = inertia / h;
       for (int i = 0; i < substeps_; ++i) {
@@ -141,11 +171,12 @@ class LuGreSimulationResidual {
   static ceres::CostFunction* Create(std::vector<double> applied_torque_nm,
                                      std::vector<double> measured_position_rad,
                                      std::vector<double> sample_period_s, int substeps,
-                                     double position_scale_rad) {
+                                     double position_scale_rad, double observer_bandwidth_hz) {
     const int n = static_cast<int>(measured_position_rad.size());
     return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC, 4, 3>(
         new LuGreSimulationResidual(std::move(applied_torque_nm), std::move(measured_position_rad),
-                                    std::move(sample_period_s), substeps, position_scale_rad),
+                                    std::move(sample_period_s), substeps, position_scale_rad,
+                                    observer_bandwidth_hz),
         n);
   }
 
@@ -154,7 +185,8 @@ class LuGreSimulationResidual {
   const std::vector<double> measured_position_rad_;  // θm_k [rad]
   const std::vector<double> sample_period_s_;        // t_k+1 − t_k [s]
   const int substeps_;
-  const double position_scale_rad_;  // residual unit [rad]
+  const double position_scale_rad_;     // residual unit [rad]
+  const double observer_bandwidth_hz_;  // 0: open loop (output error)
 };
 
 }  // namespace stiction::identification

@@ -82,6 +82,16 @@ struct FitOptions {
   /// presliding/trajectory runs, which an open-loop ramp shows without the
   /// loop's dither) rather than take the sweep's extrapolation to v → 0.
   bool static_level_from_dynamic_data{true};
+  /// Trajectory runs (closed-loop, through break-away) enter the dynamic
+  /// stage as prediction error through a fixed output-injection observer
+  /// (LuGreSimulationResidual); presliding runs as pure simulation error.
+  /// One solve per bandwidth [Hz], each started from the previous estimate:
+  /// the high first bandwidth converges from the sweep/presliding start
+  /// values, the low last one (whose result and covariance are reported)
+  /// injects less encoder noise into the simulated state. 0 = pure
+  /// simulation error (diverges at every reversal: see
+  /// LuGreSimulationResidual).
+  std::vector<double> trajectory_observer_hz{100.0, 40.0};
   /// Also refine the static parameters in the dynamic stage (a whole-
   /// trajectory fit of all of LuGre, started from the sweep fit).
   bool refine_static_in_dynamic_stage{false};

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "stiction/identification/fit.h"
+
 namespace stiction::cli {
 
 struct ExciteOptions {
@@ -39,6 +41,9 @@ struct FitCommandOptions {
   double huber_scale_nm{0.0};
   std::optional<double> inertia_kg_m2;
   int max_iterations{200};
+  /// Output-injection observer schedule of the trajectory runs [Hz]; 0 = pure
+  /// simulation error (identification::FitOptions::trajectory_observer_hz).
+  std::vector<double> trajectory_observer_hz{identification::FitOptions{}.trajectory_observer_hz};
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row
