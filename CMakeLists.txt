@@ -11,6 +11,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(STICTION_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STICTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(STICTION_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(STICTION_TSAN_CLOCKLOCK_SHIM
+       "TSan builds: route pthread_mutex_clocklock through TSan (tests/sanitizers/tsan_clocklock_shim.cc)"
+       OFF)
 if(STICTION_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "STICTION_BUILD_FUZZERS needs clang (libFuzzer); use the `fuzz` preset")
 endif()
@@ -31,6 +34,11 @@ include(GNUInstallDirs)
 # Where an installed `stiction` finds config/, relative to PREFIX.
 set(STICTION_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/stiction/config)
 
+if(STICTION_TSAN_CLOCKLOCK_SHIM)
+  # Linked to every target defined below, ahead of libc and Fast DDS.
+  add_library(stiction_tsan_clocklock_shim SHARED tests/sanitizers/tsan_clocklock_shim.cc)
+  link_libraries($<BUILD_INTERFACE:stiction_tsan_clocklock_shim>)
+endif()
 add_subdirectory(components/core)
 add_subdirectory(identification)
 
