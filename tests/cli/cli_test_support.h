@@ -5,6 +5,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +14,27 @@
 #include <string>
 #include <vector>
 
+#include "stiction/core/csv_table.h"
+
 namespace stiction::cli::test_support {
+
+// The largest |a − b| over every cell of two tables of the same shape (NaN in
+// both counts as equal; NaN in one is infinitely different). The tables'
+// columns and row counts are the caller's to check first.
+inline double MaxAbsDifference(const core::CsvTable& a, const core::CsvTable& b) {
+  double worst = 0.0;
+  for (std::size_t r = 0; r < a.rows.size() && r < b.rows.size(); ++r) {
+    for (std::size_t c = 0; c < a.rows[r].size() && c < b.rows[r].size(); ++c) {
+      const double x = a.rows[r][c];
+      const double y = b.rows[r][c];
+      if (std::isnan(x) && std::isnan(y)) continue;
+      const double d = std::abs(x - y);
+      worst = std::isnan(d) ? HUGE_VAL : std::max(worst, d);
+      if (worst == HUGE_VAL) return worst;
+    }
+  }
+  return worst;
+}
 
 inline std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream stream(path, std::ios::binary);

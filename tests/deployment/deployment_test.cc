@@ -42,6 +42,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using cli::ProcessGroup;
+using cli::test_support::MaxAbsDifference;
 using cli::test_support::ReadFile;
 using cli::test_support::RunProgram;
 using cli::test_support::RunResult;
@@ -268,12 +269,7 @@ class Deployment : public ::testing::Test {
 
   // Waits (bounded) for every started process to exit; returns name → status.
   std::map<std::string, int> WaitAll(std::chrono::seconds bound) {
-    std::map<std::string, int> status;
-    const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (group_.running() > 0 && std::chrono::steady_clock::now() < deadline) {
-      for (const ProcessGroup::Exit& e : group_.Poll()) status[e.name] = e.status;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
+    std::map<std::string, int> status = group_.WaitAll(bound);
     EXPECT_EQ(group_.running(), 0u) << "processes still running after the bound";
     return status;
   }
@@ -317,16 +313,7 @@ class Deployment : public ::testing::Test {
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), params.Cycles());
     ASSERT_EQ(b.rows.size(), a.rows.size());
-    double worst = 0.0;
-    for (std::size_t r = 0; r < a.rows.size(); ++r) {
-      for (std::size_t c = 0; c < a.columns.size(); ++c) {
-        const double x = a.rows[r][c];
-        const double y = b.rows[r][c];
-        if (std::isnan(x) && std::isnan(y)) continue;
-        worst = std::max(worst, std::abs(x - y));
-      }
-    }
-    EXPECT_LE(worst, 1e-12);
+    EXPECT_LE(MaxAbsDifference(a, b), 1e-12);
   }
 
   nlohmann::json JointStats() {

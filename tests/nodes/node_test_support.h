@@ -82,12 +82,7 @@ class NodeTest : public ::testing::Test {
 
   // Waits (bounded) for every started process to exit; returns name → status.
   std::map<std::string, int> WaitAll(std::chrono::seconds bound) {
-    std::map<std::string, int> status;
-    const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (group_.running() > 0 && std::chrono::steady_clock::now() < deadline) {
-      for (const cli::ProcessGroup::Exit& e : group_.Poll()) status[e.name] = e.status;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
+    std::map<std::string, int> status = group_.WaitAll(bound);
     EXPECT_EQ(group_.running(), 0u) << "processes still running after the bound";
     return status;
   }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../cli/cli_test_support.h"
 #include "node_test_support.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/dds/qos_profiles.h"
@@ -46,16 +47,7 @@ TEST_F(Nodes, LockstepOverDdsEqualsInProcess) {
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), 3000u);
     ASSERT_EQ(b.rows.size(), a.rows.size());
-    double worst = 0.0;
-    for (std::size_t r = 0; r < a.rows.size(); ++r) {
-      for (std::size_t c = 0; c < a.columns.size(); ++c) {
-        const double x = a.rows[r][c];
-        const double y = b.rows[r][c];
-        if (std::isnan(x) && std::isnan(y)) continue;
-        worst = std::max(worst, std::abs(x - y));
-      }
-    }
-    EXPECT_LE(worst, 1e-12);
+    EXPECT_LE(cli::test_support::MaxAbsDifference(a, b), 1e-12);
   }
   const nlohmann::json report = nlohmann::json::parse(std::ifstream(dds / "report.json"));
   EXPECT_EQ(report.at("transport"), "dds-lockstep");

@@ -78,6 +78,17 @@ bool ProcessGroup::Signal(const std::string& name, int signal) {
   return false;
 }
 
+std::map<std::string, int> ProcessGroup::WaitAll(std::chrono::milliseconds bound) {
+  std::map<std::string, int> status;
+  const auto deadline = std::chrono::steady_clock::now() + bound;
+  while (running() > 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const Exit& e : Poll()) status[e.name] = e.status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (const Exit& e : Poll()) status[e.name] = e.status;
+  return status;
+}
+
 void ProcessGroup::StopAll(std::chrono::milliseconds grace) {
   for (Child& c : children_) {
     if (c.running) kill(c.pid, SIGTERM);

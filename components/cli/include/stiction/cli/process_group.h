@@ -3,6 +3,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ class ProcessGroup {
   std::vector<Exit> Poll();
   /// Number of children still running.
   std::size_t running() const;
+  /// Reaps (polling every 20 ms) until no child runs or `bound` has passed.
+  /// Returns name → status of the children reaped in the wait; running() says
+  /// whether any is left.
+  std::map<std::string, int> WaitAll(std::chrono::milliseconds bound);
   /// SIGTERM to every running child, SIGKILL to those still there after
   /// `grace`, and reaps them.
   void StopAll(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
