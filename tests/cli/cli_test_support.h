@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/csv_table.h"
-
 namespace stiction::cli::test_support {
 
-// The largest |a − b| over every cell of two tables of the same shape (NaN in
-// both counts as equal; NaN in one is infinitely different). The tables'
-// columns and row counts are the caller's to check first.
-inline double MaxAbsDifference(const core::CsvTable& a, const core::CsvTable& b) {
+// The largest |a − b| over every cell of two tables (core::CsvTable: `rows` of
+// doubles) of the same shape (NaN in both counts as equal; NaN in one is
+// infinitely different). The tables' columns and row counts are the caller's
+// to check first. A template, so that this header needs no library.
+template <typename Table>
+double MaxAbsDifference(const Table& a, const Table& b) {
   double worst = 0.0;
   for (std::size_t r = 0; r < a.rows.size() && r < b.rows.size(); ++r) {
     for (std::size_t c = 0; c < a.rows[r].size() && c < b.rows[r].size(); ++c) {

@@ -51,15 +51,15 @@ void ScenarioParams::Validate() const {
                                 FormatValue(lanes[i].compensator.torque_profile.Duration()) + " s");
     }
     // The name becomes <out>/<name>.csv and a DDS partition: keep it a plain file name.
-    const std::string& name = lanes[i].name;
-    const bool plain = name.find_first_not_of(
+    const std::string& lane_name = lanes[i].name;
+    const bool plain = lane_name.find_first_not_of(
                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                            "0123456789._-") == std::string::npos;
-    if (!plain || name == "." || name == "..") {
-      throw ValidationError(
-          key + ".name", key + ".name = " + name + " must be a file name (letters, digits, . _ -)");
+    if (!plain || lane_name == "." || lane_name == "..") {
+      throw ValidationError(key + ".name", key + ".name = " + lane_name +
+                                               " must be a file name (letters, digits, . _ -)");
     }
-    if (!names.insert(lanes[i].name).second) {
+    if (!names.insert(lane_name).second) {
       throw ValidationError(key + ".name",
                             key + ".name = " + lanes[i].name + " must be unique among lanes");
     }
