@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite on a fresh Debian 12 machine: install what is missing,
 # build, and run every ctest test (unit and integration), two at a time; then
-# the sanitizer/fuzzing stages named in STICTION_SANITIZERS (default "fuzz":
-# the libFuzzer targets, 60 s each; "asan tsan fuzz" runs all of
-# scripts/run-sanitizers.sh, "" none — see README "Sanitizers and fuzzing").
+# the sanitizer/fuzzing stages named in STICTION_SANITIZERS (default
+# "asan tsan fuzz": the ASan+UBSan build with every unit and integration test,
+# the TSan build with the DDS node tests, the libFuzzer targets 60 s each; a
+# subset such as "fuzz" runs only those, "" none — see README "Sanitizers and
+# fuzzing").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -13,7 +15,7 @@ bash scripts/build.sh
 # SIGKILLed peer died holding a shared-memory lock (seen once in ~15 kills; see README
 # "Faults"). A test that fails twice fails the run.
 ctest --test-dir build --output-on-failure --parallel 2 --timeout 600 --repeat until-pass:2
-read -r -a sanitizer_stages <<<"${STICTION_SANITIZERS-fuzz}"
+read -r -a sanitizer_stages <<<"${STICTION_SANITIZERS-asan tsan fuzz}"
 if [ ${#sanitizer_stages[@]} -gt 0 ]; then
   bash scripts/run-sanitizers.sh "${sanitizer_stages[@]}"
 fi
