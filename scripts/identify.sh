@@ -3,9 +3,11 @@
 # (config/scenarios/identification/), then the Ceres fits the model-based
 # lanes read (config/compensators/model_*.yaml):
 #   out/identification/fitted_lugre.yaml, fitted_stribeck.yaml
-# and the whole-trajectory LuGre fit beside them (σ0, σ1, M, Fs from the 30 s
-# PD run instead of the presliding run; no lane reads it):
-#   out/identification/fitted_lugre_trajectory.yaml
+# and two more LuGre fits beside them that no lane reads: the whole-trajectory
+# fit (σ0, σ1, M, Fs from the 30 s PD run instead of the presliding run) and
+# the refined fit (all seven parameters from presliding + trajectory, started
+# from the sweep):
+#   out/identification/fitted_lugre_trajectory.yaml, fitted_lugre_refined.yaml
 # Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT]
 #   TRANSPORT inproc (default; the test fixture) or dds-lockstep (the main job:
 #   the data are what the recorder saw on the wire, byte-identical to inproc).
@@ -23,3 +25,5 @@ out=out/identification
   --model stribeck --out "$out/fitted_stribeck.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/trajectory.csv" \
   --model lugre --out "$out/fitted_lugre_trajectory.yaml"
+"$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/presliding.csv" \
+  --data "$out/trajectory.csv" --refine-static --model lugre --out "$out/fitted_lugre_refined.yaml"

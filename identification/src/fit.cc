@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -532,13 +533,17 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       free_parameters += 1;
     }
     if (options.known_inertia_kg_m2) --free_parameters;
-    std::unique_ptr<ceres::Problem> dynamic_problem;
+    // One problem per bandwidth; the parameter blocks are shared, and each
+    // solve's estimate is kept so the report can step back to it.
+    std::vector<std::unique_ptr<ceres::Problem>> problems;
+    std::vector<std::array<double, 7>> estimates;
     ceres::Solver::Summary dynamic_summary;
     int schedule_iterations = 0;
     double schedule_time_s = 0.0;
     for (std::size_t step = 0; step < schedule.size(); ++step) {
       const double observer_hz = schedule[step];
-      dynamic_problem = std::make_unique<ceres::Problem>(problem_options);
+      problems.push_back(std::make_unique<ceres::Problem>(problem_options));
+      ceres::Problem& problem = *problems.back();
       for (const Recording* r : dynamic) {
         std::vector<double> periods(r->size());
         for (std::size_t k = 0; k + 1 < r->size(); ++k) {
@@ -547,64 +552,88 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
         periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
         const bool trajectory =
             ClassifyRecording(*r, options.min_plateau_samples) == RecordingKind::kTrajectory;
-        dynamic_problem->AddResidualBlock(
-            LuGreSimulationResidual::Create(r->applied_torque_nm, r->measured_position_rad,
-                                            std::move(periods), options.simulation_substeps,
-                                            options.position_scale_rad,
-                                            trajectory ? observer_hz : 0.0),
-            nullptr, log_static, log_dynamic);
+        problem.AddResidualBlock(LuGreSimulationResidual::Create(
+                                     r->applied_torque_nm, r->measured_position_rad,
+                                     std::move(periods), options.simulation_substeps,
+                                     options.position_scale_rad, trajectory ? observer_hz : 0.0),
+                                 nullptr, log_static, log_dynamic);
       }
       if (options.refine_static_in_dynamic_stage) {
         // all four static parameters move
       } else if (options.static_level_from_dynamic_data) {
         // Only ln(Fs − Fc) moves: Fs from the break-away behaviour.
-        dynamic_problem->SetManifold(log_static, new ceres::SubsetManifold(4, {0, 2, 3}));
+        problem.SetManifold(log_static, new ceres::SubsetManifold(4, {0, 2, 3}));
       } else {
-        dynamic_problem->SetParameterBlockConstant(log_static);
+        problem.SetParameterBlockConstant(log_static);
       }
       if (options.known_inertia_kg_m2) {
-        dynamic_problem->SetManifold(log_dynamic, new ceres::SubsetManifold(3, {2}));
+        problem.SetManifold(log_dynamic, new ceres::SubsetManifold(3, {2}));
       }
       ProgressCallback dynamic_callback(
           trajectories > 0 ? "dynamic, observer " + core::FormatValue(observer_hz) + " Hz"
                            : std::string("dynamic"),
           options.on_progress);
-      ceres::Solve(SolverOptions(options, &dynamic_callback), dynamic_problem.get(),
-                   &dynamic_summary);
+      ceres::Solve(SolverOptions(options, &dynamic_callback), &problem, &dynamic_summary);
       schedule_iterations += static_cast<int>(dynamic_summary.iterations.size()) - 1;
       schedule_time_s += dynamic_summary.total_time_in_seconds;
+      estimates.push_back({log_static[0], log_static[1], log_static[2], log_static[3],
+                           log_dynamic[0], log_dynamic[1], log_dynamic[2]});
       if (!dynamic_summary.IsSolutionUsable()) break;
     }
+
+    // Covariance over the free parameters (a held M is left out), at the
+    // last bandwidth whose covariance is full rank: on noise-free data the
+    // lowest bandwidth can leave the Jacobian ill-conditioned (the innovation
+    // is rounding, its sensitivities huge) while the estimate is exact.
+    std::vector<Block> blocks;
+    const bool static_moves =
+        options.refine_static_in_dynamic_stage || options.static_level_from_dynamic_data;
+    if (static_moves) blocks.push_back({log_static, 4});
+    blocks.push_back({log_dynamic, 3});
+    std::optional<Eigen::MatrixXd> cov;
+    std::size_t reported = problems.size() - 1;
+    double rss = 0.0;
+    std::size_t n = 0;
+    for (std::size_t step = problems.size(); step-- > 0;) {
+      const std::array<double, 7>& e = estimates[step];
+      std::copy(e.begin(), e.begin() + 4, log_static);
+      std::copy(e.begin() + 4, e.end(), log_dynamic);
+      rss = ResidualSumOfSquares(*problems[step], &n);
+      cov = Covariance(*problems[step], blocks, rss, n);
+      reported = step;
+      if (cov || !dynamic_summary.IsSolutionUsable()) break;
+    }
+    if (!cov) {  // none is full rank: report the last solve's estimate
+      reported = problems.size() - 1;
+      const std::array<double, 7>& e = estimates.back();
+      std::copy(e.begin(), e.begin() + 4, log_static);
+      std::copy(e.begin() + 4, e.end(), log_dynamic);
+      rss = ResidualSumOfSquares(*problems.back(), &n);
+    }
     std::string observers;
-    for (const double hz : schedule) {
-      observers += (observers.empty() ? "" : " → ") + core::FormatValue(hz);
+    for (std::size_t step = 0; step < problems.size(); ++step) {
+      observers += (observers.empty() ? "" : " → ") + core::FormatValue(schedule[step]);
+    }
+    observers += " Hz";
+    if (reported + 1 < problems.size()) {
+      observers += "; reported at " + core::FormatValue(schedule[reported]) + " Hz, the lower " +
+                   "bandwidths' covariance is rank-deficient";
     }
     StageReport stage;
     stage.name = "dynamic";
     stage.data =
         "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
         std::to_string(samples) + " samples" +
-        (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + " Hz)"
+        (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + ")"
                           : std::string()) +
-        (options.refine_static_in_dynamic_stage   ? ", static part refined"
+        (options.refine_static_in_dynamic_stage   ? ", all static parameters refined"
          : options.static_level_from_dynamic_data ? ", with static_nm"
                                                   : "");
     stage.files = dynamic_files;
     stage.residual_unit = "rad";
-    std::size_t n = 0;
-    const double rss = ResidualSumOfSquares(*dynamic_problem, &n);
     FillStage(stage, dynamic_summary, rss, n, free_parameters, options.position_scale_rad);
     stage.iterations = schedule_iterations;
     stage.time_s = schedule_time_s;
-
-    // Covariance over the free parameters (a held M is left out).
-    std::optional<Eigen::MatrixXd> cov;
-    std::vector<Block> blocks;
-    const bool static_moves =
-        options.refine_static_in_dynamic_stage || options.static_level_from_dynamic_data;
-    if (static_moves) blocks.push_back({log_static, 4});
-    blocks.push_back({log_dynamic, 3});
-    cov = Covariance(*dynamic_problem, blocks, rss, n);
     stage.covariance_ok = cov.has_value();
     result.stages.push_back(stage);
 

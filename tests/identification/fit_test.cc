@@ -116,10 +116,11 @@ TEST(FitFriction, RecoversNominalLuGreThroughAQuantisedNoisyEncoder) {
   ExpectWithin(r, "sigma2_nm_s_rad", t.sigma2_nm_s_rad, 0.10);
   ExpectWithin(r, "stribeck_velocity_rad_s", t.stribeck_velocity_rad_s, 0.10);
   ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, 0.25);
-  // Standard errors cover the truth within 3σ. vs is left out: the sweep's
-  // plateaus near vs carry a small deterministic bias (the loop's quantisation
-  // noise dithers the bristles, mean torque ~0.2 % low at 1e-2 rad/s), which
-  // pulls vs by ~0.7 % while its statistical error is ~0.05 %.
+  // Standard errors cover the truth within 3σ. vs is left out: in the noisy
+  // sweep loop the velocity dither smooths the Stribeck dip into another
+  // Stribeck curve (vs ~0.9 % high, Fs from the map ~0.8 % low), which the
+  // map's covariance cannot show (its statistical error is ~0.04 %). The
+  // refined fit below removes it.
   ExpectCovers(r, "coulomb_nm", t.coulomb_nm);
   ExpectCovers(r, "static_nm", t.static_nm);
   ExpectCovers(r, "sigma2_nm_s_rad", t.sigma2_nm_s_rad);
@@ -152,7 +153,7 @@ TEST(FitFriction, WholeTrajectoryRecoversLuGreDynamicsFromNoiseFreeData) {
   ExpectWithin(r, "inertia_kg_m2", joint.inertia_kg_m2, 0.02);
   ASSERT_EQ(r.stages.size(), 2u);
   EXPECT_TRUE(r.stages[1].covariance_ok);
-  EXPECT_NE(r.stages[1].data.find("prediction error (observer 100 → 40 Hz)"), std::string::npos)
+  EXPECT_NE(r.stages[1].data.find("prediction error (observer 100 → 40 → 20 Hz"), std::string::npos)
       << r.stages[1].data;
 }
 
@@ -184,6 +185,36 @@ TEST(FitOptions, RejectsAnEmptyOrNegativeObserverSchedule) {
   EXPECT_THROW(options.Validate(), core::ValidationError);
   options.trajectory_observer_hz = {100.0, -1.0};
   EXPECT_THROW(options.Validate(), core::ValidationError);
+}
+
+// All seven LuGre parameters from the whole data (the sweep's estimate as the
+// start, then the simulation error of the presliding run and the prediction
+// error of the trajectory): through the quantised, noisy encoder every
+// standard error covers the truth, vs included.
+TEST(FitFriction, RefinedFromAllThreeExperimentsEveryStandardErrorCoversTheTruth) {
+  core::JointParams joint = Nominal();
+  joint.encoder.counts_per_rev = 1 << 20;
+  joint.encoder.noise_std_rad = kNoiseStdRad;
+  const Data data = Excite(joint, 7);
+  FitOptions options;
+  options.refine_static_in_dynamic_stage = true;
+  const FitResult r = FitFriction({data.sweep, data.presliding, TrajectoryRun(joint, 7)}, options);
+  ASSERT_TRUE(r.usable) << r.failure;
+  const core::FrictionParams& t = joint.friction;
+  const std::pair<const char*, double> truth[] = {
+      {"coulomb_nm", t.coulomb_nm},
+      {"static_nm", t.static_nm},
+      {"stribeck_velocity_rad_s", t.stribeck_velocity_rad_s},
+      {"sigma2_nm_s_rad", t.sigma2_nm_s_rad},
+      {"sigma0_nm_rad", t.sigma0_nm_rad},
+      {"sigma1_nm_s_rad", t.sigma1_nm_s_rad},
+      {"inertia_kg_m2", joint.inertia_kg_m2}};
+  for (const auto& [name, value] : truth) {
+    ExpectWithin(r, name, value, 0.10);
+    ExpectCovers(r, name, value);
+    EXPECT_EQ(r.Find(name)->stage, "dynamic") << name;
+  }
+  EXPECT_NE(r.stages[1].data.find("all static parameters refined"), std::string::npos);
 }
 
 TEST(FitFriction, AbortedSolveIsUnusableAndNeverWritten) {

@@ -142,6 +142,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
   fit.max_iterations = options.max_iterations;
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
+  fit.refine_static_in_dynamic_stage = options.refine_static;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -223,9 +224,12 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       "Fit a friction model to recorded lane CSVs with Ceres and write fitted.yaml (only if\n"
       "the fit is usable). Static models use the velocity sweep; lugre also needs presliding\n"
       "or trajectory data for sigma0, sigma1.\n"
-      "Example:\n"
+      "Examples:\n"
       "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
-      "               --model lugre --out out/id/fitted.yaml");
+      "               --model lugre --out out/id/fitted.yaml\n"
+      "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
+      "               --data out/id/trajectory.csv --refine-static --model lugre --out "
+      "out/id/all.yaml");
   cmd->add_option("--data", options->data_files, "lane CSV file (repeatable)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -246,6 +250,9 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "one's estimate (e.g. 100,20); 0 = pure simulation error")
       ->delimiter(',')
       ->capture_default_str();
+  cmd->add_flag("--refine-static", options->refine_static,
+                "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
+                "from the sweep's estimate; give presliding and trajectory data together");
   list.push_back({cmd, [options, inertia, inertia_option](spdlog::logger& log) {
                     if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
                     return RunFit(*options, log);

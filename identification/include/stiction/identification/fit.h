@@ -87,13 +87,19 @@ struct FitOptions {
   /// (LuGreSimulationResidual); presliding runs as pure simulation error.
   /// One solve per bandwidth [Hz], each started from the previous estimate:
   /// the high first bandwidth converges from the sweep/presliding start
-  /// values, the low last one (whose result and covariance are reported)
-  /// injects less encoder noise into the simulated state. 0 = pure
-  /// simulation error (diverges at every reversal: see
-  /// LuGreSimulationResidual).
-  std::vector<double> trajectory_observer_hz{100.0, 40.0};
-  /// Also refine the static parameters in the dynamic stage (a whole-
-  /// trajectory fit of all of LuGre, started from the sweep fit).
+  /// values, the lower ones inject less encoder noise into the simulated
+  /// state. The estimate and covariance reported are those of the lowest
+  /// bandwidth whose covariance is full rank (on noise-free data the lowest
+  /// can be ill-conditioned while exact). 0 = pure simulation error (diverges
+  /// at every reversal: see LuGreSimulationResidual).
+  std::vector<double> trajectory_observer_hz{100.0, 40.0, 20.0};
+  /// Also refine the static parameters in the dynamic stage: all seven
+  /// LuGre parameters from the simulation/prediction error, started from the
+  /// sweep fit. Needs presliding and trajectory data together (presliding
+  /// pins σ0, σ1, M and Fs; the trajectory's sliding shows Fc, vs, σ2). The
+  /// sweep alone carries a bias in a noisy loop that no covariance of its
+  /// map can show (the loop's velocity dither smooths the Stribeck dip into
+  /// another Stribeck curve: vs high, Fs low), which this refinement removes.
   bool refine_static_in_dynamic_stage{false};
   /// Called once per Ceres iteration; returning false aborts the fit (which
   /// then is not usable).

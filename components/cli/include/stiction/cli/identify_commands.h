@@ -44,6 +44,9 @@ struct FitCommandOptions {
   /// Output-injection observer schedule of the trajectory runs [Hz]; 0 = pure
   /// simulation error (identification::FitOptions::trajectory_observer_hz).
   std::vector<double> trajectory_observer_hz{identification::FitOptions{}.trajectory_observer_hz};
+  /// lugre: fit all seven parameters in the dynamic stage
+  /// (identification::FitOptions::refine_static_in_dynamic_stage).
+  bool refine_static{false};
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row
