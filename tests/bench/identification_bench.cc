@@ -72,10 +72,18 @@ void BM_FitLuGreWholeTrajectory30k(benchmark::State& state) {
   Fit(state, core::FrictionModelType::kLuGre, {Data().sweep, Data().trajectory}, false);
 }
 
+// All seven parameters from presliding + trajectory (36 600 samples), from
+// the sweep's estimate (fit --refine-static).
+void BM_FitLuGreRefinedAllThree(benchmark::State& state) {
+  Fit(state, core::FrictionModelType::kLuGre, {Data().sweep, Data().presliding, Data().trajectory},
+      true);
+}
+
 BENCHMARK(BM_FitCoulombViscous)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitStribeck)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitLuGreSweepPlusPresliding)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitLuGreWholeTrajectory30k)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FitLuGreRefinedAllThree)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
