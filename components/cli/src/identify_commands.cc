@@ -3,6 +3,7 @@
 
 #include "stiction/cli/identify_commands.h"
 
+#include <glog/logging.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -136,6 +137,9 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
 }
 
 int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
+  // Ceres logs through glog; its one message here ("Covariance matrix is
+  // near rank deficient") is what the summary table reports per parameter.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   identification::FitOptions fit;
   fit.model = ModelType(options.model);
   fit.huber_scale_nm = options.huber_scale_nm;
