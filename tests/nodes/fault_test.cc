@@ -256,8 +256,16 @@ TEST_F(Faults, JointKilled) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu_fraction =
       (ticks_after - ticks_before) / static_cast<double>(sysconf(_SC_CLK_TCK)) / wall_s;
-  EXPECT_LT(cpu_fraction, 0.05) << "the idle controller uses " << cpu_fraction * 100
-                                << " % of a core";
+  // No busy loop: a spinning controller takes ~100 % of a core, an idle one
+  // 2–3.5 % (Fast DDS's own threads). Instrumented builds run those threads
+  // several times slower: 5.5 % under TSan in CI, so their bound is 15 %.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  constexpr double kIdleCpuBound = 0.15;
+#else
+  constexpr double kIdleCpuBound = 0.05;
+#endif
+  EXPECT_LT(cpu_fraction, kIdleCpuBound)
+      << "the idle controller uses " << cpu_fraction * 100 << " % of a core";
   EXPECT_EQ(group_.Pid("control"), pid) << "the controller keeps running\n" << Log("control");
   std::printf(
       "[ measured ] joint lost noticed %.0f ms after its last state (the test waited %.0f ms); "
