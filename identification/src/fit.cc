@@ -517,13 +517,20 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     // error smooth and convex enough from the start values; the lower final
     // one injects less encoder noise into the simulated state). Presliding
     // runs are pure simulation error in every solve.
+    // Per run, once: whether it is a trajectory, and its sample periods.
     std::size_t samples = 0;
     std::size_t trajectories = 0;
+    std::vector<bool> is_trajectory;
+    std::vector<std::vector<double>> run_periods;
     for (const Recording* r : dynamic) {
       samples += r->size();
-      if (ClassifyRecording(*r, options.min_plateau_samples) == RecordingKind::kTrajectory) {
-        ++trajectories;
-      }
+      is_trajectory.push_back(ClassifyRecording(*r, options.min_plateau_samples) ==
+                              RecordingKind::kTrajectory);
+      if (is_trajectory.back()) ++trajectories;
+      std::vector<double> periods(r->size());
+      for (std::size_t k = 0; k + 1 < r->size(); ++k) periods[k] = r->time_s[k + 1] - r->time_s[k];
+      periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
+      run_periods.push_back(std::move(periods));
     }
     const std::vector<double> schedule =
         trajectories > 0 ? options.trajectory_observer_hz : std::vector<double>{0.0};
@@ -544,19 +551,13 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       const double observer_hz = schedule[step];
       problems.push_back(std::make_unique<ceres::Problem>(problem_options));
       ceres::Problem& problem = *problems.back();
-      for (const Recording* r : dynamic) {
-        std::vector<double> periods(r->size());
-        for (std::size_t k = 0; k + 1 < r->size(); ++k) {
-          periods[k] = r->time_s[k + 1] - r->time_s[k];
-        }
-        periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
-        const bool trajectory =
-            ClassifyRecording(*r, options.min_plateau_samples) == RecordingKind::kTrajectory;
-        problem.AddResidualBlock(LuGreSimulationResidual::Create(
-                                     r->applied_torque_nm, r->measured_position_rad,
-                                     std::move(periods), options.simulation_substeps,
-                                     options.position_scale_rad, trajectory ? observer_hz : 0.0),
-                                 nullptr, log_static, log_dynamic);
+      for (std::size_t i = 0; i < dynamic.size(); ++i) {
+        problem.AddResidualBlock(
+            LuGreSimulationResidual::Create(dynamic[i]->applied_torque_nm,
+                                            dynamic[i]->measured_position_rad, run_periods[i],
+                                            options.simulation_substeps, options.position_scale_rad,
+                                            is_trajectory[i] ? observer_hz : 0.0),
+            nullptr, log_static, log_dynamic);
       }
       if (options.refine_static_in_dynamic_stage) {
         // all four static parameters move
