@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <future>
 #include <thread>
 
 namespace stiction::dds {
@@ -83,6 +85,62 @@ TEST(LatestBox, ConcurrentReaderNeverSeesATornSample) {
   EXPECT_EQ(torn, 0u);
   EXPECT_EQ(backwards, 0u);
   EXPECT_EQ(last, kWrites);
+}
+
+// A value whose copy blocks until released: a Set() of it holds the box's
+// lock for as long as the test wants (a listener preempted mid-copy).
+struct SlowCopy {
+  static std::atomic<bool>* hold;
+  static std::atomic<bool>* copying;
+  int value{0};
+  SlowCopy() = default;
+  SlowCopy(const SlowCopy&) = default;
+  SlowCopy& operator=(const SlowCopy& other) {
+    if (hold != nullptr && hold->load()) {
+      copying->store(true);
+      while (hold->load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    value = other.value;
+    return *this;
+  }
+};
+std::atomic<bool>* SlowCopy::hold = nullptr;
+std::atomic<bool>* SlowCopy::copying = nullptr;
+
+TEST(LatestBox, TakeNeverWaitsForTheListenersLock) {
+  LatestBox<SlowCopy> box;
+  std::atomic<bool> hold{false};
+  std::atomic<bool> copying{false};
+  SlowCopy::hold = &hold;
+  SlowCopy::copying = &copying;
+  SlowCopy first;
+  first.value = 1;
+  box.Set(first);
+  SlowCopy out;
+  ASSERT_TRUE(box.Take(out));
+  EXPECT_EQ(out.value, 1);
+
+  hold.store(true);
+  std::thread listener([&] {
+    SlowCopy second;
+    second.value = 2;
+    box.Set(second);  // blocks inside the copy, holding the lock
+  });
+  while (!copying.load()) std::this_thread::yield();
+  // The loop's Take() returns at once with nothing while the lock is held
+  // (bounded: a Take() that waited would only return once hold is released).
+  auto take = std::async(std::launch::async, [&] { return box.Take(out); });
+  const bool returned = take.wait_for(std::chrono::seconds(2)) == std::future_status::ready;
+  hold.store(false);
+  ASSERT_TRUE(returned) << "Take() waited for the listener's lock";
+  EXPECT_FALSE(take.get());
+  EXPECT_EQ(box.contended_takes(), 1u);
+  listener.join();
+  // Once the listener is done the new sample is there.
+  ASSERT_TRUE(box.Take(out));
+  EXPECT_EQ(out.value, 2);
+  SlowCopy::hold = nullptr;
+  SlowCopy::copying = nullptr;
 }
 
 }  // namespace

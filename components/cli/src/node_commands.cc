@@ -133,6 +133,22 @@ void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& 
   }
 }
 
+// --inject-stall-ms / --inject-stall-at-s (both nodes).
+struct StallCliOptions {
+  double stall_ms{0.0};
+  double at_s{0.0};
+  dds::StallInjection ToInjection() const { return {stall_ms * 1e-3, at_s}; }
+};
+
+void AddStallOptions(CLI::App& cmd, StallCliOptions& o) {
+  cmd.add_option("--inject-stall-ms", o.stall_ms,
+                 "fault injection: the loop thread sleeps this long once (a stalled machine)")
+      ->check(CLI::Range(0.0, 60000.0));
+  cmd.add_option("--inject-stall-at-s", o.at_s,
+                 "... at the first cycle at or after this simulated time [s]")
+      ->check(CLI::NonNegativeNumber);
+}
+
 void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
                      const joint::JointRunSummary& s) {
   const nlohmann::json stats = {
@@ -148,6 +164,10 @@ void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
       {"late_cycles", s.late_cycles},
       {"max_wakeup_lateness_us", s.max_wakeup_lateness_us},
       {"safe_state_entries", s.safe_state_entries},
+      {"schedule_resyncs", s.schedule_resyncs},
+      {"skipped_periods", s.skipped_periods},
+      {"stepped_down", s.stepped_down},
+      {"overloaded", s.overloaded},
       {"round_trip_median_us", s.round_trip_median_us},
       {"round_trip_p99_us", s.round_trip_p99_us},
       {"round_trip_max_us", s.round_trip_max_us},
@@ -177,6 +197,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     joint::RosMirrorOptions ros;
     std::string ros_qos_file;
     std::string ros_profile{"ros2_mirror"};
+    StallCliOptions stall;
   };
   auto st = std::make_shared<State>();
   st->ros_qos_file = DefaultConfigDir() + "/qos/ros2_mirror.xml";
@@ -242,6 +263,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--ros-profile", st->ros_profile,
                   "mirror profile NAME: selects the data writer profile NAME_writer")
       ->capture_default_str();
+  AddStallOptions(*cmd, st->stall);
 
   list.push_back({cmd, [st](spdlog::logger& log) {
                     joint::JointNodeOptions o;
@@ -262,6 +284,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     o.startup_timeout_s = st->startup_timeout_s;
                     o.qos = LoadQosOrConfigError(st->node, true, true);
                     o.ros = WithMirrorQos(st->ros, o.scenario, st->ros_qos_file, st->ros_profile);
+                    o.inject_stall = st->stall.ToInjection();
                     ApplyRealtimePriority(st->rt_priority, log);
                     dds::ShutdownSignal shutdown;
                     const joint::JointRunSummary s = joint::RunJointNode(
@@ -280,6 +303,11 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                         static_cast<unsigned long long>(s.safe_state_entries));
                     std::fflush(stdout);
                     if (!st->stats_file.empty()) WriteJointStats(st->stats_file, o, s);
+                    if (s.overloaded) {
+                      log.error("joint {}: stopped by overload: this machine could not keep "
+                                "the servo period (see the OVERLOAD lines above)",
+                                o.lane);
+                    }
                     // Stopped by a signal is a clean exit; a lost lockstep peer is not.
                     if (s.completed || shutdown.requested()) return kExitOk;
                     return kExitRuntime;
@@ -299,6 +327,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     int diagnostics_readers{0};
     std::string record_dir;
     int rt_priority{0};
+    StallCliOptions stall;
   };
   auto st = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
@@ -341,8 +370,10 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
+  AddStallOptions(*cmd, st->stall);
   list.push_back({cmd, [st](spdlog::logger& log) {
                     controller::ControllerNodeOptions o;
+                    o.inject_stall = st->stall.ToInjection();
                     o.record_dir = st->record_dir;
                     o.scenario = core::LoadScenarioFile(st->node.config_file);
                     OverrideDuration(o.scenario, st->duration_s);
@@ -382,11 +413,13 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                         o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
                     std::printf(
                         "control %s (%s): %s; answered %llu, skipped %llu, rejected "
-                        "inputs %llu\n",
+                        "inputs %llu, limited %llu, restarts %llu\n",
                         o.lane.c_str(), type.c_str(), s.stop_reason.c_str(),
                         static_cast<unsigned long long>(s.answered_states),
                         static_cast<unsigned long long>(s.skipped_states),
-                        static_cast<unsigned long long>(s.rejected_inputs));
+                        static_cast<unsigned long long>(s.rejected_inputs),
+                        static_cast<unsigned long long>(s.clamped_commands),
+                        static_cast<unsigned long long>(s.joint_restarts));
                     std::fflush(stdout);
                     return kExitOk;
                   }});

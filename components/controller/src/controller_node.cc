@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <thread>
 
+#include "stiction/controller/lane_controller.h"
 #include "stiction/dds/clock.h"
 #include "stiction/dds/participant.h"
 #include "stiction/dds/reader.h"
@@ -24,12 +26,13 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   using wire::TorqueCommand;
 
   options.scenario.Validate();
-  const core::Trajectory trajectory(options.scenario.trajectory);
-  std::unique_ptr<core::Compensator> compensator = core::MakeCompensator(options.compensator);
   const double ts = options.scenario.servo_period_s;
   const std::uint64_t cycles = options.scenario.Cycles();
+  LaneController lane(core::MakeCompensator(options.compensator), options.scenario.trajectory, ts,
+                      cycles, options.scenario.joint.torque_limit_nm, options.recovery);
   const std::uint32_t lane_id = dds::LaneId(options.lane);
   const dds::LaneTopics topics = dds::LaneTopicsFor(options.lane, options.topic_suffix);
+  const std::string compensator_type = lane.compensator().type();
 
   dds::Participant participant(
       {options.domain_id, options.qos.participant_profile, "", options.drop_data_percent}, log);
@@ -48,81 +51,81 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     recorded_commands.reserve(cycles);
     recorded_diagnostics.reserve(cycles);
   }
-  bool have_previous = false;
-  std::uint64_t previous = 0;
   std::atomic<bool> completed{false};
   std::atomic<std::int64_t> last_state_ns{dds::SteadyClockNs()};
-  // Set by the main thread when the joint is lost; a state with an older
-  // sequence number after that is a restarted joint (see below).
-  std::atomic<bool> joint_lost{false};
   std::atomic<bool> seen_state{false};  // a joint state of this lane arrived
+  std::atomic<std::uint64_t> last_answered{0};
+  // --inject-stall-ms: the answering thread sleeps once, at the first state at
+  // or after inject_stall.at_s (a stalled machine, reproducible in one run).
+  bool stall_pending = options.inject_stall.active();
   // The state is answered on the Fast DDS delivery thread, the moment it
   // arrives (no hand-off to another thread: one wake-up less per cycle). The
   // mutex only orders the callback against the final read of the summary.
   std::mutex answering;
 
-  const auto handle = [&](const JointState& s) {
-    if (have_previous && s.lane_id() == lane_id && s.sequence() == previous &&
-        summary.answered_states > 0) {
-      // The joint resent a state it got no answer for: repeat the answer
-      // (recomputing would advance the compensator's state a second time).
-      command_writer.Write(command);
-      diagnostics_writer.Write(diagnostics);
-      ++summary.repeated_answers;
-      return;
-    }
-    if (s.lane_id() == lane_id && have_previous && s.sequence() < previous && joint_lost.load()) {
-      // The joint was lost and one is back from an earlier cycle: a new run.
-      // Start over as for the first state (ė must not difference across it).
-      compensator->Reset();
-      have_previous = false;
-      ++summary.joint_restarts;
-      joint_lost.store(false);
-    }
-    if (s.lane_id() != lane_id || (have_previous && s.sequence() <= previous)) {
+  const auto handle = [&](const JointState& s, std::uint64_t source_id) {
+    if (s.lane_id() != lane_id) {
       ++summary.ignored_states;
       return;
     }
-    const std::uint64_t k = s.sequence();
-    if (k >= cycles) {
-      summary.completed = true;
-      return;
+    if (stall_pending && static_cast<double>(s.sequence()) * ts >= options.inject_stall.at_s) {
+      stall_pending = false;
+      log->warn("lane {}: injected stall of {:.0f} ms at state {}", options.lane,
+                options.inject_stall.duration_s * 1e3, s.sequence());
+      std::this_thread::sleep_for(std::chrono::duration<double>(options.inject_stall.duration_s));
     }
-    // Time between the states we answer: one period, or more if states were
-    // missed (real time) — ė must be a difference over the real interval.
-    const std::uint64_t gap = have_previous ? k - previous : 1;
-    if (gap > 1) summary.skipped_states += gap - 1;
-    previous = k;
-    have_previous = true;
-
-    core::ControlInput input;
-    input.desired = trajectory.At(static_cast<double>(k) * ts);
-    input.measured_position_rad = s.measured_position_rad();
+    LaneStateSample sample;
+    sample.sequence = s.sequence();
+    sample.measured_position_rad = s.measured_position_rad();
+    sample.safe_state = (s.fault_flags() & wire::kFaultSafeState) != 0;
+    sample.torque_saturated = (s.fault_flags() & wire::kFaultTorqueSaturated) != 0;
+    sample.command_rejected = (s.fault_flags() & wire::kFaultCommandRejectedLastCycle) != 0;
+    sample.source_id = source_id;
+    const std::uint64_t restarts_before = lane.counters().restarts;
     const std::int64_t start = dds::SteadyClockNs();
-    const core::ControlOutput out = compensator->Update(input, static_cast<double>(gap) * ts);
+    const LaneAnswer answer = lane.Update(sample);
     const std::int64_t stop = dds::SteadyClockNs();
-
+    if (lane.counters().restarts != restarts_before) {
+      log->warn("lane {}: a new joint run (state {} from another writer): compensator reset",
+                options.lane, s.sequence());
+    }
+    switch (answer.action) {
+      case LaneAction::kIgnore:
+        return;
+      case LaneAction::kFinished:
+        summary.completed = true;
+        return;
+      case LaneAction::kRepeat:
+        // The joint resent a state it got no answer for: repeat the answer
+        // (recomputing would advance the compensator's state a second time).
+        command_writer.Write(command);
+        diagnostics_writer.Write(diagnostics);
+        return;
+      case LaneAction::kAnswer:
+        break;
+    }
+    const std::uint64_t k = answer.answers_sequence;
     command.answers_sequence(k);
     command.lane_id(lane_id);
-    command.torque_nm(out.torque_nm);
+    command.torque_nm(answer.torque_nm);
     command.source_stamp_ns(stop);
     command_writer.Write(command);
 
     diagnostics.answers_sequence(k);
     diagnostics.lane_id(lane_id);
-    diagnostics.friction_estimate_nm(out.friction_estimate_nm);
-    diagnostics.filtered_error_rad_s(out.filtered_error_rad_s);
-    diagnostics.weight_norm(out.weight_norm);
-    diagnostics.desired_position_rad(input.desired.position_rad);
-    diagnostics.desired_velocity_rad_s(input.desired.velocity_rad_s);
+    diagnostics.friction_estimate_nm(answer.output.friction_estimate_nm);
+    diagnostics.filtered_error_rad_s(answer.output.filtered_error_rad_s);
+    diagnostics.weight_norm(answer.output.weight_norm);
+    diagnostics.desired_position_rad(answer.desired.position_rad);
+    diagnostics.desired_velocity_rad_s(answer.desired.velocity_rad_s);
     diagnostics.compute_time_ns(static_cast<double>(stop - start));
-    diagnostics.rejected_inputs(compensator->rejected_inputs());
+    diagnostics.rejected_inputs(lane.compensator().rejected_inputs());
     diagnostics_writer.Write(diagnostics);
     if (recording && recorded_commands.size() < recorded_commands.capacity()) {
       recorded_commands.push_back(command);
       recorded_diagnostics.push_back(diagnostics);
     }
-    ++summary.answered_states;
+    last_answered.store(k);
   };
 
   // The state reader is created only when every reader that must see the
@@ -139,10 +142,10 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   dds::ReaderOptions reader_options;
   reader_options.profile = options.qos.reader_profile;
   reader_options.mode = dds::ReceiveMode::kCallback;
-  reader_options.on_sample = [&](const void* sample) {
+  reader_options.on_sample = [&](const void* sample, std::uint64_t source_id) {
     std::lock_guard<std::mutex> lock(answering);
     if (completed.load()) return;
-    handle(*static_cast<const JointState*>(sample));
+    handle(*static_cast<const JointState*>(sample), source_id);
     last_state_ns.store(dds::SteadyClockNs());
     seen_state.store(true);
     if (summary.completed) completed.store(true);
@@ -151,7 +154,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
                                                        reader_options);
 
   log->info("lane {}: {} controller up on domain {}, waiting for the joint", options.lane,
-            compensator->type(), options.domain_id);
+            compensator_type, options.domain_id);
   if (!state_reader.WaitForWriters(1, startup_timeout)) {
     throw dds::DdsError("lane " + options.lane + ": no joint matched within " +
                         std::to_string(options.startup_timeout_s) + " s");
@@ -161,8 +164,9 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   // The joint is lost when its state writer loses liveliness (lease of the
   // QoS profile, 50 ms in control_loop.xml) or no state came for
   // joint_silence_s. The controller then idles — nothing to answer, the main
-  // thread sleeps in bounded waits — and answers again when a joint is back
-  // (a restarted joint from its first state on), or exits after idle_exit_s.
+  // thread sleeps in bounded waits — and answers again when a joint is back,
+  // or exits after idle_exit_s. A restarted joint is recognised by
+  // LaneController from its new writer, whatever this thread has noticed.
   bool lost = false;
   while (!shutdown.requested() && !completed.load()) {
     shutdown.WaitFor(std::chrono::milliseconds(50), std::chrono::milliseconds(10));
@@ -182,18 +186,12 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     if (quiet_s < 0.1 && !liveliness_lost) {
       if (lost) log->warn("lane {}: joint is back", options.lane);
       lost = false;
-      joint_lost.store(false);  // (a restarted joint was seen by its first state)
       continue;
     }
     if (!lost && (liveliness_lost || quiet_s > options.joint_silence_s)) {
       lost = true;
-      joint_lost.store(true);
       ++summary.joint_losses;
-      std::uint64_t last_seen = 0;
-      {
-        std::lock_guard<std::mutex> lock(answering);
-        last_seen = previous;
-      }
+      const std::uint64_t last_seen = last_answered.load();
       log->warn("lane {}: joint lost ({}; no state for {:.3f} s, last {}); idling", options.lane,
                 liveliness_lost ? "liveliness lost" : "silent", quiet_s, last_seen);
     }
@@ -207,7 +205,16 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   if (summary.stop_reason.empty()) {
     summary.stop_reason = summary.completed ? "joint finished" : "shutdown requested";
   }
-  summary.rejected_inputs = compensator->rejected_inputs();
+  const LaneControllerCounters& lc = lane.counters();
+  summary.answered_states = lc.answered;
+  summary.skipped_states = lc.skipped;
+  summary.ignored_states += lc.ignored;
+  summary.repeated_answers = lc.repeated;
+  summary.joint_restarts = lc.restarts;
+  summary.clamped_commands = lc.clamped;
+  summary.not_applied_states = lc.not_applied;
+  summary.safe_state_reentries = lc.reentries;
+  summary.rejected_inputs = lane.compensator().rejected_inputs();
   const dds::InjectedLoss loss = participant.injected_loss();
   summary.transport_data_messages = loss.data_messages;
   summary.transport_dropped_messages = loss.dropped_messages;
@@ -225,10 +232,12 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   diagnostics_writer.entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   log->info(
       "lane {}: controller stopped ({}): answered {}, repeated {}, skipped {}, ignored "
-      "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s)",
+      "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s), limited to the "
+      "torque limit {}, not applied {} (safe-state entries seen {})",
       options.lane, summary.stop_reason, summary.answered_states, summary.repeated_answers,
       summary.skipped_states, summary.ignored_states, summary.rejected_inputs, summary.joint_losses,
-      summary.joint_restarts);
+      summary.joint_restarts, summary.clamped_commands, summary.not_applied_states,
+      summary.safe_state_reentries);
   return summary;
 }
 

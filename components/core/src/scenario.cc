@@ -91,6 +91,8 @@ LaneResult RunLane(const ScenarioParams& scenario, const LaneSpec& lane,
     input.desired = trajectory.At(t);
     input.measured_position_rad = plant.MeasurePosition();
     const JointState before = plant.state();
+    // In process every command is applied; the plant says whether it clipped.
+    input.previous.saturated = before.torque_saturated;
 
     double step_ns = std::numeric_limits<double>::quiet_NaN();
     ControlOutput out;

@@ -125,7 +125,12 @@ void SrwnnNetwork::Reset() {
 }
 
 void SrwnnNetwork::set_weights(const std::vector<double>& weights) {
-  if (weights.size() == weights_.size()) weights_ = weights;
+  if (weights.size() != weights_.size()) {
+    throw ValidationError("weights", "weights has " + std::to_string(weights.size()) +
+                                         " values; the network has " +
+                                         std::to_string(weights_.size()) + " product nodes");
+  }
+  weights_ = weights;
 }
 
 double SrwnnNetwork::Forward(const double* x) {
@@ -207,8 +212,10 @@ ControlOutput SrwnnCompensator::Update(const ControlInput& input, double servo_p
   error_.Update(input.desired.position_rad, input.measured_position_rad, servo_period_s);
   const double r = error_.filtered_error_rad_s();
 
-  // The weight law runs on the previous cycle's data (Φ(k−1), r(k−1)).
-  if (has_previous_) {
+  // The weight law runs on the previous cycle's data (Φ(k−1), r(k−1)), and
+  // only if the output of that cycle reached the joint unclipped: this
+  // state's flags say what happened to it.
+  if (has_previous_ && input.previous.adaptation_valid()) {
     network_.AdaptWeights(previous_filtered_error_, servo_period_s);
     network_.AdaptWavelets(previous_filtered_error_, servo_period_s);
   }

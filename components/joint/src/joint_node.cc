@@ -1,5 +1,7 @@
 #include "stiction/joint/joint_node.h"
 
+#include <dirent.h>
+#include <sched.h>
 #include <stiction/wire/stictionPubSubTypes.h>
 #include <time.h>
 
@@ -7,7 +9,9 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "stiction/core/errors.h"
@@ -234,6 +238,58 @@ class LockstepDriver {
   std::vector<float> round_trips_us_;
 };
 
+// Leaves SCHED_FIFO for SCHED_OTHER on every thread of this process (Fast
+// DDS's own threads inherited the policy at creation). Returns whether any
+// thread was real-time.
+bool LeaveRealtimeScheduling() {
+  bool any = false;
+  DIR* tasks = opendir("/proc/self/task");
+  if (tasks == nullptr) return false;
+  while (const dirent* entry = readdir(tasks)) {
+    const pid_t tid = static_cast<pid_t>(std::atol(entry->d_name));
+    if (tid <= 0) continue;
+    const int policy = sched_getscheduler(tid);
+    if (policy != SCHED_FIFO && policy != SCHED_RR) continue;
+    sched_param normal{};
+    normal.sched_priority = 0;
+    if (sched_setscheduler(tid, SCHED_OTHER, &normal) == 0) any = true;
+  }
+  closedir(tasks);
+  return any;
+}
+
+// Overload: the fraction of late wake-ups over a sliding window of periods.
+class OverloadMonitor {
+ public:
+  OverloadMonitor(int window_periods, double late_fraction)
+      : window_(static_cast<std::size_t>(window_periods), 0),
+        threshold_(static_cast<std::size_t>(
+            std::ceil(late_fraction * static_cast<double>(window_periods)))) {}
+  // One period: late or not. True when the window is full and at least the
+  // threshold of its periods were late.
+  bool Add(bool late) {
+    late_in_window_ -= window_[next_];
+    window_[next_] = late ? 1 : 0;
+    late_in_window_ += window_[next_];
+    next_ = (next_ + 1) % window_.size();
+    if (filled_ < window_.size()) ++filled_;
+    return filled_ == window_.size() && late_in_window_ >= threshold_;
+  }
+  void Clear() {
+    std::fill(window_.begin(), window_.end(), 0);
+    late_in_window_ = 0;
+    filled_ = 0;
+  }
+  std::size_t late_in_window() const { return late_in_window_; }
+
+ private:
+  std::vector<unsigned char> window_;
+  std::size_t threshold_;
+  std::size_t next_{0};
+  std::size_t filled_{0};
+  std::size_t late_in_window_{0};
+};
+
 void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_writer,
                  dds::Reader<TorqueCommandPubSubType>& command_reader, dds::Waiter& waiter,
                  dds::ShutdownSignal& shutdown) {
@@ -243,23 +299,64 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
   const std::int64_t window_ns = static_cast<std::int64_t>(
       std::llround(o.answer_window_fraction * static_cast<double>(period_ns)));
   JointState state;
-  const std::int64_t start_ns = dds::SteadyClockNs();
+  std::int64_t start_ns = dds::SteadyClockNs();
   loop.gate_.StartDisarmed(start_ns);  // disarmed until the re-arm rule is met
+  bool stall_pending = o.inject_stall.active();
+  OverloadMonitor overload(o.overload_window_periods, o.overload_late_fraction);
   while (loop.sequence_ < loop.cycles_ && !shutdown.requested()) {
     // Tick k on an absolute schedule (start + k·Ts), however long the
     // previous cycle took: sample and publish state k, give the controller
     // the answer window, then apply the newest valid command over [t_k, t_k+1]
     // (zero-order hold), as a drive does with a command due within its cycle.
-    const std::int64_t tick_ns = start_ns + static_cast<std::int64_t>(loop.sequence_) * period_ns;
+    std::int64_t tick_ns = start_ns + static_cast<std::int64_t>(loop.sequence_) * period_ns;
     timespec tick{};
     tick.tv_sec = static_cast<time_t>(tick_ns / 1000000000LL);
     tick.tv_nsec = static_cast<long>(tick_ns % 1000000000LL);
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &tick, nullptr);
+    if (stall_pending && static_cast<double>(loop.sequence_) * o.scenario.servo_period_s >=
+                             o.inject_stall.at_s) {
+      stall_pending = false;
+      loop.log_->warn("lane {}: injected stall of {:.0f} ms at cycle {}", o.lane,
+                      o.inject_stall.duration_s * 1e3, loop.sequence_);
+      std::this_thread::sleep_for(std::chrono::duration<double>(o.inject_stall.duration_s));
+    }
     const std::int64_t woke_ns = dds::SteadyClockNs();
     const double lateness_us = static_cast<double>(woke_ns - tick_ns) * 1e-3;
-    if (lateness_us > 0.5 * static_cast<double>(period_ns) * 1e-3) ++loop.summary_.late_cycles;
+    const bool late = lateness_us > 0.5 * static_cast<double>(period_ns) * 1e-3;
+    if (late) ++loop.summary_.late_cycles;
     loop.summary_.max_wakeup_lateness_us =
         std::max(loop.summary_.max_wakeup_lateness_us, lateness_us);
+    if (woke_ns - tick_ns > static_cast<std::int64_t>(o.max_catch_up_periods) * period_ns) {
+      // The process stood still (a stall, a stop): the backlog is not raced
+      // through at full speed; the schedule restarts now.
+      const std::int64_t behind = (woke_ns - tick_ns) / period_ns;
+      ++loop.summary_.schedule_resyncs;
+      loop.summary_.skipped_periods += static_cast<std::uint64_t>(behind);
+      loop.log_->warn("lane {}: {} periods behind schedule at cycle {}: re-based on the present",
+                      o.lane, behind, loop.sequence_);
+      start_ns = woke_ns - static_cast<std::int64_t>(loop.sequence_) * period_ns;
+      tick_ns = woke_ns;
+    }
+    if (overload.Add(late)) {
+      if (!loop.summary_.stepped_down) {
+        loop.summary_.stepped_down = true;
+        const bool was_realtime = LeaveRealtimeScheduling();
+        loop.log_->error(
+            "lane {}: OVERLOAD at cycle {}: {} of the last {} wake-ups were late; {}", o.lane,
+            loop.sequence_, overload.late_in_window(), o.overload_window_periods,
+            was_realtime ? "left SCHED_FIFO (the machine stays usable), going on"
+                         : "going on at normal priority");
+        overload.Clear();
+      } else {
+        loop.summary_.overloaded = true;
+        loop.log_->error(
+            "lane {}: OVERLOAD at cycle {}: {} of the last {} wake-ups late again; stopping "
+            "(this machine cannot keep a {:.3f} ms period for this many lanes)",
+            o.lane, loop.sequence_, overload.late_in_window(), o.overload_window_periods,
+            o.scenario.servo_period_s * 1e3);
+        break;
+      }
+    }
 
     loop.FillState(state);
     const std::int64_t write_start_ns = dds::SteadyClockNs();
@@ -307,7 +404,9 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
     loop.Publish(state_writer, state);
   }
   loop.summary_.completed = loop.sequence_ >= loop.cycles_;
-  loop.summary_.stop_reason = loop.summary_.completed ? "duration simulated" : "shutdown requested";
+  loop.summary_.stop_reason = loop.summary_.completed    ? "duration simulated"
+                              : loop.summary_.overloaded ? "overload"
+                                                         : "shutdown requested";
 }
 
 }  // namespace
@@ -318,9 +417,13 @@ const char* TimingModeName(TimingMode mode) {
 
 void SafetyParams::Validate() const {
   if (!(command_timeout_s > 0.0) || !std::isfinite(command_timeout_s)) {
-    throw core::ConfigError("--command-timeout-ms must be > 0");
+    throw core::ConfigError("safety.command_timeout_s = " + std::to_string(command_timeout_s) +
+                            " must be > 0");
   }
-  if (rearm_after_commands < 1) throw core::ConfigError("--rearm-after must be >= 1");
+  if (rearm_after_commands < 1) {
+    throw core::ConfigError("safety.rearm_after_commands = " +
+                            std::to_string(rearm_after_commands) + " must be >= 1");
+  }
 }
 
 JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSignal& shutdown,
@@ -356,7 +459,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
     lockstep = std::make_unique<LockstepDriver>(loop, state_writer);
     reader_options.mode = dds::ReceiveMode::kCallback;
     LockstepDriver* driver = lockstep.get();
-    reader_options.on_sample = [driver](const void* sample) {
+    reader_options.on_sample = [driver](const void* sample, std::uint64_t /*source_id*/) {
       driver->OnCommand(*static_cast<const TorqueCommand*>(sample));
     };
   } else {
@@ -421,9 +524,11 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   const JointRunSummary& s = loop.summary_;
   log->info(
       "lane {}: joint stopped ({}) after {} cycles: applied {}, late {}, missing {}, "
-      "rejected {}, late wake-ups {}, safe-state entries {}, longest state write {:.0f} us",
+      "rejected {}, late wake-ups {}, safe-state entries {}, longest state write {:.0f} us, "
+      "schedule re-based {} time(s) ({} periods){}",
       options.lane, s.stop_reason, s.cycles, s.applied_commands, s.late_commands,
-      s.missing_commands, s.rejected_commands, s.late_cycles, s.safe_state_entries, s.max_write_us);
+      s.missing_commands, s.rejected_commands, s.late_cycles, s.safe_state_entries, s.max_write_us,
+      s.schedule_resyncs, s.skipped_periods, s.stepped_down ? ", left SCHED_FIFO (overload)" : "");
   return loop.summary_;
 }
 

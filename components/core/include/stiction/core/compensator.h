@@ -9,11 +9,30 @@
 
 namespace stiction::core {
 
-/// What a compensator sees each servo cycle: the setpoint and the measured
-/// position (position-only feedback; velocity is never measured).
+/// What the joint did with the compensator's previous output: the fault flags
+/// of the state that follows it (in process: the plant's own flags).
+///
+/// An adaptive law must know this. The paper's Lyapunov argument for
+/// dŴ/dt = λ·v_p·r assumes that the commanded torque is the applied one, so
+/// that r is driven by the network's estimation error f − f̂. When the output
+/// is not applied (the joint is in its safe state or not yet armed, or the
+/// command was rejected) or is clipped at the torque limit, r grows for
+/// reasons f̂ cannot change, and integrating it winds the weights up (see
+/// DESIGN.md, "Recovery").
+struct Actuation {
+  bool applied{true};     // false: safe state, not armed, or the command was rejected
+  bool saturated{false};  // the command was clipped at the torque limit
+  /// Whether the adaptive law may integrate this cycle's data.
+  bool adaptation_valid() const { return applied && !saturated; }
+};
+
+/// What a compensator sees each servo cycle: the setpoint, the measured
+/// position (position-only feedback; velocity is never measured) and what the
+/// joint did with the previous output.
 struct ControlInput {
   Setpoint desired;
   double measured_position_rad{0.0};
+  Actuation previous;
 };
 
 /// What it computes.
@@ -66,7 +85,6 @@ class Compensator {
   virtual void Reset() = 0;
   /// "pd", "srwnn", "model".
   virtual const char* type() const = 0;
-  virtual bool has_weights() const { return false; }
   std::uint64_t rejected_inputs() const { return rejected_inputs_; }
 
  protected:

@@ -96,7 +96,8 @@ class SrwnnNetwork {
   const std::vector<double>& wavelet_outputs() const { return phi_; }
   const std::vector<double>& product_outputs() const { return products_; }
   const SrwnnNetworkParams& params() const { return net_; }
-  /// Overrides the weights (tests, warm starts). Size must match.
+  /// Overrides the weights (tests, warm starts). Throws ValidationError if
+  /// the size is not product_nodes.
   void set_weights(const std::vector<double>& weights);
   void Reset();
 
@@ -116,14 +117,16 @@ class SrwnnNetwork {
 };
 
 /// The SRWNN compensator: τ = f̂ + kv·r − β, f̂ the network output,
-/// β = −εN·sgn(r) (see RobustTermParams).
+/// β = −εN·sgn(r) (see RobustTermParams). The weight (and wavelet) laws run
+/// only on cycles whose previous output the joint applied unclipped
+/// (ControlInput::previous.adaptation_valid()); otherwise the weights are
+/// frozen while the forward pass and the feedback go on.
 class SrwnnCompensator final : public Compensator {
  public:
   explicit SrwnnCompensator(const SrwnnParams& params);
   ControlOutput Update(const ControlInput& input, double servo_period_s) override;
   void Reset() override;
   const char* type() const override { return "srwnn"; }
-  bool has_weights() const override { return true; }
   const SrwnnNetwork& network() const { return network_; }
 
  private:

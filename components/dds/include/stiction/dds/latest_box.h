@@ -44,9 +44,17 @@ class LatestBox {
 
   /// Copies the newest sample into `out` only if it is newer than the one the
   /// previous successful Take() returned; returns whether it did. Samples Set()
-  /// in between are skipped (only the newest is kept). Meant for one consumer.
+  /// in between are skipped (only the newest is kept). Meant for one consumer,
+  /// the control loop: it never waits for the lock. If the listener holds it
+  /// (a Set() in progress), Take() returns false at once, as realtime_tools'
+  /// RealtimeBuffer does; the sample being Set() is there on the next call
+  /// (the listener's GuardCondition wakes the loop's Waiter after Set()).
   bool Take(T& out) noexcept {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) {
+      ++contended_takes_;
+      return false;
+    }
     if (version_ == taken_version_) {
       return false;
     }
@@ -54,6 +62,9 @@ class LatestBox {
     taken_version_ = version_;
     return true;
   }
+
+  /// Take() calls that found the lock held by Set() (returned nothing).
+  std::uint64_t contended_takes() const noexcept { return contended_takes_; }
 
   /// Number of Set() calls so far (0: empty).
   std::uint64_t version() const noexcept {
@@ -66,6 +77,7 @@ class LatestBox {
   T value_{};
   std::uint64_t version_{0};        // Set() count
   std::uint64_t taken_version_{0};  // version_ at the last successful Take()
+  std::uint64_t contended_takes_{0};  // consumer's own count (only Take() writes it)
 };
 
 }  // namespace stiction::dds

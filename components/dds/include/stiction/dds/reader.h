@@ -45,9 +45,21 @@ struct ReaderOptions {
   /// Optional hook for status events (see EndpointEventHook).
   EndpointEventHook on_event;
   /// kCallback mode: called for each valid sample, in order, on the delivery
-  /// thread.
-  std::function<void(const void* sample)> on_sample;
+  /// thread, with the SourceId() of the writer that sent it.
+  std::function<void(const void* sample, std::uint64_t source_id)> on_sample;
 };
+
+/// A 64-bit identity of the writer that sent a sample (FNV-1a of its
+/// publication handle, the writer's GUID): a restarted peer has a new one.
+/// Never 0 for a valid handle.
+inline std::uint64_t SourceId(const eprosima::fastdds::dds::SampleInfo& info) noexcept {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (std::size_t i = 0; i < 16; ++i) {  // the 16 octets of the GUID
+    hash ^= static_cast<std::uint8_t>(info.publication_handle.value[i]);
+    hash *= 1099511628211ULL;
+  }
+  return hash == 0 ? 1 : hash;
+}
 
 /// Reader listener that, on top of the status counters, takes each new valid
 /// sample into a LatestBox and triggers a GuardCondition (so a Waiter can wake
@@ -65,7 +77,7 @@ class LatestSampleListener : public ReaderStatusListener {
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
         if (on_sample_) {
-          on_sample_(&sample);
+          on_sample_(&sample, SourceId(info));
           counters_.samples_received.fetch_add(1);
           continue;
         }
@@ -80,12 +92,14 @@ class LatestSampleListener : public ReaderStatusListener {
   }
 
   LatestBox<Sample>& box() noexcept { return box_; }
-  void set_on_sample(std::function<void(const void*)> f) { on_sample_ = std::move(f); }
+  void set_on_sample(std::function<void(const void*, std::uint64_t)> f) {
+    on_sample_ = std::move(f);
+  }
   eprosima::fastdds::dds::GuardCondition& new_sample_condition() noexcept { return new_sample_; }
 
  private:
   LatestBox<Sample> box_;
-  std::function<void(const void*)> on_sample_;  // kCallback mode
+  std::function<void(const void*, std::uint64_t)> on_sample_;  // kCallback mode
   eprosima::fastdds::dds::GuardCondition new_sample_;
 };
 

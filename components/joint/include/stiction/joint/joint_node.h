@@ -7,6 +7,7 @@
 #include <string>
 
 #include "stiction/core/scenario.h"
+#include "stiction/dds/fault_injection.h"
 #include "stiction/dds/lane_topics.h"
 #include "stiction/dds/shutdown_signal.h"
 #include "stiction/joint/ros_joint_states.h"
@@ -60,6 +61,17 @@ struct JointNodeOptions {
   /// The ROS 2 mirror (rate 0: off). Its stamp clock follows the mode:
   /// simulated time in lockstep, the system clock in real time.
   RosMirrorOptions ros;
+  /// Real time: behind schedule by more than this many periods (a stalled
+  /// process), the loop does not race through the backlog; it re-bases its
+  /// schedule on the present (the simulated joint pauses with its process).
+  int max_catch_up_periods{20};
+  /// Real time: overload is a late wake-up fraction of at least this over the
+  /// last overload_window_periods. The first time, the node leaves
+  /// SCHED_FIFO (every thread of the process) and goes on; the second time it
+  /// stops (stop_reason "overload", JointRunSummary::overloaded).
+  double overload_late_fraction{0.5};
+  int overload_window_periods{1000};
+  dds::StallInjection inject_stall;  // the loop thread stalls once
 };
 
 /// What the run ended with (also printed by `stiction joint`).
@@ -83,6 +95,10 @@ struct JointRunSummary {
   /// late commands).
   std::uint64_t transport_data_messages{0};
   std::uint64_t transport_dropped_messages{0};
+  std::uint64_t schedule_resyncs{0};   // real time: backlogs dropped (see max_catch_up_periods)
+  std::uint64_t skipped_periods{0};    // ... periods of wall time they held
+  bool stepped_down{false};            // left SCHED_FIFO after an overload
+  bool overloaded{false};              // stopped: could not keep the period
   bool completed{false};  // ran the whole duration
   std::string stop_reason;
 };

@@ -1,0 +1,123 @@
+#pragma once
+
+// One lane's controller without DDS (the split of ros2_control's
+// controllers): a compensator, the trajectory it tracks, and the rules for
+// answering the joint's states — repeats, restarts of the joint, the torque
+// limit, and the bumpless re-entry after the joint's safe state. The DDS node
+// maps wire samples to LaneStateSample and publishes what Update() returns;
+// the unit tests drive it with plain values.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "stiction/core/compensator.h"
+#include "stiction/core/trajectory.h"
+
+namespace stiction::controller {
+
+/// What the controller reads of one joint state (wire::JointState, mapped by
+/// the node).
+struct LaneStateSample {
+  std::uint64_t sequence{0};           // servo cycle k
+  double measured_position_rad{0.0};   // θm(k) [rad]
+  bool safe_state{false};              // the joint applies zero torque (safe or not armed)
+  bool torque_saturated{false};        // the joint clipped the previous command
+  bool command_rejected{false};        // the joint's gate rejected the previous command
+  /// Which joint run sent the state (a hash of its DDS writer's GUID): a new
+  /// source is a restarted joint. 0: unknown.
+  std::uint64_t source_id{0};
+};
+
+/// Re-entry after the joint's safe state (bumpless transfer). While the joint
+/// applies nothing, the reference the compensator sees is re-seeded onto the
+/// joint, θr = θm (so e = 0, ė = 0, no stale error rate and nothing for the
+/// adaptive law to integrate). Once the joint applies commands again, the
+/// offset θr − θd decays as exp(−t/τ), never faster than max_rate_rad_s, so
+/// the PD-type term brings the joint back to θd along a smooth path instead
+/// of with a torque step kv·Λ·e.
+struct RecoveryParams {
+  double time_constant_s{0.15};  // τ [s]
+  double max_rate_rad_s{0.2};    // bound on |d(θr − θd)/dt| [rad/s]
+  /// Throws core::ValidationError naming `prefix.<field>`.
+  void Validate(const std::string& prefix = "recovery") const;
+};
+
+/// What Update() asks the node to do with a state.
+enum class LaneAction {
+  kIgnore,    // another run's or an out-of-order state: nothing to send
+  kAnswer,    // a new command (and diagnostics) answering the state
+  kRepeat,    // the joint resent a state already answered: resend the answer
+  kFinished,  // the joint's final state (sequence == cycles): the run is over
+};
+
+struct LaneAnswer {
+  LaneAction action{LaneAction::kIgnore};
+  std::uint64_t answers_sequence{0};
+  double torque_nm{0.0};         // τ sent, within ±torque_limit_nm [N·m]
+  core::ControlOutput output;    // the compensator's output (τ before the limit)
+  core::Setpoint desired;        // θd(k·Ts) of the trajectory
+  core::Setpoint reference;      // what the compensator tracked (θd, or the re-entry path)
+  bool clamped{false};           // |output.torque_nm| was beyond the limit
+};
+
+struct LaneControllerCounters {
+  std::uint64_t answered{0};
+  std::uint64_t skipped{0};        // states superseded before they were seen (gaps)
+  std::uint64_t ignored{0};        // out of order, or from a replaced joint run
+  std::uint64_t repeated{0};       // resent answers
+  std::uint64_t restarts{0};       // a new joint run was detected (compensator reset)
+  std::uint64_t clamped{0};        // answers limited to the torque limit
+  std::uint64_t not_applied{0};    // states saying the previous output was not applied
+  std::uint64_t reentries{0};      // safe state → applying again
+};
+
+class LaneController {
+ public:
+  /// `torque_limit_nm` is the joint's: commands are limited to it, and a
+  /// limited command counts as saturated for the adaptive law. Throws
+  /// core::ValidationError on bad parameters.
+  LaneController(std::unique_ptr<core::Compensator> compensator,
+                 const core::TrajectoryParams& trajectory, double servo_period_s,
+                 std::uint64_t cycles, double torque_limit_nm, const RecoveryParams& recovery);
+
+  /// Decides what to do with state `s`, and for a new state runs the
+  /// compensator once. Never throws, never allocates.
+  LaneAnswer Update(const LaneStateSample& s);
+
+  /// The answer last sent (what a kRepeat resends).
+  const LaneAnswer& last_answer() const { return last_; }
+  const LaneControllerCounters& counters() const { return counters_; }
+  const core::Compensator& compensator() const { return *compensator_; }
+  /// True while the reference follows the re-entry path (θr ≠ θd).
+  bool recovering() const { return recovering_; }
+  /// θr − θd [rad].
+  double reference_offset_rad() const { return offset_rad_; }
+
+ private:
+  core::Setpoint Reference(const core::Setpoint& desired, const LaneStateSample& s, double dt_s);
+  void StartRun(std::uint64_t source_id);
+
+  std::unique_ptr<core::Compensator> compensator_;
+  core::Trajectory trajectory_;
+  double servo_period_s_;
+  std::uint64_t cycles_;
+  double torque_limit_nm_;
+  RecoveryParams recovery_;
+
+  bool have_previous_{false};
+  std::uint64_t previous_{0};
+  std::uint64_t source_id_{0};
+  std::array<std::uint64_t, 4> retired_sources_{};  // runs replaced by a restart
+  std::size_t next_retired_{0};
+  bool clamped_last_{false};
+  bool recovering_{false};
+  bool was_safe_{false};
+  double offset_rad_{0.0};
+  double offset_rate_rad_s_{0.0};
+  LaneAnswer last_;
+  LaneControllerCounters counters_;
+};
+
+}  // namespace stiction::controller

@@ -1,0 +1,140 @@
+#include "stiction/controller/lane_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stiction/core/validate.h"
+
+namespace stiction::controller {
+
+void RecoveryParams::Validate(const std::string& prefix) const {
+  core::RequirePositive(core::JoinKey(prefix, "time_constant_s"), time_constant_s);
+  core::RequirePositive(core::JoinKey(prefix, "max_rate_rad_s"), max_rate_rad_s);
+}
+
+LaneController::LaneController(std::unique_ptr<core::Compensator> compensator,
+                               const core::TrajectoryParams& trajectory, double servo_period_s,
+                               std::uint64_t cycles, double torque_limit_nm,
+                               const RecoveryParams& recovery)
+    : compensator_(std::move(compensator)),
+      trajectory_(trajectory),
+      servo_period_s_(servo_period_s),
+      cycles_(cycles),
+      torque_limit_nm_(torque_limit_nm),
+      recovery_(recovery) {
+  recovery_.Validate();
+  core::RequirePositive("servo_period_s", servo_period_s_);
+  core::RequirePositive("joint.torque_limit_nm", torque_limit_nm_);
+}
+
+void LaneController::StartRun(std::uint64_t source_id) {
+  if (source_id_ != 0) {
+    retired_sources_[next_retired_] = source_id_;
+    next_retired_ = (next_retired_ + 1) % retired_sources_.size();
+  }
+  source_id_ = source_id;
+  compensator_->Reset();
+  have_previous_ = false;
+  clamped_last_ = false;
+  recovering_ = false;
+  was_safe_ = false;
+  offset_rad_ = 0.0;
+  offset_rate_rad_s_ = 0.0;
+}
+
+core::Setpoint LaneController::Reference(const core::Setpoint& desired, const LaneStateSample& s,
+                                         double dt_s) {
+  if (s.safe_state && std::isfinite(s.measured_position_rad)) {
+    // Nothing is applied: follow the joint (e = 0), so neither the error
+    // filter nor the adaptive law accumulates an error no torque can act on.
+    recovering_ = true;
+    offset_rad_ = s.measured_position_rad - desired.position_rad;
+    offset_rate_rad_s_ = 0.0;
+  } else if (recovering_) {
+    const double decay = offset_rad_ * (1.0 - std::exp(-dt_s / recovery_.time_constant_s));
+    const double bound = recovery_.max_rate_rad_s * dt_s;
+    const double step = std::clamp(decay, -bound, bound);
+    const double next = offset_rad_ - step;
+    offset_rate_rad_s_ = (next - offset_rad_) / dt_s;
+    offset_rad_ = next;
+    if (std::abs(offset_rad_) < 1e-9) {  // back on θd: a nanoradian, far below one count
+      recovering_ = false;
+      offset_rad_ = 0.0;
+      offset_rate_rad_s_ = 0.0;
+    }
+  }
+  if (!recovering_) return desired;  // exactly θd (the lockstep runs stay bit-identical)
+  core::Setpoint reference = desired;
+  reference.position_rad += offset_rad_;
+  reference.velocity_rad_s += offset_rate_rad_s_;
+  return reference;
+}
+
+LaneAnswer LaneController::Update(const LaneStateSample& s) {
+  const bool same_source = s.source_id == source_id_;
+  if (!same_source && s.source_id != 0) {
+    if (std::find(retired_sources_.begin(), retired_sources_.end(), s.source_id) !=
+        retired_sources_.end()) {
+      ++counters_.ignored;  // a late sample of a joint run that has been replaced
+      return {};
+    }
+    if (have_previous_ || source_id_ != 0) ++counters_.restarts;
+    StartRun(s.source_id);
+  }
+  if (have_previous_ && s.sequence == previous_ && counters_.answered > 0) {
+    ++counters_.repeated;
+    LaneAnswer repeat = last_;
+    repeat.action = LaneAction::kRepeat;
+    return repeat;
+  }
+  if (have_previous_ && s.sequence < previous_) {
+    ++counters_.ignored;
+    return {};
+  }
+  const std::uint64_t k = s.sequence;
+  if (k >= cycles_) {
+    LaneAnswer finished;
+    finished.action = LaneAction::kFinished;
+    finished.answers_sequence = k;
+    return finished;
+  }
+  // ė must be a difference over the real interval: one period, or more if
+  // states were missed (real time).
+  const std::uint64_t gap = have_previous_ ? k - previous_ : 1;
+  if (gap > 1) counters_.skipped += gap - 1;
+  previous_ = k;
+  have_previous_ = true;
+  const double dt_s = static_cast<double>(gap) * servo_period_s_;
+
+  if (s.safe_state && !was_safe_) ++counters_.reentries;
+  was_safe_ = s.safe_state;
+  const bool applied = !s.safe_state && !s.command_rejected;
+  if (!applied) ++counters_.not_applied;
+
+  LaneAnswer answer;
+  answer.action = LaneAction::kAnswer;
+  answer.answers_sequence = k;
+  answer.desired = trajectory_.At(static_cast<double>(k) * servo_period_s_);
+  answer.reference = Reference(answer.desired, s, dt_s);
+
+  core::ControlInput input;
+  input.desired = answer.reference;
+  input.measured_position_rad = s.measured_position_rad;
+  input.previous.applied = applied;
+  input.previous.saturated = s.torque_saturated || clamped_last_;
+  answer.output = compensator_->Update(input, dt_s);
+
+  // Anti-windup at the limit: the joint applies at most the limit anyway, so
+  // sending more only hides saturation from the adaptive law (and beyond
+  // twice the limit the joint's gate would reject it).
+  const double torque = answer.output.torque_nm;
+  answer.clamped = std::abs(torque) > torque_limit_nm_;
+  answer.torque_nm = std::clamp(torque, -torque_limit_nm_, torque_limit_nm_);
+  clamped_last_ = answer.clamped;
+  if (answer.clamped) ++counters_.clamped;
+  ++counters_.answered;
+  last_ = answer;
+  return answer;
+}
+
+}  // namespace stiction::controller
