@@ -64,6 +64,10 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
     dds.timeout_s = options.timeout_s;
     dds.rt_priority = options.rt_priority;
     dds.drop_data_percent = options.drop_data_percent;
+    dds.joint_stall = options.joint_stall;
+    dds.control_stall = options.control_stall;
+    dds.allow_overcommit = options.allow_overcommit;
+    dds.record_wire = options.record_wire;
     if (options.on_lane_start) options.on_lane_start(0);
     const auto start = std::chrono::steady_clock::now();
     results = RunLanesOverDds(scenario, dds, out_dir, log);
@@ -92,6 +96,10 @@ void RunCompare(const CompareOptions& options, spdlog::logger& log) {
   run.timeout_s = options.timeout_s;
   run.rt_priority = options.rt_priority;
   run.drop_data_percent = options.drop_data_percent;
+  run.joint_stall = options.joint_stall;
+  run.control_stall = options.control_stall;
+  run.allow_overcommit = options.allow_overcommit;
+  run.record_wire = options.record_wire;
   run.on_lane_start = [&](std::size_t i) {
     if (options.transport != "inproc") return;
     const core::LaneSpec& lane = scenario.lanes[i];
@@ -154,6 +162,28 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
                   "DDS transports, fault injection: nodes on the UDP-only profile with Fast "
                   "DDS's test transport dropping this % of DATA messages")
       ->check(CLI::Range(0, 100));
+  auto stall_ms = std::make_shared<double>(0.0);
+  auto stall_at_s = std::make_shared<double>(0.0);
+  auto stall_node = std::make_shared<std::string>("joint");
+  cmd->add_option("--inject-stall-ms", *stall_ms,
+                  "DDS transports, fault injection: every lane's joint (or controller, see "
+                  "--inject-stall-node) stalls its loop this long once")
+      ->check(CLI::Range(0.0, 60000.0))
+      ->excludes(suite_opt);
+  cmd->add_option("--inject-stall-at-s", *stall_at_s, "... at this simulated time [s]")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(suite_opt);
+  cmd->add_option("--inject-stall-node", *stall_node, "joint | control")
+      ->check(CLI::IsMember({"joint", "control"}))
+      ->capture_default_str()
+      ->excludes(suite_opt);
+  cmd->add_flag("--allow-overcommit", options->allow_overcommit,
+                "dds-realtime: run even more lanes than the cores can hold (the nodes step "
+                "down from SCHED_FIFO, then stop, when overloaded)");
+  cmd->add_flag("!--no-recorder", options->record_wire,
+                "DDS transports: start no recorder (it checks the wire and costs about a "
+                "joint's CPU; the report comes from the nodes' own records)")
+      ->excludes(suite_opt);
   cmd->add_option("--scenarios", suite->scenarios_dir,
                   "with --suite: the directory holding suite.yaml and its scenarios")
       ->check(CLI::ExistingDirectory)
@@ -186,6 +216,12 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
                       return kExitOk;
                     }
                     if (!out_given->empty()) options->out_dir = *out_given;
+                    const dds::StallInjection stall{*stall_ms * 1e-3, *stall_at_s};
+                    if (*stall_node == "joint") {
+                      options->joint_stall = stall;
+                    } else {
+                      options->control_stall = stall;
+                    }
                     RunCompare(*options, log);
                     return kExitOk;
                   }});

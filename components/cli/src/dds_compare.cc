@@ -1,12 +1,16 @@
 #include "stiction/cli/dds_compare.h"
 
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "stiction/cli/node_options.h"
@@ -37,13 +41,53 @@ std::vector<const std::vector<double>*> IndexBySequence(const core::CsvTable& ta
   }
   for (std::uint64_t k = 0; require_all && k < expected; ++k) {
     if (rows[k] == nullptr) {
-      throw core::ConfigError("recording of lane " + lane + " is incomplete: " + topic +
+      // A run-time failure (exit 1), not bad input: the run lost samples.
+      throw std::runtime_error("recording of lane " + lane + " is incomplete: " + topic +
                               " has no sample for sequence " + std::to_string(k) + " (" +
                               table.path + ")");
     }
   }
   return rows;
 }
+
+void AppendStall(std::vector<std::string>& args, const dds::StallInjection& stall) {
+  if (!stall.active()) return;
+  args.insert(args.end(), {"--inject-stall-ms", std::to_string(stall.duration_s * 1e3),
+                           "--inject-stall-at-s", std::to_string(stall.at_s)});
+}
+
+bool LogContains(const std::string& path, const std::string& text) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// SCHED_FIFO `priority` for this thread while it lives (0: none, or not
+// permitted: the supervisor then runs at normal priority, as before).
+class SupervisorPriority {
+ public:
+  explicit SupervisorPriority(int priority) {
+    if (priority <= 0) return;
+    previous_policy_ = sched_getscheduler(0);
+    sched_getparam(0, &previous_);
+    sched_param param{};
+    param.sched_priority = priority;
+    raised_ = sched_setscheduler(0, SCHED_FIFO, &param) == 0;
+  }
+  ~SupervisorPriority() {
+    if (raised_) sched_setscheduler(0, previous_policy_, &previous_);
+  }
+  SupervisorPriority(const SupervisorPriority&) = delete;
+  SupervisorPriority& operator=(const SupervisorPriority&) = delete;
+
+ private:
+  bool raised_{false};
+  int previous_policy_{SCHED_OTHER};
+  sched_param previous_{};
+};
 
 }  // namespace
 
@@ -143,6 +187,19 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
                                ? options.timeout_s
                                : 60.0 + scenario.duration_s * (options.realtime ? 1.0 : 2.0);
 
+  if (options.realtime && !options.allow_overcommit) {
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const long lanes = static_cast<long>(scenario.lanes.size());
+    if (cores > 0 && lanes > kRealtimeLanesPerCore * cores) {
+      throw core::ConfigError(
+          "dds-realtime: " + std::to_string(lanes) + " lanes cannot keep a " +
+          std::to_string(scenario.servo_period_s * 1e3).substr(0, 5) + " ms period on " +
+          std::to_string(cores) + " cores (at most " +
+          std::to_string(kRealtimeLanesPerCore * cores) +
+          " here; see README \"Real-time capacity\"); run fewer lanes, --transport "
+          "dds-lockstep, or --allow-overcommit");
+    }
+  }
   dds::ShutdownSignal shutdown;  // Ctrl-C: stop everything we started
   ProcessGroup group;
   const std::vector<std::string> common = {"--config", scenario.source_file, "--domain",
@@ -167,7 +224,9 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
   if (rt_priority > 1) {
     recorder.insert(recorder.end(), {"--rt-priority", std::to_string(rt_priority - 1)});
   }
-  group.Start("recorder", argv(recorder), logs_dir + "/recorder.log");
+  const bool with_recorder = options.record_wire || options.lanes_from_recorder;
+  if (with_recorder) group.Start("recorder", argv(recorder), logs_dir + "/recorder.log");
+  const std::string state_readers = with_recorder ? "2" : "1";
   std::vector<std::string> priority;
   if (rt_priority > 0) priority = {"--rt-priority", std::to_string(rt_priority)};
   if (!options.qos_file.empty()) {
@@ -190,10 +249,11 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
   };
   for (const core::LaneSpec& lane : scenario.lanes) {
     std::vector<std::string> joint = {"joint",           "--lane", lane.name,  "--mode", mode,
-                                      "--state-readers", "2",      "--record", nodes_dir};
+                                      "--state-readers", state_readers, "--record", nodes_dir};
     if (options.lanes_from_recorder) {  // the recorder must get every state before the joint goes
       joint.insert(joint.end(), {"--drain-timeout", "60"});
     }
+    AppendStall(joint, options.joint_stall);
     group.Start("joint " + lane.name, with_priority(argv(joint)),
                 logs_dir + "/joint_" + lane.name + ".log");
     std::vector<std::string> control = {"control",     "--lane", lane.name,  "--mode", mode,
@@ -201,17 +261,23 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
     if (options.lanes_from_recorder) {  // nothing may be answered before the recorder listens
       control.insert(control.end(), {"--command-readers", "2", "--diagnostics-readers", "1"});
     }
+    AppendStall(control, options.control_stall);
     group.Start("control " + lane.name, with_priority(argv(control)),
                 logs_dir + "/control_" + lane.name + ".log");
   }
-  log.info("dds-{}: started a recorder and {} joint/controller pairs on domain {}{}{} (logs in {})",
-           mode, scenario.lanes.size(), options.domain_id,
+  log.info("dds-{}: started {}{} joint/controller pairs on domain {}{}{} (logs in {})", mode,
+           with_recorder ? "a recorder and " : "", scenario.lanes.size(), options.domain_id,
            rt_priority > 0 ? ", SCHED_FIFO " + std::to_string(rt_priority) : std::string(),
            options.drop_data_percent > 0
                ? ", UDP dropping " + std::to_string(options.drop_data_percent) + " % of DATA"
                : std::string(),
            logs_dir);
 
+  // The supervisor above its nodes: SCHED_FIFO lanes that overload the
+  // machine would otherwise starve this loop, its timeout and its StopAll
+  // (seen: 33 SCHED_FIFO processes on 2 cores outlived compare's timeout by
+  // 19 minutes). It sleeps 20 ms per turn, so it costs the lanes nothing.
+  const SupervisorPriority supervisor(rt_priority > 0 ? std::min(rt_priority + 10, 99) : 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto next_progress = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   std::size_t loop_processes = 2 * scenario.lanes.size();
@@ -233,6 +299,14 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
       }
       if (e.status != 0) {
         group.StopAll();
+        if (LogContains(e.log_path, "OVERLOAD")) {
+          throw std::runtime_error(
+              "dds-realtime overloaded this machine: " + e.name + " could not keep its period (" +
+              std::to_string(scenario.lanes.size()) + " lanes on " +
+              std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) +
+              " cores; see README \"Real-time capacity\"); stopped every process started [log: " +
+              e.log_path + "]");
+        }
         throw std::runtime_error(e.name + " failed (exit " + std::to_string(e.status) +
                                  "): " + LastLogLine(e.log_path) + " [log: " + e.log_path + "]");
       }
@@ -272,6 +346,7 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
   for (const core::LaneSpec& lane : scenario.lanes) {
     results.push_back(LaneFromRecording(scenario, lane, nodes_dir,
                                         out_dir + "/" + lane.name + ".csv", options.realtime));
+    if (!with_recorder) continue;
     // The recorder's copy is a check of the wire, not the report's source: a
     // recorder that falls behind a keep-last-1 writer loses samples (see
     // config/qos/control_loop.xml), and it must say how many.

@@ -5,14 +5,36 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <cstdio>
-#include <exception>
+#include <sys/prctl.h>
+#include <unistd.h>
 
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "stiction/cli/process_group.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/errors.h"
 
+namespace {
+
+// A node started by ProcessGroup (compare, the tests) dies with the process
+// that started it, even if that one is SIGKILLed: no orphaned real-time loop
+// keeps a core busy (see ProcessGroup::Start).
+void DieWithParent() {
+  const char* parent = std::getenv(stiction::cli::kParentPidVariable);
+  if (parent == nullptr) return;
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (std::to_string(getppid()) != parent) std::_Exit(1);  // the parent is already gone
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace stiction::cli;  // NOLINT: main only
+  DieWithParent();
   CLI::App app{"stiction: friction compensators for low-speed servo joints, side by side"};
   app.require_subcommand(1);
   app.footer(

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -130,6 +132,18 @@ void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& 
   if (FindLane(s, node.lane) == nullptr) {
     throw core::ConfigError("--lane " + node.lane + " is not a lane of " + node.config_file + " (" +
                             LaneNames(s) + ")");
+  }
+}
+
+// A node with --record DIR writes DIR at the end of its run: DIR is made (or
+// refused) before the run starts, not found missing after it.
+void RequireWritableDirectory(const std::string& dir, const std::string& flag) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || access(dir.c_str(), W_OK) != 0) {
+    throw core::ConfigError(flag + " " + dir + ": cannot create or write the directory" +
+                            (ec ? " (" + ec.message() + ")" : std::string()));
   }
 }
 
@@ -268,6 +282,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   list.push_back({cmd, [st](spdlog::logger& log) {
                     joint::JointNodeOptions o;
                     o.record_dir = st->record_dir;
+                    RequireWritableDirectory(o.record_dir, "--record");
                     o.scenario = core::LoadScenarioFile(st->node.config_file);
                     OverrideDuration(o.scenario, st->duration_s);
                     RequireLaneOfScenario(o.scenario, st->node);
@@ -375,6 +390,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                     controller::ControllerNodeOptions o;
                     o.inject_stall = st->stall.ToInjection();
                     o.record_dir = st->record_dir;
+                    RequireWritableDirectory(o.record_dir, "--record");
                     o.scenario = core::LoadScenarioFile(st->node.config_file);
                     OverrideDuration(o.scenario, st->duration_s);
                     const core::LaneSpec* lane = FindLane(o.scenario, st->node.lane);

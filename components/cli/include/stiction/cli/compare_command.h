@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "stiction/dds/fault_injection.h"
+
 namespace stiction::cli {
 
 struct CompareOptions {
@@ -16,6 +18,10 @@ struct CompareOptions {
   double timeout_s{0.0};
   int rt_priority{-1};  // see DdsRunOptions
   int drop_data_percent{0};
+  dds::StallInjection joint_stall;    // --inject-stall-ms ... --inject-stall-node joint
+  dds::StallInjection control_stall;  // ... --inject-stall-node control
+  bool allow_overcommit{false};       // --allow-overcommit
+  bool record_wire{true};             // !--no-recorder
 };
 
 /// `stiction compare`: loads and validates the scenario (nothing is written if

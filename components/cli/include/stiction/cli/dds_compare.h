@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "stiction/dds/fault_injection.h"
 #include <vector>
 
 #include "stiction/core/scenario.h"
@@ -25,7 +27,24 @@ struct DdsRunOptions {
   /// missed anything) instead of from the nodes' own records: for data that
   /// must have crossed the wire, such as identification runs.
   bool lanes_from_recorder{false};
+  /// Fault injection passed to every lane's joint / controller
+  /// (--inject-stall-ms, --inject-stall-at-s of the nodes).
+  dds::StallInjection joint_stall;
+  dds::StallInjection control_stall;
+  /// dds-realtime refuses more lanes than kRealtimeLanesPerCore per online
+  /// core unless this is set (the nodes still step down when overloaded).
+  bool allow_overcommit{false};
+  /// Start the recorder (a check of the wire; the report comes from the
+  /// nodes' own records). It costs about as much CPU as a joint
+  /// (README "Real-time capacity"); lanes_from_recorder implies it.
+  bool record_wire{true};
 };
+
+/// Real-time lanes (a joint and a controller process each) one core can be
+/// asked to carry before dds-realtime refuses the run as one that obviously
+/// cannot fit. Measured on 2 cores (README, "Real-time capacity"): 3 lanes
+/// keep 99 % of their commands, 4 lanes see 19 % late wake-ups, 8 lanes 62 %.
+inline constexpr int kRealtimeLanesPerCore = 4;
 
 /// Runs every lane of `scenario` as separate processes — a recorder, and per
 /// lane one `stiction joint` and one `stiction control` — waits for them

@@ -9,9 +9,16 @@
 
 namespace stiction::cli {
 
+/// Set in every child's environment to the starting process's pid: the
+/// `stiction` binary then asks the kernel to SIGKILL it when that process
+/// dies (PR_SET_PDEATHSIG), so not even a SIGKILL of the parent leaves a
+/// node behind.
+inline constexpr const char* kParentPidVariable = "STICTION_PARENT_PID";
+
 /// Child processes started by one command (the DDS participants of a
 /// comparison). Every child is stopped when the group goes out of scope —
-/// SIGTERM, then SIGKILL after a grace period — also on error or Ctrl-C.
+/// SIGTERM, then SIGKILL after a grace period — also on error or Ctrl-C —
+/// and dies with this process (kParentPidVariable).
 class ProcessGroup {
  public:
   ProcessGroup() = default;

@@ -9,6 +9,7 @@
 
 #include "stiction/cli/report.h"
 #include "stiction/core/scenario.h"
+#include "stiction/dds/fault_injection.h"
 
 namespace stiction::cli {
 
@@ -20,6 +21,10 @@ struct ScenarioRunOptions {
   double timeout_s{0.0};            // DDS transports only; 0: derived from the duration
   int drop_data_percent{0};         // DDS transports: injected DATA loss on UDP, see DdsRunOptions
   int rt_priority{-1};  // SCHED_FIFO priority of the nodes; -1: automatic (see DdsRunOptions)
+  dds::StallInjection joint_stall;    // DDS transports: see DdsRunOptions
+  dds::StallInjection control_stall;  // DDS transports: see DdsRunOptions
+  bool allow_overcommit{false};       // dds-realtime: see DdsRunOptions
+  bool record_wire{true};             // DDS transports: see DdsRunOptions
   /// In process: called before each lane runs (index into scenario.lanes).
   /// Over DDS: called once with index 0, all lanes then run at once.
   std::function<void(std::size_t lane_index)> on_lane_start;

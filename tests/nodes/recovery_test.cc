@@ -1,0 +1,353 @@
+// Real-time recovery (issue 13): every lane survives a stall of its joint or
+// its controller (injected by the nodes' own --inject-stall-ms, or SIGSTOP /
+// SIGCONT from this test), and a killed and restarted peer. Real `stiction`
+// processes, SCHED_FIFO when run as root; each lane's joint record (its
+// --record CSV, one row per cycle) is checked against the in-process run:
+//   - armed again within 1 s of the stall's end, and armed at the end;
+//   - peak |θd − θ| over the last full trajectory period (12–18 s) within
+//     1.5× the in-process peak (plus two counts' worth of a 2^20 encoder for
+//     the model lane, whose in-process peak of 3.6 µrad is below one count:
+//     one late command at a reversal moves it by that much in a run with no
+//     stall at all — see the README, "Recovery");
+//   - no run of more than 100 consecutive rejected commands.
+// Lanes run two at a time without a recorder: on 2 cores a real-time lane
+// costs about 0.85 of a core (README "Real-time capacity").
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "node_test_support.h"
+#include "stiction/core/config.h"
+#include "stiction/core/csv_table.h"
+#include "stiction/core/scenario.h"
+#include "stiction/dds/wire_csv.h"
+#include "stiction/wire/stiction.h"
+
+namespace stiction {
+namespace {
+
+namespace fs = std::filesystem;
+using nodetest::kConfig;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+constexpr double kDurationS = 18.0;
+constexpr double kStallAtS = 8.0;
+constexpr double kWindowFromS = 12.0;  // the last full period of the 6 s sine
+constexpr double kEncoderCountRad = 2.0 * M_PI / 1048576.0;
+
+struct LaneDef {
+  std::string name;
+  std::string file;
+};
+const std::vector<LaneDef> kPdLanes = {{"pd", "pd.yaml"}, {"pd-robust", "pd_robust.yaml"}};
+const std::vector<LaneDef> kLearningLanes = {{"model", "model_lugre.yaml"},
+                                             {"srwnn", "srwnn_paper.yaml"}};
+const std::vector<LaneDef> kTunedLane = {{"srwnn-tuned", "srwnn_tuned.yaml"}};
+
+// What one lane's joint record says about its recovery.
+struct LaneRecovery {
+  double peak_error_rad{0.0};      // over [kWindowFromS, end]
+  double inproc_peak_error_rad{0.0};
+  /// Seconds from the stall's end to the start of the first 0.5 s without a
+  /// safe state (0: the lane never left; NaN: never armed for 0.5 s again).
+  double rearmed_after_s{std::nan("")};
+  int later_safe_entries{0};       // safe-state entries after that (machine hiccups)
+  double peak_commanded_nm{0.0};   // after the stall
+  std::uint64_t longest_rejected_run{0};
+  bool armed_at_end{false};
+  std::size_t rows{0};
+};
+
+class Recovery : public nodetest::NodeTest {
+ protected:
+  std::string GroupScenario(const std::vector<LaneDef>& lanes) {
+    std::string yaml;
+    for (const LaneDef& l : lanes) yaml += Lane(l.name, l.file);
+    return ScenarioAt(lanes, yaml);
+  }
+
+  std::string ScenarioAt(const std::vector<LaneDef>& lanes, const std::string& lane_yaml) {
+    std::ostringstream y;
+    y << "name: recovery-test\nservo_period_s: 0.001\nduration_s: " << kDurationS
+      << "\nsteady_state_from_s: " << kWindowFromS << "\nseed: 1\njoint: " << kConfig
+      << "/joints/nominal.yaml\n"
+         "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\nlanes:\n"
+      << lane_yaml;
+    const std::string path = (dir_ / ("scenario_" + lanes.front().name + ".yaml")).string();
+    std::ofstream(path) << y.str();
+    return path;
+  }
+
+  static std::vector<std::string> Realtime(std::vector<std::string> args) {
+    args.insert(args.end(), {"--mode", "realtime"});
+    if (geteuid() == 0) args.insert(args.end(), {"--rt-priority", "50"});
+    return args;
+  }
+
+  std::vector<std::string> JointArgs(const std::string& scenario, const std::string& lane,
+                                     const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> a = Realtime({"joint", "--state-readers", "1", "--record",
+                                           (dir_ / "nodes").string(), "--startup-timeout", "30"});
+    const auto common = LaneArgs(scenario, lane);
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  std::vector<std::string> ControlArgs(const std::string& scenario, const std::string& lane,
+                                       const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> a = Realtime({"control", "--idle-exit", "10"});
+    const auto common = LaneArgs(scenario, lane);
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+
+  static std::vector<std::string> Stall(double ms) {
+    return {"--inject-stall-ms", std::to_string(ms), "--inject-stall-at-s",
+            std::to_string(kStallAtS)};
+  }
+
+  // Waits (bounded) for the process's log to contain `text`.
+  bool WaitForLog(const std::string& name, const std::string& text, milliseconds bound) {
+    const auto deadline = std::chrono::steady_clock::now() + bound;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (Log(name).find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(milliseconds(5));
+    }
+    return false;
+  }
+
+  // Waits for every process to end (bounded) and expects clean exits.
+  void ExpectAllFinish() {
+    const auto status = WaitAll(seconds(static_cast<int>(kDurationS) + 40));
+    for (const auto& [name, code] : status) {
+      EXPECT_EQ(code, 0) << name << " exited " << code << "\n" << Log(name);
+    }
+  }
+
+  // Reads lane `lane`'s joint record and measures its recovery from a stall
+  // that ended at `stall_end_s` of simulated time.
+  LaneRecovery Measure(const std::string& scenario, const std::string& lane,
+                       double stall_end_s) {
+    LaneRecovery r;
+    const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+    for (const core::LaneSpec& spec : params.lanes) {
+      if (spec.name == lane) r.inproc_peak_error_rad = core::RunLane(params, spec).metrics.peak_error_rad;
+    }
+    const core::CsvTable t = core::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), lane));
+    const std::size_t time = t.Column("time_s");
+    const std::size_t pos = t.Column("true_position_rad");
+    const std::size_t flags = t.Column("fault_flags");
+    const std::size_t rejected = t.Column("rejected_commands");
+    const std::size_t commanded = t.Column("commanded_torque_nm");
+    r.rows = t.rows.size();
+    std::uint64_t run = 0;
+    double previous_rejected = 0.0;
+    double armed_since = -1.0;
+    bool was_safe = false;
+    for (const std::vector<double>& row : t.rows) {
+      const double s = row[time];
+      const bool safe = (static_cast<std::uint64_t>(row[flags]) & wire::kFaultSafeState) != 0;
+      if (s >= stall_end_s && std::isnan(r.rearmed_after_s)) {
+        if (safe) {
+          armed_since = -1.0;
+        } else if (armed_since < 0.0) {
+          armed_since = s;
+        } else if (s - armed_since >= 0.5) {
+          r.rearmed_after_s = std::max(0.0, armed_since - stall_end_s);
+        }
+      } else if (!std::isnan(r.rearmed_after_s) && safe && !was_safe) {
+        ++r.later_safe_entries;
+      }
+      was_safe = safe;
+      if (s >= stall_end_s) r.peak_commanded_nm = std::max(r.peak_commanded_nm, std::abs(row[commanded]));
+      run = row[rejected] > previous_rejected ? run + 1 : 0;
+      previous_rejected = row[rejected];
+      r.longest_rejected_run = std::max(r.longest_rejected_run, run);
+      if (s >= kWindowFromS) {
+        const double desired = 0.05 * std::sin(2.0 * M_PI * s / 6.0);
+        r.peak_error_rad = std::max(r.peak_error_rad, std::abs(desired - row[pos]));
+      }
+    }
+    if (!t.rows.empty()) {
+      r.armed_at_end =
+          (static_cast<std::uint64_t>(t.rows.back()[flags]) & wire::kFaultSafeState) == 0;
+    }
+    return r;
+  }
+
+  // The issue's rule for one lane, and a line for the closing note.
+  void ExpectRecovered(const std::string& what, const std::string& lane, const LaneRecovery& r,
+                       double stall_end_s) {
+    const double bound =
+        std::max(1.5 * r.inproc_peak_error_rad, r.inproc_peak_error_rad + 2.0 * kEncoderCountRad);
+    std::printf(
+        "[ measured ] %s lane %s: armed %.3f s after the stall's end (later safe-state entries "
+        "%d), peak error %.3e rad (in process %.3e, ratio %.2f), peak |τ| after the stall "
+        "%.3f N·m (limit 10), longest rejected run %llu\n",
+        what.c_str(), lane.c_str(), r.rearmed_after_s, r.later_safe_entries, r.peak_error_rad,
+        r.inproc_peak_error_rad, r.peak_error_rad / r.inproc_peak_error_rad, r.peak_commanded_nm,
+        static_cast<unsigned long long>(r.longest_rejected_run));
+    std::fflush(stdout);
+    EXPECT_EQ(r.rows, static_cast<std::size_t>(kDurationS * 1000.0) + 1) << what << " " << lane;
+    EXPECT_TRUE(r.armed_at_end) << what << " " << lane;
+    EXPECT_LE(r.rearmed_after_s, 1.0) << what << " " << lane;  // (false for NaN)
+    EXPECT_LE(r.peak_error_rad, bound) << what << " " << lane;
+    EXPECT_LE(r.longest_rejected_run, 100u) << what << " " << lane;
+  }
+
+  // One group of lanes in real time, with `joint_extra` / `control_extra`
+  // flags; `during` runs while they do (SIGSTOP from the test).
+  void RunGroup(const std::vector<LaneDef>& lanes, const std::vector<std::string>& joint_extra,
+                const std::vector<std::string>& control_extra, const std::string& what,
+                double stall_end_s) {
+    const std::string scenario = GroupScenario(lanes);
+    for (const LaneDef& l : lanes) {
+      Start("joint " + l.name, JointArgs(scenario, l.name, joint_extra));
+      Start("control " + l.name, ControlArgs(scenario, l.name, control_extra));
+    }
+    ExpectAllFinish();
+    for (const LaneDef& l : lanes) {
+      ExpectRecovered(what, l.name, Measure(scenario, l.name, stall_end_s), stall_end_s);
+    }
+  }
+};
+
+struct StallCase {
+  const char* node;  // "joint" or "control"
+  double stall_ms;
+};
+
+class RecoveryStall : public Recovery, public ::testing::WithParamInterface<StallCase> {};
+
+// --inject-stall-ms on every lane's joint (or controller) at t = 8 s.
+TEST_P(RecoveryStall, EveryLaneIsArmedAndTracksAgain) {
+  const StallCase c = GetParam();
+  const bool joint = std::string(c.node) == "joint";
+  const std::vector<std::string> stall = Stall(c.stall_ms);
+  // A stalled joint pauses its simulated time with it; a stalled controller
+  // leaves the joint running (it goes to its safe state) for the stall.
+  const double stall_end_s = joint ? kStallAtS : kStallAtS + c.stall_ms * 1e-3;
+  const std::string what = std::string(c.node) + " stall " + std::to_string(int(c.stall_ms)) + " ms";
+  for (const auto* lanes : {&kPdLanes, &kLearningLanes, &kTunedLane}) {
+    RunGroup(*lanes, joint ? stall : std::vector<std::string>{},
+             joint ? std::vector<std::string>{} : stall, what, stall_end_s);
+    fs::remove_all(dir_ / "nodes");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(, RecoveryStall,
+                         ::testing::Values(StallCase{"joint", 20}, StallCase{"joint", 100},
+                                           StallCase{"joint", 500}, StallCase{"control", 20},
+                                           StallCase{"control", 100},
+                                           StallCase{"control", 500}),
+                         [](const ::testing::TestParamInfo<StallCase>& param_info) {
+                           return std::string(param_info.param.node) + "_" +
+                                  std::to_string(static_cast<int>(param_info.param.stall_ms)) + "ms";
+                         });
+
+// SIGSTOP of each joint process for 100 ms, sent from this test at about
+// t = 8 s of the run, then SIGCONT.
+TEST_F(Recovery, JointStoppedBySignalFor100ms) {
+  for (const auto* lanes : {&kPdLanes, &kLearningLanes, &kTunedLane}) {
+    const std::string scenario = GroupScenario(*lanes);
+    for (const LaneDef& l : *lanes) {
+      Start("joint " + l.name, JointArgs(scenario, l.name));
+      Start("control " + l.name, ControlArgs(scenario, l.name));
+    }
+    for (const LaneDef& l : *lanes) {
+      ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)))
+          << Log("joint " + l.name);
+    }
+    std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+    for (const LaneDef& l : *lanes) ASSERT_TRUE(group_.Signal("joint " + l.name, SIGSTOP));
+    std::this_thread::sleep_for(milliseconds(100));
+    for (const LaneDef& l : *lanes) ASSERT_TRUE(group_.Signal("joint " + l.name, SIGCONT));
+    ExpectAllFinish();
+    for (const LaneDef& l : *lanes) {
+      // The stopped joint re-bases its schedule: its simulated time paused.
+      const LaneRecovery r = Measure(scenario, l.name, kStallAtS + 1.0);
+      ExpectRecovered("SIGSTOP 100 ms", l.name, r, kStallAtS + 1.0);
+      EXPECT_NE(Log("joint " + l.name).find("behind schedule"), std::string::npos)
+          << "the stop was not seen\n"
+          << Log("joint " + l.name);
+    }
+    fs::remove_all(dir_ / "nodes");
+  }
+}
+
+// The controller is killed at about t = 8 s and a new one started: the joint
+// goes to its safe state, the new controller re-enters from where the joint
+// is and tracks again by [12, 18] s.
+TEST_F(Recovery, ControllerKilledAndRestartedMidRun) {
+  const std::vector<LaneDef> lanes = {{"model", "model_lugre.yaml"},
+                                      {"srwnn-tuned", "srwnn_tuned.yaml"}};
+  const std::string scenario = GroupScenario(lanes);
+  for (const LaneDef& l : lanes) {
+    Start("joint " + l.name, JointArgs(scenario, l.name));
+    Start("control " + l.name, ControlArgs(scenario, l.name));
+  }
+  for (const LaneDef& l : lanes) {
+    ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
+  }
+  std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+  for (const LaneDef& l : lanes) {
+    ASSERT_TRUE(group_.Signal("control " + l.name, SIGKILL));
+    Start("control2 " + l.name, ControlArgs(scenario, l.name));
+  }
+  const auto status = WaitAll(seconds(static_cast<int>(kDurationS) + 40));
+  for (const LaneDef& l : lanes) {
+    EXPECT_EQ(status.at("joint " + l.name), 0) << Log("joint " + l.name);
+    EXPECT_EQ(status.at("control2 " + l.name), 0) << Log("control2 " + l.name);
+    EXPECT_NE(Log("joint " + l.name).find("SAFE STATE"), std::string::npos);
+    // The new controller needs discovery (about 1–2 s) before it answers.
+    const LaneRecovery r = Measure(scenario, l.name, kStallAtS);
+    ExpectRecovered("controller restart", l.name, r, kStallAtS + 2.5);
+  }
+}
+
+// The joint is killed at about t = 8 s and a new one started from cycle 0:
+// the controller sees a new state writer, resets its compensator (counted as
+// a restart, whatever it noticed of the loss) and the new run tracks as a
+// fresh one does.
+TEST_F(Recovery, JointKilledAndRestartedMidRun) {
+  const std::vector<LaneDef> lanes = {{"model", "model_lugre.yaml"},
+                                      {"srwnn-tuned", "srwnn_tuned.yaml"}};
+  const std::string scenario = GroupScenario(lanes);
+  for (const LaneDef& l : lanes) {
+    Start("joint " + l.name, JointArgs(scenario, l.name));
+    Start("control " + l.name, ControlArgs(scenario, l.name, {"--idle-exit", "30"}));
+  }
+  for (const LaneDef& l : lanes) {
+    ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
+  }
+  std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+  for (const LaneDef& l : lanes) {
+    ASSERT_TRUE(group_.Signal("joint " + l.name, SIGKILL));
+  }
+  fs::remove_all(dir_ / "nodes");  // (the killed joints wrote nothing)
+  for (const LaneDef& l : lanes) Start("joint2 " + l.name, JointArgs(scenario, l.name));
+  const auto status = WaitAll(seconds(static_cast<int>(kDurationS) + 50));
+  for (const LaneDef& l : lanes) {
+    EXPECT_EQ(status.at("joint2 " + l.name), 0) << Log("joint2 " + l.name);
+    EXPECT_EQ(status.at("control " + l.name), 0) << Log("control " + l.name);
+    EXPECT_NE(Log("control " + l.name).find("restarted 1 time(s)"), std::string::npos)
+        << Log("control " + l.name);
+    const LaneRecovery r = Measure(scenario, l.name, 0.0);
+    ExpectRecovered("joint restart", l.name, r, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace stiction
