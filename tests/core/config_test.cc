@@ -650,6 +650,22 @@ TEST_F(Config, RejectsSweepScenarioShorterThanTheSweep) {
               HasSubstr("duration_s = 100 must be >= the velocity sweep's duration 193.06"));
 }
 
+// Validated as written, never clamped first: 5000 is reported as 5000 (it was
+// once clamped to 1000 and reported as that), a value beyond int as itself.
+TEST_F(Config, RejectsSpeedsPerDecadeOutOfRangeWithTheValueInTheFile) {
+  const std::string source =
+      RebasedScenarioYaml(kConfigDir + "/scenarios/identification/velocity_sweep.yaml", "", 1);
+  for (const std::string value : {"5000", "0", "-3", "10000000000"}) {
+    SCOPED_TRACE(value);
+    const std::string path =
+        Write("sweep.yaml", Replace(source, "speeds_per_decade: 6", "speeds_per_decade: " + value));
+    const std::string error = ScenarioError(path);
+    EXPECT_THAT(error, StartsWith(path + ":"));
+    EXPECT_THAT(error,
+                HasSubstr(": trajectory.speeds_per_decade = " + value + " must be in [1, 100]"));
+  }
+}
+
 TEST_F(Config, RejectsTorqueProfileCutShort) {
   const std::string source =
       RebasedScenarioYaml(kConfigDir + "/scenarios/identification/presliding.yaml", "", 1);

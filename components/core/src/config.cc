@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -490,8 +491,18 @@ TrajectoryParams ReadTrajectory(StrictMap map) {
       VelocitySweepProfile& w = p.sweep;
       w.min_speed_rad_s = map.Number("min_speed_rad_s");
       w.max_speed_rad_s = map.Number("max_speed_rad_s");
+      // Validate() checks the range; a value that does not even fit the int
+      // is refused here, with the value as written in the file.
       const std::int64_t per_decade = map.Integer("speeds_per_decade", 6);
-      w.speeds_per_decade = static_cast<int>(std::clamp<std::int64_t>(per_decade, -1, 1000));
+      if (per_decade < std::numeric_limits<int>::min() ||
+          per_decade > std::numeric_limits<int>::max()) {
+        map.context().Fail(map.context().line_of_key[map.Key("speeds_per_decade")],
+                           map.Key("speeds_per_decade") + " = " + std::to_string(per_decade) +
+                               " must be in [" +
+                               std::to_string(VelocitySweepProfile::kMinSpeedsPerDecade) + ", " +
+                               std::to_string(VelocitySweepProfile::kMaxSpeedsPerDecade) + "]");
+      }
+      w.speeds_per_decade = static_cast<int>(per_decade);
       w.both_directions = map.Bool("both_directions", true);
       w.settle_distance_rad = map.Number("settle_distance_rad");
       w.min_plateau_s = map.Number("min_plateau_s");

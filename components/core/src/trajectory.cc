@@ -75,10 +75,12 @@ void VelocitySweepProfile::Validate(const std::string& prefix) const {
   RequirePositive(JoinKey(prefix, "min_speed_rad_s"), min_speed_rad_s);
   RequireAtLeastField(JoinKey(prefix, "max_speed_rad_s"), max_speed_rad_s,
                       JoinKey(prefix, "min_speed_rad_s"), min_speed_rad_s);
-  if (speeds_per_decade < 1 || speeds_per_decade > 100) {
+  if (speeds_per_decade < kMinSpeedsPerDecade || speeds_per_decade > kMaxSpeedsPerDecade) {
     throw ValidationError(JoinKey(prefix, "speeds_per_decade"),
                           JoinKey(prefix, "speeds_per_decade") + " = " +
-                              std::to_string(speeds_per_decade) + " must be in [1, 100]");
+                              std::to_string(speeds_per_decade) + " must be in [" +
+                              std::to_string(kMinSpeedsPerDecade) + ", " +
+                              std::to_string(kMaxSpeedsPerDecade) + "]");
   }
   RequirePositive(JoinKey(prefix, "settle_distance_rad"), settle_distance_rad);
   RequirePositive(JoinKey(prefix, "min_plateau_s"), min_plateau_s);

@@ -31,6 +31,8 @@ struct SineComponent {
 /// of travel) to settle, decelerates to rest and dwells dwell_s. θ̈d is exactly
 /// 0 on the plateaus, which is how the fit finds them.
 struct VelocitySweepProfile {
+  static constexpr int kMinSpeedsPerDecade = 1;
+  static constexpr int kMaxSpeedsPerDecade = 100;
   double min_speed_rad_s{1e-4};
   double max_speed_rad_s{1.0};
   int speeds_per_decade{6};
