@@ -697,5 +697,13 @@ TEST_F(Config, RebasedScenarioLoadsFromAnotherDirectoryUnchanged) {
   EXPECT_EQ(c.joint.friction.sigma0_nm_rad, 1500.0);
 }
 
+// One table for the SRWNN input names, both ways.
+TEST(NetworkInputNames, EveryNameReadsBackAsItsInput) {
+  for (const NetworkInputNameEntry& entry : kNetworkInputNames) {
+    EXPECT_STREQ(NetworkInputName(entry.input), entry.name);
+  }
+  EXPECT_EQ(kNetworkInputNames.size(), 6u);
+}
+
 }  // namespace
 }  // namespace stiction::core

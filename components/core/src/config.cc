@@ -325,27 +325,20 @@ SrwnnNetworkParams ReadNetwork(StrictMap map) {
     map.context().Fail(LineOf(inputs),
                        map.Key("inputs") + " = " + Quote(inputs) + " must be a list of signals");
   }
-  const std::vector<std::pair<const char*, NetworkInput>> names = {
-      {"e", NetworkInput::kError},
-      {"e_dot", NetworkInput::kErrorRate},
-      {"r", NetworkInput::kFilteredError},
-      {"theta_d", NetworkInput::kDesiredPosition},
-      {"theta_d_dot", NetworkInput::kDesiredVelocity},
-      {"theta_d_ddot", NetworkInput::kDesiredAcceleration}};
+  std::string names;
+  for (const NetworkInputNameEntry& entry : kNetworkInputNames) {
+    names += names.empty() ? entry.name : std::string(", ") + entry.name;
+  }
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const std::string value = inputs[i].IsScalar() ? inputs[i].Scalar() : "";
-    bool found = false;
-    for (const auto& n : names) {
-      if (value == n.first) {
-        p.inputs.push_back(n.second);
-        found = true;
-      }
+    const auto* entry =
+        std::find_if(kNetworkInputNames.begin(), kNetworkInputNames.end(),
+                     [&](const NetworkInputNameEntry& e) { return value == e.name; });
+    if (entry == kNetworkInputNames.end()) {
+      map.context().Fail(LineOf(inputs[i]), map.Key("inputs[" + std::to_string(i) + "]") + " = " +
+                                                Quote(inputs[i]) + " must be one of: " + names);
     }
-    if (!found) {
-      map.context().Fail(LineOf(inputs[i]),
-                         map.Key("inputs[" + std::to_string(i) + "]") + " = " + Quote(inputs[i]) +
-                             " must be one of: e, e_dot, r, theta_d, theta_d_dot, theta_d_ddot");
-    }
+    p.inputs.push_back(entry->input);
   }
   p.input_scale = map.Numbers("input_scale");
   p.product_nodes = static_cast<int>(map.Integer("product_nodes", 2));

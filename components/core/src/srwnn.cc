@@ -9,19 +9,8 @@
 namespace stiction::core {
 
 const char* NetworkInputName(NetworkInput input) {
-  switch (input) {
-    case NetworkInput::kError:
-      return "e";
-    case NetworkInput::kErrorRate:
-      return "e_dot";
-    case NetworkInput::kFilteredError:
-      return "r";
-    case NetworkInput::kDesiredPosition:
-      return "theta_d";
-    case NetworkInput::kDesiredVelocity:
-      return "theta_d_dot";
-    case NetworkInput::kDesiredAcceleration:
-      return "theta_d_ddot";
+  for (const NetworkInputNameEntry& entry : kNetworkInputNames) {
+    if (entry.input == input) return entry.name;
   }
   return "unknown";
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,21 @@ enum class NetworkInput {
   kDesiredVelocity,      // θ̇d [rad/s]
   kDesiredAcceleration,  // θ̈d [rad/s²]
 };
-/// "e", "e_dot", "r", "theta_d", "theta_d_dot", "theta_d_ddot".
+/// The name of each input in config files (`network.inputs`), one entry per
+/// enumerator: NetworkInputName and the config reader both use this table.
+struct NetworkInputNameEntry {
+  const char* name{""};
+  NetworkInput input{NetworkInput::kError};
+};
+inline constexpr std::array<NetworkInputNameEntry, 6> kNetworkInputNames = {{
+    {"e", NetworkInput::kError},
+    {"e_dot", NetworkInput::kErrorRate},
+    {"r", NetworkInput::kFilteredError},
+    {"theta_d", NetworkInput::kDesiredPosition},
+    {"theta_d_dot", NetworkInput::kDesiredVelocity},
+    {"theta_d_ddot", NetworkInput::kDesiredAcceleration},
+}};
+/// "e", "e_dot", "r", "theta_d", "theta_d_dot", "theta_d_ddot" (kNetworkInputNames).
 const char* NetworkInputName(NetworkInput input);
 
 /// Mexican-hat mother wavelet ψ(x) = (1 − x²)·exp(−x²/2).
