@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -695,6 +696,157 @@ TEST_F(Config, RebasedScenarioLoadsFromAnotherDirectoryUnchanged) {
   const ScenarioParams c =
       LoadScenarioFile(Write("elsewhere2.yaml", RebasedScenarioYaml(source, joint, 1)));
   EXPECT_EQ(c.joint.friction.sigma0_nm_rad, 1500.0);
+}
+
+// ---- fitted friction files: `fit:` in the fit directory, `friction_file:` beside ----------
+
+constexpr const char* kFitted =
+    "friction:\n  model: coulomb-viscous\n  coulomb_nm: 0.7\n  sigma2_nm_s_rad: 0.3\n";
+
+// A model compensator whose friction comes from `source` (line 7).
+std::string ModelYaml(const std::string& source) {
+  return "type: model\n"          // 1
+         "feedback:\n"            // 2
+         "  lambda_per_s: 5.0\n"  // 3
+         "  kv_nm_s_rad: 40.0\n"  // 4
+         "inertia_kg_m2: 0.02\n"  // 5
+         "observer: static\n" +   // 6
+         source +
+         "\n";  // 7
+}
+
+class FitDir : public Config {
+ protected:
+  // dir_/fits/fitted.yaml, and the options that name dir_/fits.
+  ConfigOptions Fits() const {
+    fs::create_directories(dir_ / "fits");
+    std::ofstream((dir_ / "fits" / "fitted.yaml").string()) << kFitted;
+    ConfigOptions options;
+    options.fit_dir = (dir_ / "fits").string();
+    return options;
+  }
+  // The MissingFitError message of loading `path`, or a failure.
+  static std::string MissingFit(const std::string& path, const ConfigOptions& options) {
+    try {
+      LoadCompensatorFile(path, options);
+    } catch (const MissingFitError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << path << " loaded without a MissingFitError";
+    return "";
+  }
+};
+
+TEST_F(FitDir, FitNameIsLookedUpInTheFitDirectory) {
+  const ConfigOptions options = Fits();
+  const CompensatorParams p =
+      LoadCompensatorFile(Write("model.yaml", ModelYaml("fit: fitted.yaml")), options);
+  EXPECT_DOUBLE_EQ(p.model.friction.coulomb_nm, 0.7);
+  EXPECT_EQ(p.model.friction_file, options.fit_dir + "/fitted.yaml");
+}
+
+TEST_F(FitDir, FrictionFileStaysRelativeToTheFileThatNamesIt) {
+  std::ofstream((dir_ / "beside.yaml").string()) << kFitted;
+  ConfigOptions elsewhere;
+  elsewhere.fit_dir = "/nonexistent";
+  const CompensatorParams p =
+      LoadCompensatorFile(Write("model.yaml", ModelYaml("friction_file: beside.yaml")), elsewhere);
+  EXPECT_DOUBLE_EQ(p.model.friction.coulomb_nm, 0.7);
+}
+
+TEST_F(FitDir, MissingFitNamesFileLineKeyAndWhereItWasLookedFor) {
+  ConfigOptions options;
+  options.fit_dir = (dir_ / "no_fits").string();
+  const std::string path = Write("model.yaml", ModelYaml("fit: fitted_lugre.yaml"));
+  EXPECT_EQ(MissingFit(path, options),
+            path + ":7: fit = 'fitted_lugre.yaml': the fitted friction " + "file " +
+                options.fit_dir + "/fitted_lugre.yaml does not exist yet (fit directory " +
+                options.fit_dir + ")");
+  const std::string beside = Write("beside.yaml", ModelYaml("friction_file: gone.yaml"));
+  EXPECT_THAT(MissingFit(beside, options),
+              HasSubstr(beside + ":7: friction_file = 'gone.yaml': the fitted friction file " +
+                        dir_.string() + "/gone.yaml does not exist yet (relative to " + beside));
+}
+
+TEST_F(FitDir, ExactlyOneFrictionSource) {
+  const std::string both =
+      Write("both.yaml", ModelYaml("fit: fitted.yaml\nfriction_file: fitted.yaml"));
+  EXPECT_EQ(CompensatorError(both),
+            both + ":8: fit, friction_file or friction: give only one of them");
+  const std::string none = Write("none.yaml", ModelYaml(""));
+  EXPECT_EQ(CompensatorError(none),
+            none + ":5: fit, friction_file or friction: one of them is " + "required");
+}
+
+TEST_F(FitDir, ScenarioLeavesOutLanesWithoutTheirFitOnlyWhenAsked) {
+  ConfigOptions options;
+  options.fit_dir = (dir_ / "no_fits").string();
+  const std::string model = Write("model.yaml", ModelYaml("fit: fitted.yaml"));
+  const std::string scenario =
+      Write("s.yaml", ScenarioYaml() + "  - name: model\n    compensator: " + model + "\n");
+  try {
+    LoadScenarioFile(scenario, options);
+    ADD_FAILURE() << "loaded without the fit";
+  } catch (const MissingFitError& e) {
+    EXPECT_THAT(e.what(), StartsWith(scenario + ":13: lanes[1].compensator: " + model + ":7: fit"));
+    EXPECT_EQ(e.fit_file(), options.fit_dir + "/fitted.yaml");
+  }
+  std::vector<LeftOutLane> left_out;
+  const ScenarioParams s = LoadScenarioFile(scenario, options, &left_out);
+  ASSERT_EQ(s.lanes.size(), 1u);
+  EXPECT_EQ(s.lanes[0].name, "pd");
+  ASSERT_EQ(left_out.size(), 1u);
+  EXPECT_EQ(left_out[0].lane, "model");
+  EXPECT_EQ(left_out[0].error.fit_file(), options.fit_dir + "/fitted.yaml");
+  EXPECT_EQ(LoadScenarioFile(scenario, Fits(), &left_out).lanes.size(), 2u);
+
+  // With no lane left, the first lane's missing fit is the error.
+  const std::string only_model = Write(
+      "m.yaml", Replace(ScenarioYaml(),
+                        "  - name: pd\n    compensator: " + kConfigDir + "/compensators/pd.yaml\n",
+                        "  - name: model\n    compensator: " + model + "\n"));
+  left_out.clear();
+  EXPECT_THROW(LoadScenarioFile(only_model, options, &left_out), MissingFitError);
+}
+
+TEST_F(FitDir, FitDirectoryIsTheGivenOneElseTheEnvironmentElseTheDefault) {
+  const char* saved = std::getenv(kFitDirEnvironmentVariable);
+  const std::string restore = saved ? saved : "";
+  ::unsetenv(kFitDirEnvironmentVariable);
+  EXPECT_EQ(FitDirectory(), "out/identification");
+  EXPECT_EQ(ConfigOptions{}.fit_dir, "out/identification");
+  ::setenv(kFitDirEnvironmentVariable, "", 1);
+  EXPECT_EQ(FitDirectory(), "out/identification");
+  ::setenv(kFitDirEnvironmentVariable, "/from/env", 1);
+  EXPECT_EQ(FitDirectory(), "/from/env");
+  EXPECT_EQ(ConfigOptions{}.fit_dir, "/from/env");
+  EXPECT_EQ(FitDirectory("/given"), "/given");
+  if (saved != nullptr) {
+    ::setenv(kFitDirEnvironmentVariable, restore.c_str(), 1);
+  } else {
+    ::unsetenv(kFitDirEnvironmentVariable);
+  }
+}
+
+// An inline compensator's friction_file is relative to the scenario: the
+// rebased copy names it absolutely; a fit: name stays a name.
+TEST_F(FitDir, RebasedScenarioKeepsInlineFitReferencesWorking) {
+  const ConfigOptions options = Fits();
+  std::ofstream((dir_ / "beside.yaml").string()) << kFitted;
+  const std::string inline_model =
+      "    compensator:\n      type: model\n      feedback: {lambda_per_s: 5.0, kv_nm_s_rad: "
+      "40.0}\n      inertia_kg_m2: 0.02\n      observer: static\n";
+  const std::string source =
+      Write("s.yaml", ScenarioYaml() + "  - name: beside\n" + inline_model +
+                          "      friction_file: beside.yaml\n  - name: fitted\n" + inline_model +
+                          "      fit: fitted.yaml\n");
+  fs::create_directories(dir_ / "elsewhere");
+  const std::string rebased = (dir_ / "elsewhere" / "s.yaml").string();
+  std::ofstream(rebased) << RebasedScenarioYaml(source, "", 1, options);
+  const ScenarioParams s = LoadScenarioFile(rebased, options);
+  ASSERT_EQ(s.lanes.size(), 3u);
+  EXPECT_EQ(s.lanes[1].compensator.model.friction_file, (dir_ / "beside.yaml").string());
+  EXPECT_EQ(s.lanes[2].compensator.model.friction_file, options.fit_dir + "/fitted.yaml");
 }
 
 // One table for the SRWNN input names, both ways.

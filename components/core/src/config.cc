@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,7 @@ namespace {
 struct FileContext {
   std::string file;
   std::map<std::string, int> line_of_key;
+  std::string fit_dir;  // where `fit:` names are looked up
 
   [[noreturn]] void Fail(int line, const std::string& message) const {
     throw ConfigError(file + ":" + std::to_string(line) + ": " + message);
@@ -251,16 +253,6 @@ YAML::Node LoadYaml(const std::string& path) {
   }
 }
 
-std::string DirectoryOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-
-std::string ResolvePath(const std::string& base_file, const std::string& relative) {
-  if (!relative.empty() && relative.front() == '/') return relative;
-  return DirectoryOf(base_file) + "/" + relative;
-}
-
 // ---- sections --------------------------------------------------------------
 
 FrictionParams ReadFriction(StrictMap map) {
@@ -385,7 +377,7 @@ FrictionParams ReadFrictionFileRoot(StrictMap map) {
 }
 
 FrictionParams LoadFrictionWhole(const std::string& path) {
-  FileContext context{path, {}};
+  FileContext context{path, {}, {}};
   const YAML::Node root = LoadYaml(path);
   FrictionParams p = ReadFrictionFileRoot(StrictMap(root, context, "", 1));
   try {
@@ -396,8 +388,19 @@ FrictionParams LoadFrictionWhole(const std::string& path) {
   return p;
 }
 
-// type: model. The friction is either `friction_file` (a fitted.yaml, relative
-// to the file being read) or an inline `friction:` map, never both.
+// The fitted friction file `path`, named by `key` at `line`, which must exist.
+[[noreturn]] void FailMissingFit(const FileContext& context, int line, const std::string& key,
+                                 const std::string& value, const std::string& path,
+                                 const std::string& where) {
+  throw MissingFitError(context.file + ":" + std::to_string(line) + ": " + key + " = '" + value +
+                            "': the fitted friction file " + path + " does not exist yet (" +
+                            where + ")",
+                        path);
+}
+
+// type: model. The friction is `fit` (a fitted.yaml in the fit directory),
+// `friction_file` (a fitted.yaml, relative to the file being read) or an
+// inline `friction:` map: exactly one of them.
 ModelCompensatorParams ReadModel(StrictMap& map, const FeedbackParams& feedback) {
   ModelCompensatorParams p;
   p.feedback = feedback;
@@ -406,21 +409,40 @@ ModelCompensatorParams ReadModel(StrictMap& map, const FeedbackParams& feedback)
       "observer",
       {{"lugre", FrictionObserverType::kLuGre}, {"static", FrictionObserverType::kStatic}});
   p.observer_substeps = static_cast<int>(map.Integer("observer_substeps", 10));
-  const bool has_file = map.Has("friction_file");
-  const bool has_inline = map.Has("friction");
-  if (has_file == has_inline) {
-    const int line = has_file ? LineOf(map.Take("friction_file"))
-                              : map.context().line_of_key[map.Key("inertia_kg_m2")];
-    map.context().Fail(line,
-                       map.Key("friction_file") + " or " + map.Key("friction") +
-                           (has_file ? ": give only one of them" : ": one of them is required"));
+  const std::vector<std::string> sources = {"fit", "friction_file", "friction"};
+  std::vector<std::string> given;
+  for (const std::string& key : sources) {
+    if (map.Has(key)) given.push_back(key);
   }
-  if (has_file) {
-    p.friction_file = ResolvePath(map.context().file, map.String("friction_file"));
-    p.friction = LoadFrictionWhole(p.friction_file);
-  } else {
+  if (given.size() != 1) {
+    const int line = given.empty() ? map.context().line_of_key[map.Key("inertia_kg_m2")]
+                                   : LineOf(map.Take(given.back()));
+    map.context().Fail(
+        line, map.Key("fit") + ", " + map.Key("friction_file") + " or " + map.Key("friction") +
+                  (given.empty() ? ": one of them is required" : ": give only one of them"));
+  }
+  if (given.front() == "friction") {
     p.friction = ReadFriction(map.PresentSection("friction"));
+    return p;
   }
+  const std::string key = given.front();
+  const std::string value = map.String(key);
+  const int line = map.context().line_of_key[map.Key(key)];
+  if (key == "fit") {
+    const std::string& dir = map.context().fit_dir;
+    p.friction_file = (std::filesystem::path(dir) / value).string();
+    if (!std::filesystem::exists(p.friction_file)) {
+      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
+                     "fit directory " + dir);
+    }
+  } else {
+    p.friction_file = ResolveRelativeTo(map.context().file, value);
+    if (!std::filesystem::exists(p.friction_file)) {
+      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
+                     "relative to " + map.context().file);
+    }
+  }
+  p.friction = LoadFrictionWhole(p.friction_file);
   return p;
 }
 
@@ -564,9 +586,9 @@ DriftEvent ReadDrift(StrictMap map) {
 }
 
 template <typename T, typename Reader>
-T LoadWhole(const std::string& path, Reader reader, const std::string& prefix_for_validate,
-            bool validate) {
-  FileContext context{path, {}};
+T LoadWhole(const std::string& path, const ConfigOptions& options, Reader reader,
+            const std::string& prefix_for_validate, bool validate) {
+  FileContext context{path, {}, options.fit_dir};
   const YAML::Node root = LoadYaml(path);
   T params = reader(StrictMap(root, context, "", 1));
   if (validate) {
@@ -582,27 +604,46 @@ T LoadWhole(const std::string& path, Reader reader, const std::string& prefix_fo
 // Loads a file a scenario refers to; its errors also name the scenario and key.
 template <typename Load>
 auto LoadReferenced(const FileContext& context, int line, const std::string& key, Load load) {
+  const std::string where = context.file + ":" + std::to_string(line) + ": " + key + ": ";
   try {
     return load();
+  } catch (const MissingFitError& e) {
+    throw MissingFitError(where + e.what(), e.fit_file());
   } catch (const ConfigError& e) {
-    throw ConfigError(context.file + ":" + std::to_string(line) + ": " + key + ": " + e.what());
+    throw ConfigError(where + e.what());
   }
 }
 
 }  // namespace
 
+std::string FitDirectory(const std::string& given) {
+  if (!given.empty()) return given;
+  const char* environment = std::getenv(kFitDirEnvironmentVariable);
+  if (environment != nullptr && *environment != '\0') return environment;
+  return kDefaultFitDir;
+}
+
+std::string ResolveRelativeTo(const std::string& base_file, const std::string& relative) {
+  if (!relative.empty() && relative.front() == '/') return relative;
+  const std::size_t slash = base_file.find_last_of('/');
+  const std::string dir =
+      slash == std::string::npos ? std::string(".") : base_file.substr(0, slash);
+  return dir + "/" + relative;
+}
+
 JointParams LoadJointFile(const std::string& path) {
-  return LoadWhole<JointParams>(path, ReadJoint, "", true);
+  return LoadWhole<JointParams>(path, ConfigOptions{}, ReadJoint, "", true);
 }
 
 FrictionParams LoadFrictionFile(const std::string& path) { return LoadFrictionWhole(path); }
 
-CompensatorParams LoadCompensatorFile(const std::string& path) {
-  return LoadWhole<CompensatorParams>(path, ReadCompensator, "", true);
+CompensatorParams LoadCompensatorFile(const std::string& path, const ConfigOptions& options) {
+  return LoadWhole<CompensatorParams>(path, options, ReadCompensator, "", true);
 }
 
-ScenarioParams LoadScenarioFile(const std::string& path) {
-  FileContext context{path, {}};
+ScenarioParams LoadScenarioFile(const std::string& path, const ConfigOptions& options,
+                                std::vector<LeftOutLane>* left_out) {
+  FileContext context{path, {}, options.fit_dir};
   const YAML::Node root = LoadYaml(path);
   StrictMap map(root, context, "", 1);
   ScenarioParams s;
@@ -627,8 +668,9 @@ ScenarioParams LoadScenarioFile(const std::string& path) {
 
   const YAML::Node joint = map.Required("joint");
   if (joint.IsScalar()) {
-    s.joint = LoadReferenced(context, LineOf(joint), "joint",
-                             [&] { return LoadJointFile(ResolvePath(path, joint.Scalar())); });
+    s.joint = LoadReferenced(context, LineOf(joint), "joint", [&] {
+      return LoadJointFile(ResolveRelativeTo(path, joint.Scalar()));
+    });
   } else {
     s.joint = ReadJoint(StrictMap(joint, context, "joint", LineOf(joint)));
   }
@@ -660,18 +702,26 @@ ScenarioParams LoadScenarioFile(const std::string& path) {
     LaneSpec lane;
     lane.name = lane_map.String("name");
     const YAML::Node compensator = lane_map.Required("compensator");
-    if (compensator.IsScalar()) {
-      lane.compensator_file = ResolvePath(path, compensator.Scalar());
-      lane.compensator = LoadReferenced(context, LineOf(compensator), key + ".compensator",
-                                        [&] { return LoadCompensatorFile(lane.compensator_file); });
-    } else {
-      lane.compensator = ReadCompensator(
-          StrictMap(compensator, context, key + ".compensator", LineOf(compensator)));
+    try {
+      if (compensator.IsScalar()) {
+        lane.compensator_file = ResolveRelativeTo(path, compensator.Scalar());
+        lane.compensator = LoadReferenced(context, LineOf(compensator), key + ".compensator", [&] {
+          return LoadCompensatorFile(lane.compensator_file, options);
+        });
+      } else {
+        lane.compensator = ReadCompensator(
+            StrictMap(compensator, context, key + ".compensator", LineOf(compensator)));
+      }
+    } catch (const MissingFitError& e) {
+      if (left_out == nullptr) throw;
+      left_out->push_back({lane.name, e});
+      continue;
     }
     lane_map.Finish();
     s.lanes.push_back(std::move(lane));
   }
   map.Finish();
+  if (s.lanes.empty() && left_out != nullptr && !left_out->empty()) throw left_out->front().error;
   try {
     s.Validate();
   } catch (const ValidationError& e) {
@@ -681,8 +731,8 @@ ScenarioParams LoadScenarioFile(const std::string& path) {
 }
 
 std::string RebasedScenarioYaml(const std::string& path, const std::string& joint_file,
-                                std::uint64_t seed) {
-  LoadScenarioFile(path);  // every error is reported as for the file itself
+                                std::uint64_t seed, const ConfigOptions& options) {
+  LoadScenarioFile(path, options);  // every error is reported as for the file itself
   YAML::Node root = LoadYaml(path);
   const auto absolute = [](const std::string& file) {
     return std::filesystem::absolute(file).lexically_normal().string();
@@ -690,12 +740,17 @@ std::string RebasedScenarioYaml(const std::string& path, const std::string& join
   if (!joint_file.empty()) {
     root["joint"] = absolute(joint_file);
   } else if (root["joint"].IsScalar()) {
-    root["joint"] = absolute(ResolvePath(path, root["joint"].Scalar()));
+    root["joint"] = absolute(ResolveRelativeTo(path, root["joint"].Scalar()));
   }
   root["seed"] = seed;
   for (YAML::Node lane : root["lanes"]) {
-    if (lane["compensator"].IsScalar()) {
-      lane["compensator"] = absolute(ResolvePath(path, lane["compensator"].Scalar()));
+    YAML::Node compensator = lane["compensator"];
+    if (compensator.IsScalar()) {
+      lane["compensator"] = absolute(ResolveRelativeTo(path, compensator.Scalar()));
+    } else if (compensator.IsMap() &&
+               static_cast<const YAML::Node&>(compensator)["friction_file"]) {
+      compensator["friction_file"] =
+          absolute(ResolveRelativeTo(path, compensator["friction_file"].Scalar()));
     }
   }
   YAML::Emitter out;
