@@ -8,4 +8,4 @@ feedback:
   error_rate_filter_hz: 0.0
 inertia_kg_m2: 0.02
 observer: static
-friction_file: ../../out/identification/fitted_stribeck.yaml
+fit: fitted_stribeck.yaml  # in the fit directory

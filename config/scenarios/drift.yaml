@@ -1,6 +1,6 @@
 # Friction drift: the nominal joint, whose Fc and Fs rise by 50 % and σ2 by
 # 100 % at 10 s (temperature, lubrication), on the paper's sine. The model lane
-# keeps the friction fitted on the nominal joint (out/identification, see
+# keeps the friction fitted on the nominal joint (the fit directory, see
 # config/compensators/model_lugre.yaml); the SRWNN adapts. Both are reported
 # side by side; nothing is asserted about which wins.
 name: drift

@@ -37,7 +37,7 @@ lanes:
       feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0, error_rate_filter_hz: 30.0}
       inertia_kg_m2: 0.02
       observer: lugre
-      friction_file: ../../out/identification/fitted_lugre.yaml  # relative to this file
+      fit: fitted_lugre.yaml  # in the fit directory (see model_lugre.yaml)
   - name: srwnn-tuned
     compensator:
       type: srwnn

@@ -1,7 +1,8 @@
 # The paper's experiment: θd = 0.05·sin(2πt/6) rad on the nominal joint, 30 s:
 # the PD-type law alone, the model-based compensator with LuGre parameters
-# fitted by Ceres (scripts/identify.sh writes out/identification/fitted_lugre.yaml
-# first: `bash scripts/run-main.sh` does both), and the SRWNN compensator
+# fitted by Ceres (fitted_lugre.yaml in the fit directory: scripts/identify.sh
+# writes out/identification/fitted_lugre.yaml first, `bash scripts/run-main.sh`
+# does both; elsewhere, pass --fit-dir DIR), and the SRWNN compensator
 # (paper: peak error 4.8e-3 rad with PD, 3.8e-4 rad with SRWNN).
 name: paper
 description: "The paper's sine θd = 0.05 sin(2πt/6) rad on the nominal LuGre joint."

@@ -7,8 +7,9 @@
 #              sine trajectory, named <name>-T<period>s-A<amplitude>. Each period
 #              gives its own duration (steady-state window: one period on).
 # All files are loaded and validated before anything runs. A model lane whose
-# fitted friction file does not exist yet (out/identification, made by
-# `stiction excite` + `stiction fit`) is left out of that scenario, with a
+# fitted friction file does not exist yet (in the fit directory: --fit-dir,
+# else $STICTION_FIT_DIR, else out/identification; made by scripts/identify.sh
+# or `stiction excite` + `stiction fit`) is left out of that scenario, with a
 # message and a line in suite.md; every other missing file is an error.
 suite:
   - scenario: paper.yaml

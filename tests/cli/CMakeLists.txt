@@ -4,10 +4,12 @@ target_link_libraries(cli_test PRIVATE stiction_cli nlohmann_json::nlohmann_json
                                        stiction_warnings)
 target_compile_definitions(cli_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
-  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  STICTION_FIXTURE_FIT_DIR="${PROJECT_SOURCE_DIR}/out/identification")
 add_dependencies(cli_test stiction)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit
-                                                    FIXTURES_REQUIRED fitted_friction)
+                                                    FIXTURES_REQUIRED fitted_friction
+                                                    ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
 
 # The catalogue of bad input: the real binary on bad files and arguments, one
 # ctest test per case (README "Bad input").
@@ -39,4 +41,5 @@ target_link_libraries(suite_integration_test PRIVATE nlohmann_json::nlohmann_jso
 target_compile_definitions(suite_integration_test PRIVATE STICTION_BINARY="$<TARGET_FILE:stiction>")
 add_dependencies(suite_integration_test stiction)
 gtest_discover_tests(suite_integration_test DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS integration TIMEOUT 200)
+                     PROPERTIES LABELS integration TIMEOUT 200
+                                ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")

@@ -6,7 +6,8 @@ function(stiction_core_test name)
     STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     STICTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit
-                                                       FIXTURES_REQUIRED fitted_friction)
+                                                       FIXTURES_REQUIRED fitted_friction
+                                                       ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
 endfunction()
 
 stiction_core_test(friction_test)

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "stiction/cli/identify_commands.h"
 #include "stiction/cli/report.h"
@@ -48,7 +49,11 @@ class Pipeline : public ::testing::Test {
 std::filesystem::path* Pipeline::dir_ = nullptr;
 
 core::LaneMetrics RunPaperLane(const core::CompensatorParams& compensator) {
-  const core::ScenarioParams paper = core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml");
+  // Only the joint and the trajectory are used: the shipped model lane (a fit
+  // that may not exist yet) is left out.
+  std::vector<core::LeftOutLane> left_out;
+  const core::ScenarioParams paper =
+      core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
   core::LaneSpec lane;
   lane.name = "lane";
   lane.compensator = compensator;

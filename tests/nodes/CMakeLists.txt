@@ -10,6 +10,7 @@ target_compile_definitions(nodes_test PRIVATE
 add_dependencies(nodes_test stiction)
 gtest_discover_tests(nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180
                                                       FIXTURES_REQUIRED fitted_friction
+                                                      ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}"
                                                       RESOURCE_LOCK stiction_realtime_pair)
 
 # Faults on the wire (issue 6): killed peers, injected loss, a rogue writer.

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "stiction/cli/dds_compare.h"
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/scenario_run.h"
@@ -64,6 +65,7 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
     dds.timeout_s = options.timeout_s;
     dds.rt_priority = options.rt_priority;
     dds.drop_data_percent = options.drop_data_percent;
+    dds.fit_dir = options.fit_dir;
     if (options.on_lane_start) options.on_lane_start(0);
     const auto start = std::chrono::steady_clock::now();
     results = RunLanesOverDds(scenario, dds, out_dir, log);
@@ -77,7 +79,8 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
 }
 
 void RunCompare(const CompareOptions& options, spdlog::logger& log) {
-  const core::ScenarioParams scenario = core::LoadScenarioFile(options.scenario_file);
+  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
+  const core::ScenarioParams scenario = core::LoadScenarioFile(options.scenario_file, config);
 
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
@@ -92,6 +95,7 @@ void RunCompare(const CompareOptions& options, spdlog::logger& log) {
   run.timeout_s = options.timeout_s;
   run.rt_priority = options.rt_priority;
   run.drop_data_percent = options.drop_data_percent;
+  run.fit_dir = AbsoluteFitDir(config);
   run.on_lane_start = [&](std::size_t i) {
     if (options.transport != "inproc") return;
     const core::LaneSpec& lane = scenario.lanes[i];
@@ -154,6 +158,7 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
                   "DDS transports, fault injection: nodes on the UDP-only profile with Fast "
                   "DDS's test transport dropping this % of DATA messages")
       ->check(CLI::Range(0, 100));
+  AddFitDirOption(*cmd, options->fit_dir);
   cmd->add_option("--scenarios", suite->scenarios_dir,
                   "with --suite: the directory holding suite.yaml and its scenarios")
       ->check(CLI::ExistingDirectory)
@@ -182,6 +187,7 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
                       if (*short_run) suite->duration_scale = 0.1;
                       if (domain_opt->count() > 0) suite->domain_id = options->domain_id;
                       suite->timeout_s = options->timeout_s;
+                      suite->fit_dir = options->fit_dir;
                       RunSuite(*suite, log);
                       return kExitOk;
                     }

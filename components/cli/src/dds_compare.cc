@@ -145,8 +145,9 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
 
   dds::ShutdownSignal shutdown;  // Ctrl-C: stop everything we started
   ProcessGroup group;
-  const std::vector<std::string> common = {"--config", scenario.source_file, "--domain",
-                                           domain,     "--topic-suffix",     suffix};
+  std::vector<std::string> common = {"--config", scenario.source_file, "--domain",
+                                     domain,     "--topic-suffix",     suffix};
+  if (!options.fit_dir.empty()) common.insert(common.end(), {"--fit-dir", options.fit_dir});
   const auto argv = [&](std::vector<std::string> head) {
     std::vector<std::string> all = {self, "--log-level", "info"};
     all.insert(all.end(), head.begin(), head.end());

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "stiction/cli/dds_compare.h"
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
@@ -62,10 +63,12 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   const std::string scenarios_dir = options.out_dir + "/scenarios";
   CreateDirectory(scenarios_dir);
   const std::string scenario_file = scenarios_dir + "/" + stem + ".yaml";
-  WriteFileAtomically(scenario_file,
-                      core::RebasedScenarioYaml(source_file, options.joint_file, options.seed));
-  const core::ScenarioParams scenario = core::LoadScenarioFile(scenario_file);
+  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
+  WriteFileAtomically(scenario_file, core::RebasedScenarioYaml(source_file, options.joint_file,
+                                                               options.seed, config));
+  const core::ScenarioParams scenario = core::LoadScenarioFile(scenario_file, config);
   DdsRunOptions dds;
+  dds.fit_dir = AbsoluteFitDir(config);
   dds.realtime = false;
   dds.domain_id = options.domain_id;
   dds.timeout_s = options.timeout_s;
@@ -104,7 +107,7 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
   for (const Experiment& e : kExperiments) {
     if (!all && options.experiment != e.name) continue;
     const std::string file = dir + "/" + e.file + ".yaml";
-    core::ScenarioParams scenario = core::LoadScenarioFile(file);
+    core::ScenarioParams scenario = core::LoadScenarioFile(file, ConfigOptionsFor(options.fit_dir));
     if (scenario.lanes.size() != 1) {
       throw core::ConfigError(file + ": an identification scenario has exactly one lane, not " +
                               std::to_string(scenario.lanes.size()));
@@ -201,6 +204,7 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--joint", options->joint_file,
                   "joint YAML file; replaces the experiment scenarios' joint")
       ->check(CLI::ExistingFile);
+  AddFitDirOption(*cmd, options->fit_dir);
   cmd->add_option("--out", options->out_dir, "output directory")->capture_default_str();
   cmd->add_option("--seed", options->seed, "encoder noise seed")->capture_default_str();
   cmd->add_option("--transport", options->transport,

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <exception>
 
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 
 int main(int argc, char** argv) {
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
     for (const Subcommand& command : commands) {
       if (command.app->parsed()) return command.run(*log);
     }
+  } catch (const stiction::core::MissingFitError& e) {
+    std::fprintf(stderr, "stiction: error: %s; %s\n", e.what(), MissingFitHint(e).c_str());
+    return kExitUsage;
   } catch (const stiction::core::ConfigError& e) {
     std::fprintf(stderr, "stiction: error: %s\n", e.what());
     return kExitUsage;

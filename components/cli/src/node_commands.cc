@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
@@ -43,6 +44,7 @@ void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default
   cmd.add_option("--config", o.config_file, "scenario YAML file (joint, trajectory, lanes)")
       ->required()
       ->check(CLI::ExistingFile);
+  AddFitDirOption(cmd, o.fit_dir);
   cmd.add_option("--qos", o.qos_file, "Fast DDS XML profile file")->capture_default_str();
   cmd.add_option("--profile", o.profile,
                  "profile NAME: selects NAME_participant, NAME_writer, NAME_reader")
@@ -131,6 +133,22 @@ void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& 
     throw core::ConfigError("--lane " + node.lane + " is not a lane of " + node.config_file + " (" +
                             LaneNames(s) + ")");
   }
+}
+
+// The scenario of a node. A lane whose fitted friction file is missing is left
+// out, unless it is the node's own lane and `own_lane_needs_it` (then its
+// error is thrown): a joint or controller of another lane, or a recorder,
+// does not need that fit.
+core::ScenarioParams LoadNodeScenario(const NodeCliOptions& node, bool own_lane_needs_it,
+                                      spdlog::logger& log) {
+  std::vector<core::LeftOutLane> left_out;
+  core::ScenarioParams scenario =
+      core::LoadScenarioFile(node.config_file, ConfigOptionsFor(node.fit_dir), &left_out);
+  for (const core::LeftOutLane& lane : left_out) {
+    if (lane.lane == node.lane && own_lane_needs_it) throw lane.error;
+    log.warn("lane '{}' left out: {}", lane.lane, lane.error.what());
+  }
+  return scenario;
 }
 
 void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
@@ -246,7 +264,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   list.push_back({cmd, [st](spdlog::logger& log) {
                     joint::JointNodeOptions o;
                     o.record_dir = st->record_dir;
-                    o.scenario = core::LoadScenarioFile(st->node.config_file);
+                    o.scenario = LoadNodeScenario(st->node, true, log);
                     OverrideDuration(o.scenario, st->duration_s);
                     RequireLaneOfScenario(o.scenario, st->node);
                     o.lane = st->node.lane;
@@ -344,11 +362,12 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   list.push_back({cmd, [st](spdlog::logger& log) {
                     controller::ControllerNodeOptions o;
                     o.record_dir = st->record_dir;
-                    o.scenario = core::LoadScenarioFile(st->node.config_file);
+                    o.scenario = LoadNodeScenario(st->node, st->compensator_file.empty(), log);
                     OverrideDuration(o.scenario, st->duration_s);
                     const core::LaneSpec* lane = FindLane(o.scenario, st->node.lane);
                     if (!st->compensator_file.empty()) {
-                      o.compensator = core::LoadCompensatorFile(st->compensator_file);
+                      o.compensator = core::LoadCompensatorFile(st->compensator_file,
+                                                                ConfigOptionsFor(st->node.fit_dir));
                     } else if (lane != nullptr) {
                       o.compensator = lane->compensator;
                     } else if (st->compensator == "pd" || st->compensator == "srwnn") {
@@ -419,7 +438,7 @@ void AddRecordCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::Range(0, 99));
   list.push_back(
       {cmd, [st](spdlog::logger& log) {
-         const core::ScenarioParams scenario = core::LoadScenarioFile(st->node.config_file);
+         const core::ScenarioParams scenario = LoadNodeScenario(st->node, true, log);
          recorder::RecorderOptions o;
          if (!st->node.lane.empty()) {
            RequireLaneOfScenario(scenario, st->node);

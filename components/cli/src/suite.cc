@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -16,6 +15,7 @@
 #include <thread>
 
 #include "stiction/cli/figures.h"
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/scenario_run.h"
 #include "stiction/core/config.h"
@@ -109,7 +109,6 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
   const YAML::Node list = RequiredKey(file, root, "", "suite");
   if (!list.IsSequence() || list.size() == 0) Fail(file, list, "suite must be a non-empty list");
 
-  const std::string dir = fs::path(file).parent_path().string();
   std::vector<SuiteEntry> entries;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = "suite[" + std::to_string(i) + "]";
@@ -118,9 +117,7 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
     SuiteEntry entry;
     const std::string scenario =
         ScalarString(file, RequiredKey(file, item, key, "scenario"), key + ".scenario");
-    entry.scenario_file = (!scenario.empty() && scenario.front() == '/')
-                              ? scenario
-                              : (dir.empty() ? scenario : dir + "/" + scenario);
+    entry.scenario_file = core::ResolveRelativeTo(file, scenario);
     if (item["transport"]) {
       entry.transport = ScalarString(file, item["transport"], key + ".transport");
       if (entry.transport != "inproc" && entry.transport != "dds-lockstep" &&
@@ -175,212 +172,22 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
 
 // ---- scenarios whose model lane has no fitted file yet -----------------------------
 
-std::string ResolveFrom(const std::string& base_file, const std::string& relative) {
-  if (!relative.empty() && relative.front() == '/') return relative;
-  const fs::path dir = fs::path(base_file).parent_path();
-  return (dir.empty() ? fs::path(relative) : dir / relative).string();
-}
-
-// The friction file a `type: model` compensator map refers to ("" if none).
-std::string ModelFrictionFile(const YAML::Node& compensator, const std::string& base_file) {
-  if (!compensator.IsMap()) return "";
-  const YAML::Node type = compensator["type"];
-  const YAML::Node friction_file = compensator["friction_file"];
-  if (!type || !type.IsScalar() || type.Scalar() != "model") return "";
-  if (!friction_file || !friction_file.IsScalar()) return "";
-  return ResolveFrom(base_file, friction_file.Scalar());
-}
-
-// Why lane `lane` of scenario `path` cannot run yet, or "" if it can (or if
-// its problem is a configuration error the loader reports).
-std::string UnfittedModelReason(const YAML::Node& lane, const std::string& path) {
-  if (!lane.IsMap() || !lane["compensator"]) return "";
-  const YAML::Node compensator = lane["compensator"];
-  std::string friction_file;
-  if (compensator.IsScalar()) {
-    const std::string file = ResolveFrom(path, compensator.Scalar());
-    if (!fs::is_regular_file(file)) return "";
-    try {
-      friction_file = ModelFrictionFile(YAML::LoadFile(file), file);
-    } catch (const YAML::Exception&) {
-      return "";
-    }
-  } else {
-    friction_file = ModelFrictionFile(compensator, path);
-  }
-  if (friction_file.empty() || fs::exists(friction_file)) return "";
-  return "its fitted friction file " + friction_file +
-         " does not exist yet (make it with `stiction excite` and `stiction fit`, see "
-         "config/compensators/model_lugre.yaml)";
-}
-
-std::string DoubleQuoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
-}
-
-struct TextEdit {
-  std::size_t line{0};
-  std::size_t column{0};
-  std::size_t length{0};
-  std::string text;
-};
-
-// The edit that replaces the scalar `node` (a relative path in `path`) by its
-// absolute path, in place (same line).
-TextEdit AbsolutePathEdit(const std::vector<std::string>& lines, const YAML::Node& node,
-                          const std::string& path, const std::string& key) {
-  const std::size_t line = static_cast<std::size_t>(node.Mark().line);
-  const std::size_t column = static_cast<std::size_t>(node.Mark().column);
-  if (line >= lines.size() || column >= lines[line].size()) {
-    Fail(path, node, key + ": cannot leave a lane out of this file (unexpected layout)");
-  }
-  const std::string& text = lines[line];
-  std::size_t length = 0;
-  if (text[column] == '"' || text[column] == '\'') {
-    const std::size_t close = text.find(text[column], column + 1);
-    if (close == std::string::npos) {
-      Fail(path, node, key + ": cannot leave a lane out of this file (multi-line string)");
-    }
-    length = close + 1 - column;
-  } else if (text.compare(column, node.Scalar().size(), node.Scalar()) == 0) {
-    length = node.Scalar().size();
-  } else {
-    Fail(path, node, key + ": cannot leave a lane out of this file (multi-line path)");
-  }
-  const std::string absolute = fs::absolute(ResolveFrom(path, node.Scalar())).string();
-  return {line, column, length, DoubleQuoted(absolute)};
-}
-
 struct LoadedScenario {
   core::ScenarioParams params;
   std::vector<SkippedLane> skipped;
 };
 
-// Removes a file when it goes out of scope.
-class TempFile {
- public:
-  explicit TempFile(std::string path) : path_(std::move(path)) {}
-  ~TempFile() {
-    std::error_code ec;
-    fs::remove(path_, ec);
+// core::LoadScenarioFile, except that a lane whose fitted friction file does
+// not exist yet is left out, with the reason and what to run to make it.
+LoadedScenario LoadScenarioSkippingUnfitted(const std::string& path,
+                                            const core::ConfigOptions& config) {
+  std::vector<core::LeftOutLane> left_out;
+  LoadedScenario loaded{core::LoadScenarioFile(path, config, &left_out), {}};
+  for (const core::LeftOutLane& lane : left_out) {
+    loaded.skipped.push_back(
+        {lane.lane, std::string(lane.error.what()) + "; " + MissingFitHint(lane.error)});
   }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-// core::LoadScenarioFile, except that a model lane whose fitted friction file
-// does not exist yet is left out. The lane's lines are blanked in a temporary
-// copy (line numbers, and so error messages, stay those of `path`) whose
-// relative paths are made absolute.
-LoadedScenario LoadScenarioSkippingUnfitted(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception&) {
-    return {core::LoadScenarioFile(path), {}};  // reports the problem as the loader does
-  }
-  const YAML::Node lanes = root.IsMap() ? root["lanes"] : YAML::Node();
-  if (!lanes || !lanes.IsSequence()) return {core::LoadScenarioFile(path), {}};
-
-  std::vector<SkippedLane> skipped;
-  std::vector<std::size_t> skip_index;
-  for (std::size_t i = 0; i < lanes.size(); ++i) {
-    const std::string reason = UnfittedModelReason(lanes[i], path);
-    if (reason.empty()) continue;
-    const YAML::Node name = lanes[i]["name"];
-    skipped.push_back(
-        {name && name.IsScalar() ? name.Scalar() : "lanes[" + std::to_string(i) + "]", reason});
-    skip_index.push_back(i);
-  }
-  if (skipped.empty()) return {core::LoadScenarioFile(path), {}};
-  if (skipped.size() == lanes.size()) {
-    Fail(path, lanes, "lanes: every lane needs a fitted friction file; " + skipped.front().reason);
-  }
-
-  std::vector<std::string> lines;
-  {
-    std::ifstream in(path);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-  }
-  std::vector<TextEdit> edits;
-  std::set<std::size_t> blank;
-  for (std::size_t i : skip_index) {
-    const std::string key = "lanes[" + std::to_string(i) + "]";
-    const std::size_t first = static_cast<std::size_t>(lanes[i].Mark().line);
-    const std::size_t column = static_cast<std::size_t>(lanes[i].Mark().column);
-    const std::string& text = first < lines.size() ? lines[first] : std::string();
-    const std::size_t dash = text.find_last_not_of(' ', column == 0 ? 0 : column - 1);
-    const bool block_item = column > 0 && dash != std::string::npos && text[dash] == '-' &&
-                            text.find_first_not_of(' ') == dash;
-    for (std::size_t j = 0; j < lanes.size() && block_item; ++j) {
-      if (j != i && static_cast<std::size_t>(lanes[j].Mark().line) == first) {
-        Fail(path, lanes[i], key + ": cannot leave this lane out (write lanes one per block)");
-      }
-    }
-    if (!block_item) {
-      Fail(path, lanes[i], key + ": cannot leave this lane out (write it as '- name: ...')");
-    }
-    blank.insert(first);
-    for (std::size_t l = first + 1; l < lines.size(); ++l) {
-      const std::size_t indent = lines[l].find_first_not_of(' ');
-      if (indent != std::string::npos && lines[l][indent] != '#' && indent <= dash) break;
-      blank.insert(l);
-    }
-  }
-  if (root["joint"] && root["joint"].IsScalar()) {
-    edits.push_back(AbsolutePathEdit(lines, root["joint"], path, "joint"));
-  }
-  for (std::size_t i = 0; i < lanes.size(); ++i) {
-    if (std::find(skip_index.begin(), skip_index.end(), i) != skip_index.end()) continue;
-    const std::string key = "lanes[" + std::to_string(i) + "].compensator";
-    const YAML::Node compensator = lanes[i].IsMap() ? lanes[i]["compensator"] : YAML::Node();
-    if (!compensator) continue;
-    if (compensator.IsScalar()) {
-      edits.push_back(AbsolutePathEdit(lines, compensator, path, key));
-    } else if (compensator.IsMap() && compensator["friction_file"] &&
-               compensator["friction_file"].IsScalar()) {
-      edits.push_back(
-          AbsolutePathEdit(lines, compensator["friction_file"], path, key + ".friction_file"));
-    }
-  }
-  std::sort(edits.begin(), edits.end(), [](const TextEdit& a, const TextEdit& b) {
-    return a.line != b.line ? a.line < b.line : a.column > b.column;
-  });
-  for (const TextEdit& edit : edits) {
-    if (blank.count(edit.line) == 0) lines[edit.line].replace(edit.column, edit.length, edit.text);
-  }
-  for (std::size_t l : blank) lines[l] = "# (lane left out by the suite)";
-
-  static int counter = 0;  // NOLINT: distinct temporary names within the process only
-  const TempFile temp((fs::temp_directory_path() / ("stiction-suite-" + std::to_string(::getpid()) +
-                                                    "-" + std::to_string(++counter) + ".yaml"))
-                          .string());
-  {
-    std::ofstream out(temp.path());
-    for (const std::string& line : lines) out << line << '\n';
-    if (!out) throw std::runtime_error("cannot write temporary file '" + temp.path() + "'");
-  }
-  try {
-    LoadedScenario loaded{core::LoadScenarioFile(temp.path()), skipped};
-    loaded.params.source_file = path;
-    return loaded;
-  } catch (const core::ConfigError& e) {
-    std::string message = e.what();
-    for (std::size_t at = message.find(temp.path()); at != std::string::npos;
-         at = message.find(temp.path(), at + path.size())) {
-      message.replace(at, temp.path().size(), path);
-    }
-    throw core::ConfigError(message);
-  }
+  return loaded;
 }
 
 // --duration-scale: durations and every time in the scenario scaled, the
@@ -541,9 +348,10 @@ std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options) {
   const std::string suite_file = options.scenarios_dir + "/" + kSuiteFile;
   const std::vector<SuiteEntry> entries = ReadSuiteFile(suite_file);
   const std::string scale_note = "with --duration-scale " + Compact(options.duration_scale);
+  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
   std::vector<SuiteScenario> plan;
   for (const SuiteEntry& entry : entries) {
-    LoadedScenario loaded = LoadScenarioSkippingUnfitted(entry.scenario_file);
+    LoadedScenario loaded = LoadScenarioSkippingUnfitted(entry.scenario_file, config);
     SuiteScenario base;
     base.group = loaded.params.name;
     base.file = entry.scenario_file;
@@ -627,6 +435,7 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
   const std::uint32_t domain =
       options.domain_id ? *options.domain_id : 100 + static_cast<std::uint32_t>(::getpid() % 100);
 
+  const std::string fit_dir = AbsoluteFitDir(ConfigOptionsFor(options.fit_dir));
   Progress progress(plan);
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const SuiteScenario& s = plan[i];
@@ -640,6 +449,7 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     run.domain_id = domain;
     run.topic_suffix = "_suite" + std::to_string(::getpid()) + "_" + std::to_string(i);
     run.timeout_s = options.timeout_s;
+    run.fit_dir = fit_dir;
     run.on_lane_start = [&](std::size_t lane) {
       const std::string lanes =
           s.transport == "inproc"

@@ -16,6 +16,7 @@ struct CompareOptions {
   double timeout_s{0.0};
   int rt_priority{-1};  // see DdsRunOptions
   int drop_data_percent{0};
+  std::string fit_dir;  // --fit-dir; empty: $STICTION_FIT_DIR, else out/identification
 };
 
 /// `stiction compare`: loads and validates the scenario (nothing is written if

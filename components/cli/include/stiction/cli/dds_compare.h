@@ -21,6 +21,9 @@ struct DdsRunOptions {
   /// QoS of the joints and controllers (--qos/--profile); empty: theirs.
   std::string qos_file;
   std::string profile;
+  /// The nodes' --fit-dir (absolute), so they find the fits the scenario was
+  /// loaded with; empty: theirs.
+  std::string fit_dir;
   /// Build the lanes from what the recorder saw on the wire (and fail if it
   /// missed anything) instead of from the nodes' own records: for data that
   /// must have crossed the wire, such as identification runs.

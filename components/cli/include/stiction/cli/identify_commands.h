@@ -22,6 +22,7 @@ struct ExciteOptions {
   std::string transport{"inproc"};  // inproc | dds-lockstep
   std::uint32_t domain_id{0};
   double timeout_s{0.0};  // bound per DDS run [s wall]; 0: derived from the duration
+  std::string fit_dir;    // --fit-dir, for experiment scenarios whose lanes name fits
 };
 
 /// `stiction excite`: runs the identification experiment(s) — the scenarios

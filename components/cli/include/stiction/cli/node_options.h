@@ -8,10 +8,12 @@
 
 namespace stiction::cli {
 
-/// The options every DDS node takes: `--config FILE` (a scenario), `--qos FILE
-/// --profile NAME`, `--domain N`, `--lane NAME`, `--topic-suffix S`.
+/// The options every DDS node takes: `--config FILE` (a scenario), `--fit-dir
+/// DIR`, `--qos FILE --profile NAME`, `--domain N`, `--lane NAME`,
+/// `--topic-suffix S`.
 struct NodeCliOptions {
   std::string config_file;
+  std::string fit_dir;  // empty: $STICTION_FIT_DIR, else out/identification
   std::string qos_file;
   std::string profile;
   std::uint32_t domain_id{0};

@@ -20,6 +20,7 @@ struct ScenarioRunOptions {
   double timeout_s{0.0};            // DDS transports only; 0: derived from the duration
   int drop_data_percent{0};         // DDS transports: injected DATA loss on UDP, see DdsRunOptions
   int rt_priority{-1};  // SCHED_FIFO priority of the nodes; -1: automatic (see DdsRunOptions)
+  std::string fit_dir;  // DDS transports: the nodes' --fit-dir (absolute; empty: theirs)
   /// In process: called before each lane runs (index into scenario.lanes).
   /// Over DDS: called once with index 0, all lanes then run at once.
   std::function<void(std::size_t lane_index)> on_lane_start;

@@ -20,10 +20,11 @@ struct SuiteOptions {
   bool figures{true};          // run gnuplot (the scripts are written either way)
   std::optional<std::uint32_t> domain_id;  // DDS entries; default: derived from the pid
   double timeout_s{0.0};                   // DDS entries; 0: derived from the duration
+  std::string fit_dir;  // --fit-dir; empty: $STICTION_FIT_DIR, else out/identification
 };
 
 /// A lane left out of a scenario, and why (a model lane whose fitted friction
-/// file has not been made yet).
+/// file has not been made yet: the reason says what to run).
 struct SkippedLane {
   std::string lane;
   std::string reason;
@@ -45,9 +46,10 @@ struct SuiteScenario {
 /// Reads `scenarios_dir`/suite.yaml (strict: unknown keys, wrong types and
 /// missing keys are errors naming file, line and key) and loads and validates
 /// every scenario it names before anything runs. A lane whose compensator is
-/// `type: model` with a `friction_file` that does not exist is left out of its
-/// scenario (SkippedLane); every other error throws core::ConfigError naming
-/// the file and the key.
+/// `type: model` with a fitted friction file (`fit:` in options.fit_dir, or
+/// `friction_file:`) that does not exist is left out of its scenario
+/// (SkippedLane); every other error throws core::ConfigError naming the file
+/// and the key.
 std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options);
 
 struct SuiteScenarioResult {
