@@ -310,5 +310,78 @@ TEST_F(Cli, CompareShortPaperRunWritesReport) {
   }
 }
 
+// ---- the fit directory: --fit-dir, else STICTION_FIT_DIR, else out/identification -------
+
+class FitDirCli : public Cli {
+ protected:
+  // `stiction ARGS...` with dir_ as the working directory and STICTION_FIT_DIR
+  // set to `fit_dir_env` (unset if empty).
+  RunResult RunIn(const std::vector<std::string>& args, const std::string& fit_dir_env) const {
+    std::string script = "cd " + ShellQuote(dir_.string()) + " && exec env " +
+                         (fit_dir_env.empty() ? std::string("-u STICTION_FIT_DIR")
+                                              : "STICTION_FIT_DIR=" + ShellQuote(fit_dir_env)) +
+                         " " + ShellQuote(kBinary);
+    for (const std::string& arg : args) script += " " + ShellQuote(arg);
+    return RunProgram("sh", dir_, {"-c", script}, 60);
+  }
+  // The fixture's fitted_lugre.yaml copied into dir_/`sub`; returns that directory.
+  std::string FitsIn(const std::string& sub) const {
+    fs::create_directories(dir_ / sub);
+    fs::copy_file(std::string(STICTION_FIXTURE_FIT_DIR) + "/fitted_lugre.yaml",
+                  dir_ / sub / "fitted_lugre.yaml", fs::copy_options::overwrite_existing);
+    return (dir_ / sub).string();
+  }
+  // The short paper scenario with the shipped model lane (`fit: fitted_lugre.yaml`).
+  std::string ModelScenario() const {
+    return Write("model.yaml", ShortPaperScenario() + "  - name: model\n    compensator: " +
+                                   kConfigDir + "/compensators/model_lugre.yaml\n");
+  }
+  // Runs compare on ModelScenario() and expects both lanes in the report.
+  void ExpectRuns(std::vector<std::string> extra, const std::string& fit_dir_env) const {
+    std::vector<std::string> args = {"compare", "--scenario", ModelScenario(), "--out",
+                                     (dir_ / "out").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult run = RunIn(args, fit_dir_env);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_THAT(ReadFile(dir_ / "out" / "report.json"), HasSubstr("\"model\""));
+    fs::remove_all(dir_ / "out");
+  }
+};
+
+// A fresh checkout has no fits: the paper scenario says in one line what to run.
+TEST_F(FitDirCli, PaperWithoutFitsSaysWhatToRunFirst) {
+  const RunResult run = RunIn({"compare", "--scenario", kConfigDir + "/scenarios/paper.yaml",
+                               "--out", (dir_ / "out").string()},
+                              "");
+  ExpectOneErrorLine(run);
+  EXPECT_THAT(run.err, HasSubstr("paper.yaml:"));
+  EXPECT_THAT(run.err, HasSubstr("model_lugre.yaml:25: fit = 'fitted_lugre.yaml': the fitted "
+                                 "friction file out/identification/fitted_lugre.yaml does not "
+                                 "exist yet (fit directory out/identification)"));
+  EXPECT_THAT(run.err, HasSubstr("make it with scripts/identify.sh"));
+  EXPECT_THAT(run.err, HasSubstr("`stiction excite --experiment all --out out/identification && "
+                                 "stiction fit --data out/identification/velocity_sweep.csv "
+                                 "--data out/identification/presliding.csv --model lugre --out "
+                                 "out/identification/fitted_lugre.yaml`"));
+  EXPECT_THAT(run.err, HasSubstr("give --fit-dir DIR (or STICTION_FIT_DIR)"));
+  ExpectNoOutputs(dir_ / "out");
+}
+
+TEST_F(FitDirCli, FlagBeatsEnvironmentBeatsDefault) {
+  const std::string fits = FitsIn("fits");
+  ExpectRuns({"--fit-dir", fits}, "");
+  ExpectRuns({}, fits);
+  ExpectRuns({"--fit-dir", fits}, "/nonexistent");
+  FitsIn("out/identification");
+  ExpectRuns({}, "");
+
+  const RunResult run = RunIn({"compare", "--scenario", ModelScenario(), "--out",
+                               (dir_ / "out").string(), "--fit-dir", "/nonexistent"},
+                              fits);
+  ExpectOneErrorLine(run);
+  EXPECT_THAT(run.err, HasSubstr("the fitted friction file /nonexistent/fitted_lugre.yaml does "
+                                 "not exist yet"));
+}
+
 }  // namespace
 }  // namespace stiction::cli
