@@ -2,7 +2,9 @@
 # ctest install_consumer: `cmake --install BUILD --prefix TMP`, then builds
 # tests/install/consumer against TMP (find_package(stiction)), runs it and
 # checks what it prints; also runs the installed `stiction` binary, which must
-# find its config in TMP/share/stiction/config. Every step is time-bounded.
+# find its config in TMP/share/stiction/config, and runs the installed paper
+# scenario with --fit-dir (fits made by the installed excite and fit; without
+# them, one line saying what to run). Every step is time-bounded.
 #   install_consumer_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build_dir=$1
@@ -53,4 +55,38 @@ near fit_sigma2_nm_s_rad 0.3 0.003
 timeout 30 "$prefix/bin/stiction" joint --help >"$work/help.txt" || fail "stiction joint --help"
 grep -q "$prefix/share/stiction/config/qos/control_loop.xml" "$work/help.txt" ||
   { cat "$work/help.txt"; fail "the installed stiction does not default to its installed config"; }
+
+# The installed stiction runs the paper scenario from its installed config, with
+# the fit directory given; the fits are made by the installed stiction too. It
+# runs in an empty working directory: no out/identification, as on a fresh
+# machine, and STICTION_FIT_DIR unset.
+config=$prefix/share/stiction/config
+stiction() { (cd "$work" && env -u STICTION_FIT_DIR timeout 120 "$prefix/bin/stiction" "$@"); }
+set +e
+stiction compare --scenario "$config/scenarios/paper.yaml" --out "$work/paper" \
+  >"$work/nofit.out" 2>"$work/nofit.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { cat "$work/nofit.err"; fail "compare without a fit: exit $rc, expected 2"; }
+[ "$(wc -l <"$work/nofit.err")" -eq 1 ] ||
+  { cat "$work/nofit.err"; fail "compare without a fit: not one line"; }
+grep -q "fitted_lugre.yaml does not exist yet.*make it with scripts/identify.sh" "$work/nofit.err" ||
+  { cat "$work/nofit.err"; fail "compare without a fit does not say what to run"; }
+[ ! -e "$work/paper" ] || fail "compare without a fit wrote $work/paper"
+stiction --log-level warn excite --experiment all --out "$work/fits" >"$work/excite.log" ||
+  { cat "$work/excite.log"; fail "installed stiction excite"; }
+stiction --log-level warn fit --data "$work/fits/velocity_sweep.csv" \
+  --data "$work/fits/presliding.csv" --model lugre --out "$work/fits/fitted_lugre.yaml" \
+  >"$work/fit.log" || { cat "$work/fit.log"; fail "installed stiction fit"; }
+stiction --log-level warn compare --scenario "$config/scenarios/paper.yaml" \
+  --fit-dir "$work/fits" --out "$work/paper" >"$work/paper.md" ||
+  { cat "$work/paper.md"; fail "installed stiction compare --fit-dir"; }
+cat "$work/paper.md"
+for lane in pd model srwnn srwnn-tuned; do
+  grep -q "^| $lane | " "$work/paper.md" || fail "no lane $lane in the installed paper run"
+done
+# The model lane compensates (the README's paper table: far below pd's 4.9e-3 rad).
+model_peak=$(awk -F'|' '$2 == " model " { gsub(/ /, "", $4); print $4 }' "$work/paper.md")
+awk -v v="$model_peak" 'BEGIN { exit !(v > 0 && v < 1e-4) }' ||
+  fail "installed paper run: model peak error $model_peak rad, expected < 1e-4"
 echo "install_consumer: ok"
