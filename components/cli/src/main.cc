@@ -15,7 +15,9 @@
 #include <string>
 
 #include "stiction/cli/process_group.h"
+#include "stiction/cli/fit_dir.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 
 namespace {
@@ -80,6 +82,9 @@ int main(int argc, char** argv) {
     for (const Subcommand& command : commands) {
       if (command.app->parsed()) return command.run(*log);
     }
+  } catch (const stiction::core::MissingFitError& e) {
+    std::fprintf(stderr, "stiction: error: %s; %s\n", e.what(), MissingFitHint(e).c_str());
+    return kExitUsage;
   } catch (const stiction::core::ConfigError& e) {
     std::fprintf(stderr, "stiction: error: %s\n", e.what());
     return kExitUsage;

@@ -22,6 +22,7 @@ struct CompareOptions {
   dds::StallInjection control_stall;  // ... --inject-stall-node control
   bool allow_overcommit{false};       // --allow-overcommit
   bool record_wire{true};             // !--no-recorder
+  std::string fit_dir;  // --fit-dir; empty: $STICTION_FIT_DIR, else out/identification
 };
 
 /// `stiction compare`: loads and validates the scenario (nothing is written if
