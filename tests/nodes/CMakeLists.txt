@@ -41,4 +41,5 @@ target_compile_definitions(recovery_test PRIVATE
 add_dependencies(recovery_test stiction)
 gtest_discover_tests(recovery_test DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "integration;recovery" TIMEOUT 300 RUN_SERIAL TRUE
-                                FIXTURES_REQUIRED fitted_friction)
+                                FIXTURES_REQUIRED fitted_friction
+                                ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
