@@ -191,6 +191,57 @@ TEST(SrwnnCompensator, NonFiniteInputNeverReachesTheWeights) {
   EXPECT_TRUE(std::isfinite(next.torque_nm));
 }
 
+// For each way the joint can say its output was not applied (safe state or
+// not armed, command rejected, clipped at the torque limit): 1 s of such
+// states leaves the weights where they were, although the error grows as it
+// does with no torque (the joint stands still while θd moves), while the
+// forward pass and the feedback go on. Then an applied state adapts again.
+TEST(SrwnnCompensator, WeightsDoNotWindUpWhileTheOutputIsNotApplied) {
+  struct Case {
+    const char* what;
+    Actuation previous;
+  };
+  const Case cases[] = {{"safe state / not armed", {false, false}},
+                        {"command rejected", {false, false}},
+                        {"saturated", {true, true}}};
+  const double ts = 1e-3;
+  for (const Case& c : cases) {
+    SrwnnCompensator compensator(PaperParams());
+    ControlInput in;
+    const auto desired = [](int k) { return 0.05 * std::sin(2.0 * M_PI * k * 1e-3 / 6.0); };
+    for (int k = 0; k < 1000; ++k) {  // 1 s of normal operation: the weights move
+      in.desired.position_rad = desired(k);
+      in.measured_position_rad = 0.9 * desired(k);
+      compensator.Update(in, ts);
+    }
+    const std::vector<double> before = compensator.network().weights();
+    ASSERT_GT(compensator.network().WeightNorm(), 0.0) << c.what;
+    double torque = 0.0;
+    for (int k = 1000; k < 2000; ++k) {  // 1 s not applied: the joint stays put
+      in.desired.position_rad = desired(k);
+      in.measured_position_rad = 0.9 * desired(1000);
+      in.previous = c.previous;
+      torque = compensator.Update(in, ts).torque_nm;
+    }
+    EXPECT_EQ(compensator.network().weights(), before) << c.what;
+    EXPECT_GT(std::abs(torque), 0.0) << c.what;  // the law itself still answers
+    in.previous = Actuation{};
+    compensator.Update(in, ts);
+    compensator.Update(in, ts);
+    EXPECT_NE(compensator.network().weights(), before) << c.what << ": adapts again when applied";
+  }
+}
+
+TEST(SrwnnNetwork, SetWeightsOfTheWrongSizeIsAnError) {
+  SrwnnNetwork net(HandNetwork(), SrwnnAdaptationParams{});
+  try {
+    net.set_weights({1.0, 2.0, 3.0});
+    FAIL() << "no error";
+  } catch (const ValidationError& e) {
+    EXPECT_STREQ(e.what(), "weights has 3 values; the network has 2 product nodes");
+  }
+}
+
 TEST(SrwnnCompensator, RobustTermAddsSaturatedSignOfFilteredError) {
   SrwnnParams p = PaperParams();
   p.adaptation.learning_rate = 0.0;  // f̂ stays 0: τ = kv·r + εN·sat(r/φ)

@@ -45,19 +45,25 @@ void LaneController::StartRun(std::uint64_t source_id) {
 core::Setpoint LaneController::Reference(const core::Setpoint& desired, const LaneStateSample& s,
                                          double dt_s) {
   if (s.safe_state && std::isfinite(s.measured_position_rad)) {
-    // Nothing is applied: follow the joint (e = 0), so neither the error
-    // filter nor the adaptive law accumulates an error no torque can act on.
+    // Nothing is applied: the reference follows the joint, position and
+    // velocity (e = 0, ė = 0), so neither the error filter nor the adaptive
+    // law accumulates an error no torque can act on, and at re-entry the
+    // reference moves as the joint does.
+    const double offset = s.measured_position_rad - desired.position_rad;
+    offset_rate_rad_s_ = recovering_ ? (offset - offset_rad_) / dt_s : 0.0;
+    offset_rad_ = offset;
     recovering_ = true;
-    offset_rad_ = s.measured_position_rad - desired.position_rad;
-    offset_rate_rad_s_ = 0.0;
   } else if (recovering_) {
-    const double decay = offset_rad_ * (1.0 - std::exp(-dt_s / recovery_.time_constant_s));
-    const double bound = recovery_.max_rate_rad_s * dt_s;
-    const double step = std::clamp(decay, -bound, bound);
-    const double next = offset_rad_ - step;
-    offset_rate_rad_s_ = (next - offset_rad_) / dt_s;
-    offset_rad_ = next;
-    if (std::abs(offset_rad_) < 1e-9) {  // back on θd: a nanoradian, far below one count
+    // Critically damped return of the offset x to 0, ẍ = −2ωẋ − ω²x with
+    // ω = 1/τ, |ẋ| ≤ max_rate: a smooth path, no step in the reference's
+    // position, velocity or acceleration (semi-implicit Euler; ω·Ts ≪ 1).
+    const double omega = 1.0 / recovery_.time_constant_s;
+    const double accel = -2.0 * omega * offset_rate_rad_s_ - omega * omega * offset_rad_;
+    offset_rate_rad_s_ = std::clamp(offset_rate_rad_s_ + accel * dt_s, -recovery_.max_rate_rad_s,
+                                    recovery_.max_rate_rad_s);
+    offset_rad_ += offset_rate_rad_s_ * dt_s;
+    // Back on θd: a nanoradian (far below one encoder count) at a crawl.
+    if (std::abs(offset_rad_) < 1e-9 && std::abs(offset_rate_rad_s_) < 1e-6) {
       recovering_ = false;
       offset_rad_ = 0.0;
       offset_rate_rad_s_ = 0.0;

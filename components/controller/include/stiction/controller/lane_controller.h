@@ -32,11 +32,12 @@ struct LaneStateSample {
 
 /// Re-entry after the joint's safe state (bumpless transfer). While the joint
 /// applies nothing, the reference the compensator sees is re-seeded onto the
-/// joint, θr = θm (so e = 0, ė = 0, no stale error rate and nothing for the
-/// adaptive law to integrate). Once the joint applies commands again, the
-/// offset θr − θd decays as exp(−t/τ), never faster than max_rate_rad_s, so
-/// the PD-type term brings the joint back to θd along a smooth path instead
-/// of with a torque step kv·Λ·e.
+/// joint, θr = θm and θ̇r = θ̇m (so e = 0, ė = 0: no stale error rate and
+/// nothing for the adaptive law to integrate). Once the joint applies
+/// commands again, the offset x = θr − θd returns to 0 critically damped,
+/// ẍ = −2ẋ/τ − x/τ², never faster than max_rate_rad_s, so the PD-type term
+/// brings the joint back to θd along a smooth path instead of with a torque
+/// step kv·(ė + Λe).
 struct RecoveryParams {
   double time_constant_s{0.15};  // τ [s]
   double max_rate_rad_s{0.2};    // bound on |d(θr − θd)/dt| [rad/s]
@@ -92,7 +93,7 @@ class LaneController {
   const core::Compensator& compensator() const { return *compensator_; }
   /// True while the reference follows the re-entry path (θr ≠ θd).
   bool recovering() const { return recovering_; }
-  /// θr − θd [rad].
+  /// x = θr − θd [rad].
   double reference_offset_rad() const { return offset_rad_; }
 
  private:

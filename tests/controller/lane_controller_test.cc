@@ -1,0 +1,222 @@
+// The lane controller without DDS: restarts by the state writer's identity,
+// repeats, the torque limit as anti-windup, and the bumpless re-entry after
+// the joint's safe state. Closed loops run against core's own joint plant.
+#include "stiction/controller/lane_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "stiction/core/compensator.h"
+#include "stiction/core/compensator_factory.h"
+#include "stiction/core/config.h"
+#include "stiction/core/errors.h"
+#include "stiction/core/joint.h"
+#include "stiction/core/srwnn.h"
+
+namespace stiction::controller {
+namespace {
+
+constexpr double kTs = 0.001;
+constexpr double kLimit = 10.0;
+
+core::TrajectoryParams PaperSine() {
+  core::TrajectoryParams t;
+  t.type = core::TrajectoryType::kSine;
+  t.amplitude_rad = 0.05;
+  t.period_s = 6.0;
+  return t;
+}
+
+std::unique_ptr<core::Compensator> Pd(double kv = 40.0, double lambda = 5.0) {
+  core::FeedbackParams f;
+  f.kv_nm_s_rad = kv;
+  f.lambda_per_s = lambda;
+  return std::make_unique<core::PdCompensator>(f);
+}
+
+LaneController Make(std::unique_ptr<core::Compensator> c, std::uint64_t cycles = 100000) {
+  return LaneController(std::move(c), PaperSine(), kTs, cycles, kLimit, RecoveryParams{});
+}
+
+LaneStateSample State(std::uint64_t k, double position, std::uint64_t source = 7) {
+  LaneStateSample s;
+  s.sequence = k;
+  s.measured_position_rad = position;
+  s.source_id = source;
+  return s;
+}
+
+TEST(LaneController, AnswersEachNewStateOnceAndRepeatsAResentOne) {
+  LaneController lane = Make(Pd());
+  const LaneAnswer first = lane.Update(State(0, 0.0));
+  EXPECT_EQ(first.action, LaneAction::kAnswer);
+  const LaneAnswer second = lane.Update(State(1, 0.0));
+  ASSERT_EQ(second.action, LaneAction::kAnswer);
+  const LaneAnswer repeat = lane.Update(State(1, 0.0));
+  EXPECT_EQ(repeat.action, LaneAction::kRepeat);
+  EXPECT_EQ(repeat.answers_sequence, 1u);
+  EXPECT_EQ(repeat.torque_nm, second.torque_nm);
+  EXPECT_EQ(lane.counters().answered, 2u);
+  EXPECT_EQ(lane.counters().repeated, 1u);
+  EXPECT_EQ(lane.Update(State(0, 0.0)).action, LaneAction::kIgnore);  // out of order
+  EXPECT_EQ(lane.Update(State(5, 0.0)).action, LaneAction::kAnswer);
+  EXPECT_EQ(lane.counters().skipped, 3u);  // 2, 3, 4 were never seen
+}
+
+TEST(LaneController, ANewStateWriterIsARestartedJointWhateverItsSequence) {
+  LaneController lane = Make(Pd());
+  for (std::uint64_t k = 0; k < 600; ++k) lane.Update(State(k, 0.0, 11));
+  // The new joint run starts at 0, below the last answered sequence.
+  EXPECT_EQ(lane.Update(State(0, 0.0, 22)).action, LaneAction::kAnswer);
+  EXPECT_EQ(lane.counters().restarts, 1u);
+  // A late sample of the replaced run is ignored, not taken for a restart.
+  EXPECT_EQ(lane.Update(State(600, 0.0, 11)).action, LaneAction::kIgnore);
+  EXPECT_EQ(lane.counters().restarts, 1u);
+  EXPECT_EQ(lane.Update(State(1, 0.0, 22)).action, LaneAction::kAnswer);
+  // The first state from the first writer is not a restart.
+  LaneController fresh = Make(Pd());
+  fresh.Update(State(0, 0.0, 99));
+  EXPECT_EQ(fresh.counters().restarts, 0u);
+}
+
+TEST(LaneController, TheFinalStateEndsTheRun) {
+  LaneController lane = Make(Pd(), 10);
+  EXPECT_EQ(lane.Update(State(9, 0.0)).action, LaneAction::kAnswer);
+  EXPECT_EQ(lane.Update(State(10, 0.0)).action, LaneAction::kFinished);
+}
+
+TEST(LaneController, CommandsStayWithinTheTorqueLimit) {
+  LaneController lane = Make(Pd());
+  lane.Update(State(0, 0.0));
+  // 0.5 rad of error: kv·Λ·e = 100 N·m.
+  const LaneAnswer a = lane.Update(State(1, -0.5));
+  EXPECT_TRUE(a.clamped);
+  EXPECT_DOUBLE_EQ(a.torque_nm, kLimit);
+  EXPECT_GT(a.output.torque_nm, 2.0 * kLimit);  // what the joint's gate would reject
+  EXPECT_EQ(lane.counters().clamped, 1u);
+}
+
+TEST(RecoveryParams, ValidateNamesTheField) {
+  RecoveryParams p;
+  p.time_constant_s = 0.0;
+  try {
+    p.Validate();
+    FAIL() << "no error";
+  } catch (const core::ValidationError& e) {
+    EXPECT_EQ(e.key(), "recovery.time_constant_s");
+  }
+}
+
+// A closed loop of LaneController and core's plant in which the joint is in
+// its safe state (applies zero torque) from `outage_from_s` for `outage_s`,
+// then applies commands again. Returns the peak |τ| commanded in the 0.5 s
+// after re-entry, and the peak |e| over the last second.
+struct Outage {
+  double peak_torque_after_nm{0.0};
+  double peak_error_end_rad{0.0};
+  double error_at_reentry_rad{0.0};
+  double weight_norm_before{0.0};
+  double weight_norm_after{0.0};
+};
+
+Outage RunOutage(std::unique_ptr<core::Compensator> compensator, double outage_from_s,
+                 double outage_s, double total_s) {
+  core::JointParams joint;  // the nominal joint (DESIGN.md)
+  core::JointPlant plant(joint, {}, {}, 1);
+  const auto cycles = static_cast<std::uint64_t>(std::llround(total_s / kTs));
+  LaneController lane(std::move(compensator), PaperSine(), kTs, cycles, kLimit, RecoveryParams{});
+  const core::Trajectory trajectory(PaperSine());
+  Outage o;
+  bool previous_safe = false;
+  for (std::uint64_t k = 0; k < cycles; ++k) {
+    const double t = static_cast<double>(k) * kTs;
+    const bool safe = t >= outage_from_s && t < outage_from_s + outage_s;
+    LaneStateSample s = State(k, plant.MeasurePosition());
+    s.safe_state = safe;
+    s.torque_saturated = plant.state().torque_saturated;
+    const LaneAnswer a = lane.Update(s);
+    const double error = trajectory.At(t).position_rad - plant.state().position_rad;
+    if (previous_safe && !safe) o.error_at_reentry_rad = std::abs(error);
+    if (!safe && t >= outage_from_s + outage_s && t < outage_from_s + outage_s + 0.5) {
+      o.peak_torque_after_nm = std::max(o.peak_torque_after_nm, std::abs(a.torque_nm));
+    }
+    if (t >= total_s - 1.0) o.peak_error_end_rad = std::max(o.peak_error_end_rad, std::abs(error));
+    if (std::abs(t - outage_from_s) < 0.5 * kTs) o.weight_norm_before = a.output.weight_norm;
+    if (std::abs(t - (outage_from_s + outage_s)) < 0.5 * kTs) {
+      o.weight_norm_after = a.output.weight_norm;
+    }
+    plant.Step(safe ? 0.0 : a.torque_nm, kTs);  // the joint applies what its gate lets through
+    previous_safe = safe;
+  }
+  return o;
+}
+
+// The PD-type law's own step at the same error, without the re-entry path:
+// kv·(ė + Λe) with ė = 0, the least a plain law would command.
+TEST(LaneController, ReEntryAfterASafeStateHasNoTorqueStep) {
+  // 2 s without torque while θd moves on: friction holds the joint at the
+  // top of the sine, 0.075 rad from where θd is at re-entry.
+  const Outage o = RunOutage(Pd(), 1.5, 2.0, 7.0);
+  ASSERT_GT(o.error_at_reentry_rad, 0.05);
+  const double plain_step_nm = 40.0 * 5.0 * o.error_at_reentry_rad;
+  EXPECT_LT(o.peak_torque_after_nm, 0.5 * plain_step_nm)
+      << "re-entry commanded " << o.peak_torque_after_nm << " N·m; a plain PD step is "
+      << plain_step_nm;
+  EXPECT_LT(o.peak_torque_after_nm, kLimit);
+  std::printf("[ measured ] re-entry at %.4f rad error: peak |τ| %.3f N·m in 0.5 s (plain PD "
+              "step %.3f N·m), peak |e| over the last second %.3e rad\n",
+              o.error_at_reentry_rad, o.peak_torque_after_nm, plain_step_nm, o.peak_error_end_rad);
+  // Back on the trajectory: the paper's PD peak error is 4.9e-3 rad.
+  EXPECT_LT(o.peak_error_end_rad, 6e-3);
+}
+
+std::unique_ptr<core::Compensator> ShippedCompensator(const std::string& file) {
+  return core::MakeCompensator(
+      core::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/" + file));
+}
+
+TEST(LaneController, SrwnnWeightsDoNotWindUpDuringAnOutage) {
+  const Outage o =
+      RunOutage(ShippedCompensator("srwnn_tuned.yaml"), 6.0, 1.0, 12.0);
+  ASSERT_GT(o.weight_norm_before, 0.0);
+  EXPECT_DOUBLE_EQ(o.weight_norm_after, o.weight_norm_before);
+  EXPECT_LT(o.peak_torque_after_nm, kLimit);
+  EXPECT_LT(o.peak_error_end_rad, 6e-3);
+}
+
+// Each fault flag the joint puts on its state stops the weight law for as
+// long as it is set: weights before and after 1 s of such states.
+TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
+  for (const char* flag : {"safe_state", "command_rejected", "torque_saturated"}) {
+    LaneController lane = Make(ShippedCompensator("srwnn_tuned.yaml"));
+    const core::Trajectory trajectory(PaperSine());
+    double norm_before = 0.0;
+    double norm_after = 0.0;
+    for (std::uint64_t k = 0; k < 3000; ++k) {
+      const double t = static_cast<double>(k) * kTs;
+      // The joint lags θd by 10 % (an error to learn from), and stands still
+      // while flagged.
+      const bool flagged = k >= 1000 && k < 2000;
+      LaneStateSample s =
+          State(k, 0.9 * trajectory.At(flagged ? 1.0 : t).position_rad);
+      s.safe_state = flagged && std::string(flag) == "safe_state";
+      s.command_rejected = flagged && std::string(flag) == "command_rejected";
+      s.torque_saturated = flagged && std::string(flag) == "torque_saturated";
+      const LaneAnswer a = lane.Update(s);
+      if (k == 1000) norm_before = a.output.weight_norm;
+      if (k == 1999) norm_after = a.output.weight_norm;
+      if (k == 2999) EXPECT_NE(a.output.weight_norm, norm_after) << flag << ": adapts again";
+    }
+    EXPECT_GT(norm_before, 0.0) << flag;
+    EXPECT_EQ(norm_after, norm_before) << flag;
+    EXPECT_EQ(lane.counters().not_applied, std::string(flag) == "torque_saturated" ? 0u : 1000u)
+        << flag;
+  }
+}
+
+}  // namespace
+}  // namespace stiction::controller
