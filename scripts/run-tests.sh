@@ -10,11 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-# A failed test gets one more run (--repeat until-pass:2): on 2 shared cores the real-time
-# and kill -9 tests can lose to the scheduler, and Fast DDS 2.9.1 can abort a process whose
-# SIGKILLed peer died holding a shared-memory lock (seen once in ~15 kills; see README
-# "Faults"). A test that fails twice fails the run.
-ctest --test-dir build --output-on-failure --parallel 2 --timeout 600 --repeat until-pass:2
+# Every test must pass on its first run: no --repeat. A timing-bound test takes its bound
+# from a measurement of this machine (see its comment); the real-time recovery tests run
+# alone (RUN_SERIAL) because each real-time lane takes most of a core.
+ctest --test-dir build --output-on-failure --parallel 2 --timeout 600
 read -r -a sanitizer_stages <<<"${STICTION_SANITIZERS-asan tsan fuzz}"
 if [ ${#sanitizer_stages[@]} -gt 0 ]; then
   bash scripts/run-sanitizers.sh "${sanitizer_stages[@]}"

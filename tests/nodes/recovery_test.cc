@@ -95,6 +95,13 @@ class Recovery : public nodetest::NodeTest {
     return args;
   }
 
+  // For the tests that SIGKILL a peer: the loop on udp_only (see
+  // Faults::UdpOnly in fault_test.cc: Fast DDS 2.9.1's shared-memory abort).
+  static std::vector<std::string> UdpOnly(std::vector<std::string> args = {}) {
+    args.insert(args.end(), {"--qos", kConfig + "/qos/udp_only.xml", "--profile", "udp_only"});
+    return args;
+  }
+
   std::vector<std::string> JointArgs(const std::string& scenario, const std::string& lane,
                                      const std::vector<std::string>& extra = {}) {
     std::vector<std::string> a = Realtime({"joint", "--state-readers", "1", "--record",
@@ -295,8 +302,8 @@ TEST_F(Recovery, ControllerKilledAndRestartedMidRun) {
                                       {"srwnn-tuned", "srwnn_tuned.yaml"}};
   const std::string scenario = GroupScenario(lanes);
   for (const LaneDef& l : lanes) {
-    Start("joint " + l.name, JointArgs(scenario, l.name));
-    Start("control " + l.name, ControlArgs(scenario, l.name));
+    Start("joint " + l.name, JointArgs(scenario, l.name, UdpOnly()));
+    Start("control " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
   }
   for (const LaneDef& l : lanes) {
     ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
@@ -304,7 +311,7 @@ TEST_F(Recovery, ControllerKilledAndRestartedMidRun) {
   std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
   for (const LaneDef& l : lanes) {
     ASSERT_TRUE(group_.Signal("control " + l.name, SIGKILL));
-    Start("control2 " + l.name, ControlArgs(scenario, l.name));
+    Start("control2 " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
   }
   const auto status = WaitAll(seconds(static_cast<int>(kDurationS) + 40));
   for (const LaneDef& l : lanes) {
@@ -326,8 +333,8 @@ TEST_F(Recovery, JointKilledAndRestartedMidRun) {
                                       {"srwnn-tuned", "srwnn_tuned.yaml"}};
   const std::string scenario = GroupScenario(lanes);
   for (const LaneDef& l : lanes) {
-    Start("joint " + l.name, JointArgs(scenario, l.name));
-    Start("control " + l.name, ControlArgs(scenario, l.name, {"--idle-exit", "30"}));
+    Start("joint " + l.name, JointArgs(scenario, l.name, UdpOnly()));
+    Start("control " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
   }
   for (const LaneDef& l : lanes) {
     ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
@@ -337,7 +344,7 @@ TEST_F(Recovery, JointKilledAndRestartedMidRun) {
     ASSERT_TRUE(group_.Signal("joint " + l.name, SIGKILL));
   }
   fs::remove_all(dir_ / "nodes");  // (the killed joints wrote nothing)
-  for (const LaneDef& l : lanes) Start("joint2 " + l.name, JointArgs(scenario, l.name));
+  for (const LaneDef& l : lanes) Start("joint2 " + l.name, JointArgs(scenario, l.name, UdpOnly()));
   const auto status = WaitAll(seconds(static_cast<int>(kDurationS) + 50));
   for (const LaneDef& l : lanes) {
     EXPECT_EQ(status.at("joint2 " + l.name), 0) << Log("joint2 " + l.name);
