@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <thread>
@@ -354,6 +355,67 @@ TEST_F(Recovery, JointKilledAndRestartedMidRun) {
     const LaneRecovery r = Measure(scenario, l.name, 0.0);
     ExpectRecovered("joint restart", l.name, r, 0.0);
   }
+}
+
+// Processes whose command line names `domain` (the nodes compare started).
+std::vector<std::string> ProcessesOnDomain(std::uint32_t domain) {
+  std::vector<std::string> found;
+  const std::string needle = std::string("--domain") + '\0' + std::to_string(domain) + '\0';
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline");
+    const std::string cmdline((std::istreambuf_iterator<char>(in)), {});
+    if (cmdline.find("stiction") != std::string::npos &&
+        cmdline.find(needle) != std::string::npos) {
+      found.push_back(name);
+    }
+  }
+  return found;
+}
+
+// More real-time lanes than the cores hold (6 lanes and a recorder: about
+// 5.7 cores of work on 2): the joints notice they cannot keep the period,
+// leave SCHED_FIFO, then stop; compare reports the overload and ends by
+// itself within its timeout plus 10 s, with no process left behind.
+TEST_F(Recovery, OverloadedRunEndsByItselfAndSaysSo) {
+  std::string lanes;
+  for (int i = 0; i < 6; ++i) lanes += Lane("pd" + std::to_string(i), "pd_robust.yaml");
+  const std::vector<LaneDef> names = {{"overload", ""}};
+  const std::string scenario = ScenarioAt(names, lanes);
+  constexpr int kTimeoutS = 40;
+  const auto start = std::chrono::steady_clock::now();
+  Start("compare", {"compare", "--scenario", scenario, "--transport", "dds-realtime", "--domain",
+                    std::to_string(domain_), "--allow-overcommit", "--timeout",
+                    std::to_string(kTimeoutS), "--out", (dir_ / "out").string()});
+  const int status = WaitFor("compare", seconds(kTimeoutS + 10));
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("[ measured ] overloaded run (6 lanes + recorder, 2 cores): ended after %.1f s, "
+              "exit %d\n",
+              wall_s, status);
+  EXPECT_NE(status, -1) << "compare still running after its timeout + 10 s";
+  EXPECT_EQ(status, 1) << Log("compare");
+  EXPECT_NE(Log("compare").find("overload"), std::string::npos) << Log("compare");
+  std::this_thread::sleep_for(milliseconds(200));
+  EXPECT_TRUE(ProcessesOnDomain(domain_).empty()) << "left behind: " << ProcessesOnDomain(domain_).size();
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json")) << "no report passed off as complete";
+}
+
+// A run that obviously cannot fit is refused before anything starts.
+TEST_F(Recovery, RealtimeRunThatCannotFitIsRefusedInOneLine) {
+  std::string lanes;
+  for (int i = 0; i < 16; ++i) lanes += Lane("pd" + std::to_string(i), "pd_robust.yaml");
+  const std::string scenario = ScenarioAt({{"sixteen", ""}}, lanes);
+  Start("compare", {"compare", "--scenario", scenario, "--transport", "dds-realtime", "--domain",
+                    std::to_string(domain_), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(WaitFor("compare", seconds(20)), 2);
+  const std::string log = Log("compare");
+  EXPECT_NE(log.find("stiction: error: dds-realtime: 16 lanes cannot keep a 1.000 ms period on "),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "logs")) << "nothing is started";
 }
 
 }  // namespace

@@ -171,6 +171,19 @@ core::LaneResult LaneFromRecording(const core::ScenarioParams& scenario, const c
 std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenario,
                                               const DdsRunOptions& options,
                                               const std::string& out_dir, spdlog::logger& log) {
+  if (options.realtime && !options.allow_overcommit) {
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const long lanes = static_cast<long>(scenario.lanes.size());
+    if (cores > 0 && lanes > kRealtimeLanesPerCore * cores) {
+      throw core::ConfigError(
+          "dds-realtime: " + std::to_string(lanes) + " lanes cannot keep a " +
+          std::to_string(scenario.servo_period_s * 1e3).substr(0, 5) + " ms period on " +
+          std::to_string(cores) + " cores (at most " +
+          std::to_string(kRealtimeLanesPerCore * cores) +
+          " here; see README \"Real-time capacity\"); run fewer lanes, --transport "
+          "dds-lockstep, or --allow-overcommit");
+    }
+  }
   const std::string wire_dir = out_dir + "/wire";    // what the recorder saw
   const std::string nodes_dir = out_dir + "/nodes";  // the nodes' own complete records
   const std::string logs_dir = out_dir + "/logs";
@@ -187,19 +200,6 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
                                ? options.timeout_s
                                : 60.0 + scenario.duration_s * (options.realtime ? 1.0 : 2.0);
 
-  if (options.realtime && !options.allow_overcommit) {
-    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    const long lanes = static_cast<long>(scenario.lanes.size());
-    if (cores > 0 && lanes > kRealtimeLanesPerCore * cores) {
-      throw core::ConfigError(
-          "dds-realtime: " + std::to_string(lanes) + " lanes cannot keep a " +
-          std::to_string(scenario.servo_period_s * 1e3).substr(0, 5) + " ms period on " +
-          std::to_string(cores) + " cores (at most " +
-          std::to_string(kRealtimeLanesPerCore * cores) +
-          " here; see README \"Real-time capacity\"); run fewer lanes, --transport "
-          "dds-lockstep, or --allow-overcommit");
-    }
-  }
   dds::ShutdownSignal shutdown;  // Ctrl-C: stop everything we started
   ProcessGroup group;
   std::vector<std::string> common = {"--config", scenario.source_file, "--domain",

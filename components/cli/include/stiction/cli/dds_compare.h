@@ -45,9 +45,10 @@ struct DdsRunOptions {
 
 /// Real-time lanes (a joint and a controller process each) one core can be
 /// asked to carry before dds-realtime refuses the run as one that obviously
-/// cannot fit. Measured on 2 cores (README, "Real-time capacity"): 3 lanes
+/// cannot fit (about 3× what fits). Measured on 2 cores (README, "Real-time
+/// capacity"): a lane costs about 0.85 of a core, a recorder 0.6; 3 lanes
 /// keep 99 % of their commands, 4 lanes see 19 % late wake-ups, 8 lanes 62 %.
-inline constexpr int kRealtimeLanesPerCore = 4;
+inline constexpr int kRealtimeLanesPerCore = 3;
 
 /// Runs every lane of `scenario` as separate processes — a recorder, and per
 /// lane one `stiction joint` and one `stiction control` — waits for them
