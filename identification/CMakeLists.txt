@@ -2,6 +2,7 @@
 # recorded runs, and the identification experiments. Depends on core only
 # (never on Fast DDS).
 add_library(stiction_identification
+  src/drive_log.cc
   src/experiments.cc
   src/fit.cc
   src/recording.cc

@@ -11,6 +11,7 @@ endfunction()
 
 stiction_identification_test(recording_test stiction_cli)  # cli::LaneCsvWriter writes the CSVs
 stiction_identification_test(fit_test)
+stiction_identification_test(drive_log_test)
 stiction_identification_test(pipeline_test stiction_cli)  # the excite and fit commands
 
 # excite over DDS (recorder + joint + controller processes), label integration.
