@@ -3,6 +3,7 @@
 # (never on Fast DDS).
 add_library(stiction_identification
   src/drive_log.cc
+  src/excitation_plan.cc
   src/experiments.cc
   src/fit.cc
   src/recording.cc

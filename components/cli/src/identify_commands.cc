@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,8 @@
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
+#include "stiction/identification/drive_log.h"
+#include "stiction/identification/excitation_plan.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 #include "stiction/identification/recording.h"
@@ -88,9 +91,53 @@ core::FrictionModelType ModelType(const std::string& name) {
   throw core::ConfigError("--model " + name + " must be one of: coulomb-viscous, stribeck, lugre");
 }
 
+// `excite --plan`: the shipped sweep and presliding experiments as CSVs for
+// a real drive.
+void WritePlan(const ExciteOptions& options, const std::string& dir) {
+  const core::ScenarioParams sweep = core::LoadScenarioFile(dir + "/velocity_sweep.yaml");
+  const core::ScenarioParams presliding = core::LoadScenarioFile(dir + "/presliding.yaml");
+  if (identification::ExperimentName(sweep) != "velocity-sweep" ||
+      identification::ExperimentName(presliding) != "presliding") {
+    throw core::ConfigError(dir + ": velocity_sweep.yaml and presliding.yaml must be the " +
+                            "velocity-sweep and presliding experiments");
+  }
+  identification::ExcitationLimits limits;
+  limits.max_speed_rad_s = options.max_speed_rad_s;
+  limits.max_torque_nm = options.max_torque_nm;
+  limits.duration_s = options.duration_s;
+  const identification::ExcitationPlan plan = identification::PlanExcitation(
+      sweep.trajectory.sweep, presliding.lanes.front().compensator.torque_profile, limits);
+  CreateDirectory(options.out_dir);
+  const std::pair<std::string, std::string> files[] = {
+      {"velocity_sweep_reference.csv", identification::SweepReferenceCsv(plan)},
+      {"presliding_torque.csv", identification::PreslidingTorqueCsv(plan)},
+      {"README.txt", identification::ExcitationReadme(plan)}};
+  for (const auto& [name, text] : files) {
+    const std::string path = options.out_dir + "/" + name;
+    WriteFileAtomically(path, text);
+    std::printf("wrote %s\n", path.c_str());
+  }
+  std::printf(
+      "sweep: %zu plateaus, %.6g to %.6g rad/s, %.1f s; presliding: peak %.6g N·m, %.1f s\n",
+      plan.sweep.Speeds().size(), plan.sweep.min_speed_rad_s, plan.sweep.max_speed_rad_s,
+      plan.sweep.Duration(), plan.presliding.peak_torque_nm, plan.presliding.Duration());
+  for (const std::string& a : plan.adjustments) std::printf("  adjusted: %s\n", a.c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
+  if (options.plan) {
+    WritePlan(options, options.experiments_dir.empty()
+                           ? DefaultConfigDir() + "/scenarios/identification"
+                           : options.experiments_dir);
+    return;
+  }
+  if (options.max_speed_rad_s || options.max_torque_nm || options.duration_s) {
+    throw core::ConfigError(
+        "--max-speed-rad-s, --max-torque-nm and --duration-s shape the --plan: give --plan");
+  }
   const bool all = options.experiment == "all";
   if (options.transport != "inproc" && options.transport != "dds-lockstep") {
     throw core::ConfigError("--transport " + options.transport +
@@ -158,12 +205,33 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     throw core::ConfigError(std::string("fit options: ") + e.what());
   }
 
+  if (options.columns.empty() && (!options.units.empty() || options.experiment != "auto")) {
+    throw core::ConfigError(
+        "--units and --experiment describe a drive log: give its --columns too");
+  }
   std::vector<identification::Recording> recordings;
-  for (const std::string& file : options.data_files) {
-    recordings.push_back(identification::ReadLaneCsv(file));
-    const identification::Recording& r = recordings.back();
-    log.info("read {}: {} samples, {} data", file, r.size(),
-             identification::RecordingKindName(identification::ClassifyRecording(r)));
+  if (!options.columns.empty()) {
+    // Everything is read and checked before anything is fitted or written.
+    identification::DriveLogOptions import;
+    import.columns = identification::ParseDriveLogColumns(options.columns);
+    import.units = identification::ParseDriveLogUnits(options.units);
+    import.experiment = identification::ParseExperimentHint(options.experiment);
+    import.min_plateau_samples = fit.min_plateau_samples;
+    for (const std::string& file : options.data_files) {
+      identification::DriveLogImport imported = identification::ImportDriveLog(file, import);
+      std::printf("%s: %zu rows, %s\n", file.c_str(), imported.rows,
+                  identification::RecordingKindName(imported.kind));
+      for (const std::string& note : imported.notes) std::printf("  %s\n", note.c_str());
+      recordings.push_back(std::move(imported.recording));
+    }
+    std::fflush(stdout);
+  } else {
+    for (const std::string& file : options.data_files) {
+      recordings.push_back(identification::ReadLaneCsv(file));
+      const identification::Recording& r = recordings.back();
+      log.info("read {}: {} samples, {} data", file, r.size(),
+               identification::RecordingKindName(identification::ClassifyRecording(r)));
+    }
   }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
   const identification::FitResult result = identification::FitFriction(recordings, fit);
@@ -189,7 +257,8 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
       "on the joint, in process or over DDS with the recorder, and write them as lane CSVs.\n"
       "Examples:\n"
       "  stiction excite --experiment all --out out/identification\n"
-      "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire");
+      "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire\n"
+      "  stiction excite --plan --max-speed-rad-s 0.5 --max-torque-nm 0.4 --out out/drive-plan");
   cmd->add_option("--experiment", options->experiment,
                   "velocity-sweep | presliding | trajectory | all")
       ->check(CLI::IsMember({"velocity-sweep", "presliding", "trajectory", "all"}))
@@ -214,7 +283,24 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--timeout", options->timeout_s,
                   "bound on each DDS run [s wall] (default 60 + duration·2)")
       ->check(PositiveNumber());
-  list.push_back({cmd, [options](spdlog::logger& log) {
+  cmd->add_flag("--plan", options->plan,
+                "run nothing: write the sweep reference and the presliding torque profile as\n"
+                "CSV to play on a real drive, and README.txt (what to record, at what rate)");
+  auto limits = std::make_shared<std::array<double, 3>>();
+  CLI::Option* speed = cmd->add_option("--max-speed-rad-s", (*limits)[0],
+                                       "--plan: the sweep's fastest plateau [rad/s]")
+                           ->check(PositiveNumber());
+  CLI::Option* torque =
+      cmd->add_option("--max-torque-nm", (*limits)[1],
+                      "--plan: the presliding peak torque [N·m], below break-away")
+          ->check(PositiveNumber());
+  CLI::Option* duration =
+      cmd->add_option("--duration-s", (*limits)[2], "--plan: bound on each experiment's length [s]")
+          ->check(PositiveNumber());
+  list.push_back({cmd, [options, limits, speed, torque, duration](spdlog::logger& log) {
+                    if (speed->count() > 0) options->max_speed_rad_s = (*limits)[0];
+                    if (torque->count() > 0) options->max_torque_nm = (*limits)[1];
+                    if (duration->count() > 0) options->duration_s = (*limits)[2];
                     RunExcite(*options, log);
                     return kExitOk;
                   }});
@@ -233,8 +319,13 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       "               --model lugre --out out/id/fitted.yaml\n"
       "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
       "               --data out/id/trajectory.csv --refine-static --model lugre --out "
-      "out/id/all.yaml");
-  cmd->add_option("--data", options->data_files, "lane CSV file (repeatable)")
+      "out/id/all.yaml\n"
+      "  stiction fit --data sweep.csv --data presliding.csv --columns "
+      "time=t,position=pos,torque=tau "
+      "\\\n"
+      "               --units position=deg,torque=mNm,time=ms --model lugre --out fitted.yaml");
+  cmd->add_option("--data", options->data_files,
+                  "lane CSV file, or drive log with --columns (repeatable)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--model", options->model, "coulomb-viscous | stribeck | lugre")
@@ -253,6 +344,17 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "output-injection observer: one solve per bandwidth [Hz], each from the last\n"
                   "one's estimate (e.g. 100,20); 0 = pure simulation error")
       ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--columns", options->columns,
+                  "the data are drive logs with these columns:\n"
+                  "time=NAME,position=NAME,torque=NAME[,velocity=NAME] (other columns ignored)");
+  cmd->add_option("--units", options->units,
+                  "units of the drive log's columns (default SI): position=rad|deg|counts:N,\n"
+                  "torque=Nm|mNm|rated:X (per-mille of X N·m), time=s|ms,\n"
+                  "velocity=rad/s|deg/s|rpm|counts:N/s (default: position unit per second)");
+  cmd->add_option("--experiment", options->experiment,
+                  "what the drive logs hold: sweep | presliding | trajectory | auto (detected)")
+      ->check(CLI::IsMember({"sweep", "presliding", "trajectory", "auto"}))
       ->capture_default_str();
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"

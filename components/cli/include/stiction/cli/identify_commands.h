@@ -22,6 +22,12 @@ struct ExciteOptions {
   std::string transport{"inproc"};  // inproc | dds-lockstep
   std::uint32_t domain_id{0};
   double timeout_s{0.0};  // bound per DDS run [s wall]; 0: derived from the duration
+  /// --plan: write the experiments for a real drive instead of running them
+  /// (identification/excitation_plan.h), within these limits.
+  bool plan{false};
+  std::optional<double> max_speed_rad_s;
+  std::optional<double> max_torque_nm;
+  std::optional<double> duration_s;
 };
 
 /// `stiction excite`: runs the identification experiment(s) — the scenarios
@@ -31,6 +37,9 @@ struct ExciteOptions {
 /// config/qos/identification.xml, the CSV rebuilt from what the recorder saw
 /// on the wire; DIR/scenarios/ holds the scenario files that ran, DIR/dds/ the
 /// runs' logs and recordings). Prints one line per file.
+/// With `plan`: runs nothing, writes DIR/velocity_sweep_reference.csv,
+/// DIR/presliding_torque.csv and DIR/README.txt (what to play on a real drive
+/// and what to record), the shipped experiments met to the limits.
 /// Throws core::ConfigError for bad input, std::runtime_error when a run fails.
 void RunExcite(const ExciteOptions& options, spdlog::logger& log);
 
@@ -47,13 +56,21 @@ struct FitCommandOptions {
   /// lugre: fit all seven parameters in the dynamic stage
   /// (identification::FitOptions::refine_static_in_dynamic_stage).
   bool refine_static{false};
+  /// Foreign drive logs (identification/drive_log.h): `--columns` maps the
+  /// log's columns (time=t,position=pos,torque=tau[,velocity=vel]); empty:
+  /// the files are lane CSVs. `--units` and `--experiment` apply to every
+  /// drive log.
+  std::string columns;
+  std::string units;
+  std::string experiment{"auto"};  // sweep | presliding | trajectory | auto
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row
-/// and column on bad data), fits, logs one line per Ceres iteration, prints the
-/// summary table and writes `out_file` atomically — only when the fit is
-/// usable. Returns kExitOk, or kExitRuntime (nothing written) for an unusable
-/// fit.
+/// and column on bad data) — lane CSVs, or drive logs when `columns` is set,
+/// printing per log the units, the sample time (resampled if irregular), the
+/// velocity's source and the experiment assumed — fits, logs one line per Ceres iteration, prints
+/// the summary table and writes `out_file` atomically — only when the fit is usable. Returns
+/// kExitOk, or kExitRuntime (nothing written) for an unusable fit.
 int RunFit(const FitCommandOptions& options, spdlog::logger& log);
 
 }  // namespace stiction::cli
