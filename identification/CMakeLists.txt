@@ -6,6 +6,7 @@ add_library(stiction_identification
   src/excitation_plan.cc
   src/experiments.cc
   src/fit.cc
+  src/fit_views.cc
   src/recording.cc
 )
 add_library(stiction::identification ALIAS stiction_identification)

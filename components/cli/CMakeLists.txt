@@ -4,6 +4,7 @@ add_library(stiction_cli
   src/bench_command.cc
   src/compare_command.cc
   src/figures.cc
+  src/fit_plots.cc
   src/suite.cc
   src/dds_compare.cc
   src/process_group.cc

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "stiction/cli/dds_compare.h"
+#include "stiction/cli/fit_plots.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
@@ -246,6 +247,12 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   }
   WriteFileAtomically(options.out_file, identification::FittedYaml(result));
   log.info("wrote {}", options.out_file);
+  if (!options.plots_dir.empty()) {
+    for (const std::string& png : WriteFitPlots(options.plots_dir, recordings, result, fit)) {
+      std::printf("wrote %s\n", png.c_str());
+    }
+    std::fflush(stdout);
+  }
   return kExitOk;
 }
 
@@ -356,6 +363,9 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "what the drive logs hold: sweep | presliding | trajectory | auto (detected)")
       ->check(CLI::IsMember({"sweep", "presliding", "trajectory", "auto"}))
       ->capture_default_str();
+  cmd->add_option("--plots", options->plots_dir,
+                  "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"
+                  "static map, measured vs simulated runs, parameters with 95 % intervals");
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");

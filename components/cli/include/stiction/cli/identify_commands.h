@@ -63,6 +63,8 @@ struct FitCommandOptions {
   std::string columns;
   std::string units;
   std::string experiment{"auto"};  // sweep | presliding | trajectory | auto
+  /// Non-empty: the fit's figures (cli/fit_plots.h) go here, after out_file.
+  std::string plots_dir;
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row

@@ -1,0 +1,115 @@
+// `stiction fit` on the shipped example drive logs (config/examples/: a joint
+// unlike the nominal one, logged at 2 kHz with jitter in ms, degrees and
+// mN·m), as the README's "Identify your own drive" runs it: the import's
+// report, the recovered joint, and the --plots figures; and a bad log that
+// writes nothing.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "cli_test_support.h"
+#include "stiction/core/config.h"
+
+namespace stiction::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::RunProgram;
+
+const std::string kBinary = STICTION_BINARY;
+const std::string kConfig = STICTION_CONFIG_DIR;
+
+class FitPlots : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("stiction_fit_plots_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::vector<std::string> FitArgs(const std::string& sweep) const {
+    return {"--log-level",
+            "warn",
+            "fit",
+            "--data",
+            sweep,
+            "--data",
+            kConfig + "/examples/drive_presliding.csv",
+            "--columns",
+            "time=time_ms,position=joint_pos_deg,torque=motor_torque_mNm",
+            "--units",
+            "position=deg,torque=mNm,time=ms",
+            "--model",
+            "lugre",
+            "--out",
+            (dir_ / "fitted.yaml").string(),
+            "--plots",
+            (dir_ / "plots").string()};
+  }
+  fs::path dir_;
+};
+
+void ExpectWithin(double estimate, double truth, double fraction, const char* name) {
+  EXPECT_NEAR(estimate, truth, fraction * truth) << name;
+}
+
+TEST_F(FitPlots, ExampleDriveLogIsImportedFittedAndPlotted) {
+  const auto run = RunProgram(kBinary, dir_, FitArgs(kConfig + "/examples/drive_sweep.csv"), 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("drive_sweep.csv: 71523 rows, velocity-sweep"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("resampled to a uniform 0.5 ms grid"), std::string::npos);
+  EXPECT_NE(run.out.find("experiment: velocity-sweep (detected: "), std::string::npos);
+  EXPECT_NE(run.out.find("experiment: presliding (detected: "), std::string::npos);
+
+  // The joint behind the logs, within the noisy-encoder tolerances of the
+  // nominal fit (the example's encoder has 2^20 counts/rev and noise).
+  const core::JointParams truth = core::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
+  const core::FrictionParams fitted = core::LoadFrictionFile((dir_ / "fitted.yaml").string());
+  const core::FrictionParams& t = truth.friction;
+  ExpectWithin(fitted.coulomb_nm, t.coulomb_nm, 0.10, "coulomb_nm");
+  ExpectWithin(fitted.static_nm, t.static_nm, 0.10, "static_nm");
+  ExpectWithin(fitted.stribeck_velocity_rad_s, t.stribeck_velocity_rad_s, 0.10, "vs");
+  ExpectWithin(fitted.sigma2_nm_s_rad, t.sigma2_nm_s_rad, 0.10, "sigma2");
+  ExpectWithin(fitted.sigma0_nm_rad, t.sigma0_nm_rad, 0.25, "sigma0");
+  ExpectWithin(fitted.sigma1_nm_s_rad, t.sigma1_nm_s_rad, 0.25, "sigma1");
+
+  for (const char* figure : {"static_map", "run_1_drive_presliding", "parameters"}) {
+    const fs::path png = dir_ / "plots" / (std::string(figure) + ".png");
+    ASSERT_TRUE(fs::exists(png)) << png;
+    EXPECT_GT(fs::file_size(png), 10000u) << png;  // a drawn figure, not an empty canvas
+    const std::string bytes = test_support::ReadFile(png);
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+    EXPECT_TRUE(fs::exists(dir_ / "plots" / (std::string(figure) + ".gp"))) << figure;
+    EXPECT_TRUE(fs::exists(dir_ / "plots" / (std::string(figure) + ".csv"))) << figure;
+    EXPECT_NE(run.out.find("wrote " + png.string()), std::string::npos) << figure;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "plots" / "gnuplot.log"));  // no warnings left
+}
+
+TEST_F(FitPlots, ABadDriveLogWritesNothingAndExitsTwo) {
+  // The example sweep with its time column running backwards at row 1000.
+  const std::vector<std::string> lines =
+      test_support::Lines(test_support::ReadFile(kConfig + "/examples/drive_sweep.csv"));
+  std::string text;
+  for (std::size_t i = 0; i < 2000; ++i) {
+    std::string line = lines[i];
+    if (i == 999) line = line.substr(0, line.rfind(',')) + ",0.0";
+    text += line + "\n";
+  }
+  const fs::path bad = dir_ / "bad_sweep.csv";
+  test_support::WriteFile(bad, text);
+  const auto run = RunProgram(kBinary, dir_, FitArgs(bad.string()), 60);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(bad.string() +
+                         ":1000: column 'time_ms': 0 does not come after the previous row's "),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(test_support::Lines(run.err).size(), 1u) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "fitted.yaml"));
+  EXPECT_FALSE(fs::exists(dir_ / "plots"));
+}
+
+}  // namespace
+}  // namespace stiction::cli
