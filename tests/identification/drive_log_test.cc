@@ -164,6 +164,26 @@ void ExpectWithin(const FitResult& r, const std::string& name, double truth, dou
   EXPECT_NEAR(p->estimate, truth, fraction * truth) << name;
 }
 
+// Relative tolerances of a LuGre recovery.
+struct Tolerances {
+  double static_part;  // Fc, Fs, σ2
+  double stribeck_velocity;
+  double sigma0;
+  double sigma1;
+  double inertia;
+};
+
+void ExpectRecovered(const FitResult& r, const core::JointParams& joint, const Tolerances& tol) {
+  const core::FrictionParams& t = joint.friction;
+  ExpectWithin(r, "coulomb_nm", t.coulomb_nm, tol.static_part);
+  ExpectWithin(r, "static_nm", t.static_nm, tol.static_part);
+  ExpectWithin(r, "sigma2_nm_s_rad", t.sigma2_nm_s_rad, tol.static_part);
+  ExpectWithin(r, "stribeck_velocity_rad_s", t.stribeck_velocity_rad_s, tol.stribeck_velocity);
+  ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, tol.sigma0);
+  ExpectWithin(r, "sigma1_nm_s_rad", t.sigma1_nm_s_rad, tol.sigma1);
+  ExpectWithin(r, "inertia_kg_m2", joint.inertia_kg_m2, tol.inertia);
+}
+
 bool HasNote(const DriveLogImport& i, const std::string& text) {
   for (const std::string& note : i.notes) {
     if (note.find(text) != std::string::npos) return true;
@@ -213,14 +233,7 @@ TEST_F(DriveLog, LuGreFromTheJitteredScopeExportWithinTheNominalTolerances) {
                                   FitOptions{});
   ASSERT_TRUE(r.usable) << r.failure;
   // The tolerances of FitFriction.RecoversNominalLuGreFromNoiseFreeData.
-  const core::FrictionParams& t = joint_->friction;
-  ExpectWithin(r, "coulomb_nm", t.coulomb_nm, 0.02);
-  ExpectWithin(r, "static_nm", t.static_nm, 0.02);
-  ExpectWithin(r, "sigma2_nm_s_rad", t.sigma2_nm_s_rad, 0.02);
-  ExpectWithin(r, "stribeck_velocity_rad_s", t.stribeck_velocity_rad_s, 0.05);
-  ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, 0.10);
-  ExpectWithin(r, "sigma1_nm_s_rad", t.sigma1_nm_s_rad, 0.25);
-  ExpectWithin(r, "inertia_kg_m2", joint_->inertia_kg_m2, 0.05);
+  ExpectRecovered(r, *joint_, {0.02, 0.05, 0.10, 0.25, 0.05});
 }
 
 TEST_F(DriveLog, LuGreFromCountsAndPerMilleOfRatedTorqueWithinTheEncoderTolerances) {
@@ -233,15 +246,9 @@ TEST_F(DriveLog, LuGreFromCountsAndPerMilleOfRatedTorqueWithinTheEncoderToleranc
   const FitResult r = FitFriction({sweep.recording, presliding.recording}, FitOptions{});
   ASSERT_TRUE(r.usable) << r.failure;
   // Counts and integer per-mille quantise both signals: the tolerances of
-  // FitFriction.RecoversNominalLuGreThroughAQuantisedNoisyEncoder.
-  const core::FrictionParams& t = joint_->friction;
-  ExpectWithin(r, "coulomb_nm", t.coulomb_nm, 0.10);
-  ExpectWithin(r, "static_nm", t.static_nm, 0.10);
-  ExpectWithin(r, "sigma2_nm_s_rad", t.sigma2_nm_s_rad, 0.10);
-  ExpectWithin(r, "stribeck_velocity_rad_s", t.stribeck_velocity_rad_s, 0.10);
-  ExpectWithin(r, "sigma0_nm_rad", t.sigma0_nm_rad, 0.25);
-  ExpectWithin(r, "sigma1_nm_s_rad", t.sigma1_nm_s_rad, 0.25);
-  ExpectWithin(r, "inertia_kg_m2", joint_->inertia_kg_m2, 0.10);
+  // FitFriction.RecoversNominalLuGreThroughAQuantisedNoisyEncoder (σ1 and M
+  // as its whole-trajectory twin's).
+  ExpectRecovered(r, *joint_, {0.10, 0.10, 0.25, 0.25, 0.10});
 }
 
 TEST_F(DriveLog, TheGivenExperimentOverridesDetectionAndASweepNeedsPlateaus) {
