@@ -275,7 +275,44 @@ std::vector<Plateau> FindPlateaus(const std::vector<double>& t, const std::vecto
   return plateaus;
 }
 
+// A power of two or a multiple of 1000 within 0.05 % of x, else round(x).
+long SnapCounts(double x) {
+  const double power = std::exp2(std::round(std::log2(x)));
+  if (std::abs(power - x) <= 5e-4 * x) return static_cast<long>(power);
+  const double thousands = 1000.0 * std::round(x / 1000.0);
+  if (thousands > 0.0 && std::abs(thousands - x) <= 5e-4 * x) return static_cast<long>(thousands);
+  return std::lround(x);
+}
+
 }  // namespace
+
+long EstimateCountsPerRev(const std::vector<double>& position_rad) {
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < position_rad.size(); ++k) {
+    const double d = std::abs(position_rad[k] - position_rad[k - 1]);
+    if (d > 1e-12) steps.push_back(d);
+  }
+  if (steps.size() < 100) return 0;
+  // Every step a whole number of quanta (printing rounds each a little).
+  // The quantum: first the smallest step, refined on the steps of up to 10
+  // quanta (mean step per quantum), then every step is checked against it.
+  double quantum = *std::min_element(steps.begin(), steps.end());
+  double quanta = 0.0;
+  double travel = 0.0;
+  for (double d : steps) {
+    const double n = std::round(d / quantum);
+    if (n > 10.0) continue;
+    if (std::abs(d / quantum - n) > 0.05) return 0;
+    quanta += n;
+    travel += d;
+  }
+  quantum = travel / quanta;
+  for (double d : steps) {
+    if (std::abs(d / quantum - std::round(d / quantum)) > 0.05) return 0;
+  }
+  const double counts = 2.0 * kPi / quantum;
+  return counts >= 1.0 ? SnapCounts(counts) : 0;
+}
 
 DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
   DriveLogColumns c;
@@ -446,6 +483,15 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
                       columns.position + "' " + units.position_text + " → rad, torque '" +
                       columns.torque + "' " + units.torque_text + " → N·m");
 
+  const bool counts_unit = units.position_text.rfind("counts:", 0) == 0;
+  out.counts_per_rev = counts_unit ? std::lround(2.0 * kPi / units.position_rad)
+                                   : EstimateCountsPerRev(raw.position);
+  if (out.counts_per_rev > 0) {
+    out.notes.push_back("encoder: " + std::to_string(out.counts_per_rev) + " counts/rev (" +
+                        (counts_unit ? std::string("position=") + units.position_text
+                                     : std::string("estimated from the position steps")) +
+                        ")");
+  }
   Recording& r = out.recording;
   r.source = path;
   std::vector<double> velocity_column;

@@ -389,6 +389,26 @@ TEST(DriveLogOptions, ColumnAndUnitSpecsAreStrict) {
             "--experiment step must be one of: sweep, presliding, trajectory, auto");
 }
 
+TEST(EstimateCountsPerRev, ReadsTheEncoderResolutionOffThePositionStepsOfALog) {
+  // 2^18 counts/rev written in degrees with 7 decimals (each value rounded
+  // by up to 5e-8°, 0.004 % of a count), moving 0 to 40 counts per sample.
+  const double quantum_deg = 360.0 / 262144.0;
+  std::vector<double> positions;
+  std::vector<double> smooth;
+  long count = 0;
+  for (int k = 0; k < 2000; ++k) {
+    count += (k * 7) % 41;
+    char cell[32];
+    std::snprintf(cell, sizeof(cell), "%.7f", static_cast<double>(count) * quantum_deg);
+    positions.push_back(std::stod(cell) * kPi / 180.0);
+    smooth.push_back(1e-3 * std::sin(1e-3 * k));
+  }
+  EXPECT_EQ(EstimateCountsPerRev(positions), 262144);
+  EXPECT_EQ(EstimateCountsPerRev(smooth), 0);  // not quantised
+  positions.resize(50);
+  EXPECT_EQ(EstimateCountsPerRev(positions), 0);  // too few steps to tell
+}
+
 TEST(ZeroPhaseDerivative, IsExactOnAParabolaAndDelaysNothing) {
   std::vector<double> t;
   std::vector<double> x;

@@ -104,6 +104,11 @@ struct DriveLogImport {
   bool resampled{false};
   std::size_t plateaus{0};  // sweep plateaus detected
   bool velocity_from_position{true};
+  /// Encoder resolution: N of counts:N, or estimated from the position steps
+  /// of the log (every step a whole multiple of one quantum q, 2π/q then
+  /// snapped to a power of two or a multiple of 1000 within 0.05 %); 0 when
+  /// the positions are not quantised (or too few steps to tell).
+  long counts_per_rev{0};
   /// One line each, for the user: units, resampling, differentiator, the
   /// experiment assumed and why.
   std::vector<std::string> notes;
@@ -133,6 +138,11 @@ struct DriveLogImport {
 /// 1.5 (RMS); --experiment sweep finds fewer than 3 plateaus; there are fewer
 /// than min_samples rows.
 DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& options);
+
+/// The encoder counts per revolution of positions [rad] that move in whole
+/// multiples of one quantum (DriveLogImport::counts_per_rev); 0 if they do
+/// not, or fewer than 100 of their steps are nonzero.
+long EstimateCountsPerRev(const std::vector<double>& position_rad);
 
 /// The zero-phase central-difference derivative of `x` over `t` (above).
 std::vector<double> ZeroPhaseDerivative(const std::vector<double>& t, const std::vector<double>& x,
