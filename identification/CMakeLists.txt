@@ -8,6 +8,7 @@ add_library(stiction_identification
   src/fit.cc
   src/fit_views.cc
   src/recording.cc
+  src/twin.cc
 )
 add_library(stiction::identification ALIAS stiction_identification)
 target_include_directories(stiction_identification PUBLIC

@@ -41,11 +41,11 @@ add_dependencies(suite_integration_test stiction)
 gtest_discover_tests(suite_integration_test DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS integration TIMEOUT 200)
 
-# `stiction fit` on the shipped example drive logs, with --plots (gnuplot).
-add_executable(fit_plots_test fit_plots_test.cc)
-target_link_libraries(fit_plots_test PRIVATE stiction_core GTest::gtest_main stiction_warnings)
-target_compile_definitions(fit_plots_test PRIVATE
+# `stiction fit` on the shipped example drive logs, with --plots (gnuplot) and --joint-out.
+add_executable(fit_drive_log_test fit_drive_log_test.cc)
+target_link_libraries(fit_drive_log_test PRIVATE stiction_core GTest::gtest_main stiction_warnings)
+target_compile_definitions(fit_drive_log_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-add_dependencies(fit_plots_test stiction)
-gtest_discover_tests(fit_plots_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180)
+add_dependencies(fit_drive_log_test stiction)
+gtest_discover_tests(fit_drive_log_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180)

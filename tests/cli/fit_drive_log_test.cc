@@ -1,8 +1,8 @@
 // `stiction fit` on the shipped example drive logs (config/examples/: a joint
 // unlike the nominal one, logged at 2 kHz with jitter in ms, degrees and
 // mN·m), as the README's "Identify your own drive" runs it: the import's
-// report, the recovered joint, and the --plots figures; and a bad log that
-// writes nothing.
+// report, the recovered joint, the --plots figures and the --joint-out twin;
+// and bad input that writes nothing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -20,10 +20,11 @@ using test_support::RunProgram;
 const std::string kBinary = STICTION_BINARY;
 const std::string kConfig = STICTION_CONFIG_DIR;
 
-class FitPlots : public ::testing::Test {
+class FitDriveLog : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("stiction_fit_plots_test_" + std::to_string(::getpid()));
+    dir_ =
+        fs::temp_directory_path() / ("stiction_fit_drive_log_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -45,7 +46,11 @@ class FitPlots : public ::testing::Test {
             "--out",
             (dir_ / "fitted.yaml").string(),
             "--plots",
-            (dir_ / "plots").string()};
+            (dir_ / "plots").string(),
+            "--joint-out",
+            (dir_ / "joint.yaml").string(),
+            "--torque-limit-nm",
+            "5"};
   }
   fs::path dir_;
 };
@@ -54,7 +59,7 @@ void ExpectWithin(double estimate, double truth, double fraction, const char* na
   EXPECT_NEAR(estimate, truth, fraction * truth) << name;
 }
 
-TEST_F(FitPlots, ExampleDriveLogIsImportedFittedAndPlotted) {
+TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
   const auto run = RunProgram(kBinary, dir_, FitArgs(kConfig + "/examples/drive_sweep.csv"), 120);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("drive_sweep.csv: 71523 rows, velocity-sweep"), std::string::npos)
@@ -86,9 +91,32 @@ TEST_F(FitPlots, ExampleDriveLogIsImportedFittedAndPlotted) {
     EXPECT_NE(run.out.find("wrote " + png.string()), std::string::npos) << figure;
   }
   EXPECT_FALSE(fs::exists(dir_ / "plots" / "gnuplot.log"));  // no warnings left
+
+  // The twin: a joint file with the fitted friction and inertia, the given
+  // torque limit and the encoder resolution read off the position steps.
+  EXPECT_NE(run.out.find("encoder: 1048576 counts/rev (estimated from the position steps)"),
+            std::string::npos);
+  const core::JointParams twin = core::LoadJointFile((dir_ / "joint.yaml").string());
+  EXPECT_EQ(twin.encoder.counts_per_rev, truth.encoder.counts_per_rev);
+  EXPECT_EQ(twin.torque_limit_nm, 5.0);
+  EXPECT_EQ(twin.friction.sigma0_nm_rad, fitted.sigma0_nm_rad);
+  EXPECT_EQ(twin.friction.static_nm, fitted.static_nm);
+  ExpectWithin(twin.inertia_kg_m2, truth.inertia_kg_m2, 0.10, "inertia");
 }
 
-TEST_F(FitPlots, ABadDriveLogWritesNothingAndExitsTwo) {
+TEST_F(FitDriveLog, AJointOutWithoutATorqueLimitIsRefusedBeforeAnything) {
+  std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
+  args.resize(args.size() - 2);
+  const auto run = RunProgram(kBinary, dir_, args, 60);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "stiction: error: --joint-out needs the drive's torque limit: give "
+            "--torque-limit-nm\n");
+  EXPECT_FALSE(fs::exists(dir_ / "fitted.yaml"));
+  EXPECT_FALSE(fs::exists(dir_ / "joint.yaml"));
+}
+
+TEST_F(FitDriveLog, ABadDriveLogWritesNothingAndExitsTwo) {
   // The example sweep with its time column running backwards at row 1000.
   const std::vector<std::string> lines =
       test_support::Lines(test_support::ReadFile(kConfig + "/examples/drive_sweep.csv"));
@@ -109,6 +137,7 @@ TEST_F(FitPlots, ABadDriveLogWritesNothingAndExitsTwo) {
   EXPECT_EQ(test_support::Lines(run.err).size(), 1u) << run.err;
   EXPECT_FALSE(fs::exists(dir_ / "fitted.yaml"));
   EXPECT_FALSE(fs::exists(dir_ / "plots"));
+  EXPECT_FALSE(fs::exists(dir_ / "joint.yaml"));
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 #include "stiction/identification/recording.h"
+#include "stiction/identification/twin.h"
 
 namespace stiction::cli {
 
@@ -210,7 +211,11 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     throw core::ConfigError(
         "--units and --experiment describe a drive log: give its --columns too");
   }
+  if (!options.joint_out.empty() && !options.torque_limit_nm) {
+    throw core::ConfigError("--joint-out needs the drive's torque limit: give --torque-limit-nm");
+  }
   std::vector<identification::Recording> recordings;
+  long counts_per_rev = 0;
   if (!options.columns.empty()) {
     // Everything is read and checked before anything is fitted or written.
     identification::DriveLogOptions import;
@@ -223,6 +228,13 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
       std::printf("%s: %zu rows, %s\n", file.c_str(), imported.rows,
                   identification::RecordingKindName(imported.kind));
       for (const std::string& note : imported.notes) std::printf("  %s\n", note.c_str());
+      if (imported.counts_per_rev > 0 && counts_per_rev > 0 &&
+          imported.counts_per_rev != counts_per_rev) {
+        throw core::ConfigError(file + ": encoder of " + std::to_string(imported.counts_per_rev) +
+                                " counts/rev, the other logs' has " +
+                                std::to_string(counts_per_rev));
+      }
+      if (imported.counts_per_rev > 0) counts_per_rev = imported.counts_per_rev;
       recordings.push_back(std::move(imported.recording));
     }
     std::fflush(stdout);
@@ -247,6 +259,16 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   }
   WriteFileAtomically(options.out_file, identification::FittedYaml(result));
   log.info("wrote {}", options.out_file);
+  if (!options.joint_out.empty()) {
+    identification::TwinOptions twin;
+    twin.torque_limit_nm = *options.torque_limit_nm;
+    twin.counts_per_rev = counts_per_rev;
+    twin.inertia_kg_m2 = options.inertia_kg_m2;
+    WriteFileAtomically(options.joint_out, identification::TwinJointYaml(result, twin));
+    std::printf("wrote %s (digital twin: use it as a scenario's joint:)\n",
+                options.joint_out.c_str());
+    std::fflush(stdout);
+  }
   if (!options.plots_dir.empty()) {
     for (const std::string& png : WriteFitPlots(options.plots_dir, recordings, result, fit)) {
       std::printf("wrote %s\n", png.c_str());
@@ -366,11 +388,20 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--plots", options->plots_dir,
                   "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"
                   "static map, measured vs simulated runs, parameters with 95 % intervals");
+  cmd->add_option("--joint-out", options->joint_out,
+                  "write the digital twin here: a joint file (fitted inertia and friction, the\n"
+                  "--torque-limit-nm given, the encoder resolution seen in the logs)");
+  auto torque_limit = std::make_shared<double>(0.0);
+  CLI::Option* torque_limit_option = cmd->add_option("--torque-limit-nm", *torque_limit,
+                                                     "the drive's torque limit, for --joint-out")
+                                         ->check(PositiveNumber());
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");
-  list.push_back({cmd, [options, inertia, inertia_option](spdlog::logger& log) {
+  list.push_back({cmd, [options, inertia, inertia_option, torque_limit,
+                        torque_limit_option](spdlog::logger& log) {
                     if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
+                    if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
                     return RunFit(*options, log);
                   }});
 }

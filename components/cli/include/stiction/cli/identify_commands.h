@@ -65,6 +65,11 @@ struct FitCommandOptions {
   std::string experiment{"auto"};  // sweep | presliding | trajectory | auto
   /// Non-empty: the fit's figures (cli/fit_plots.h) go here, after out_file.
   std::string plots_dir;
+  /// Non-empty: the digital twin (identification/twin.h) goes here, with this
+  /// torque limit (required with it) and the encoder resolution the drive
+  /// logs show.
+  std::string joint_out;
+  std::optional<double> torque_limit_nm;
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row

@@ -1,0 +1,30 @@
+#pragma once
+
+// The digital twin of a fitted drive (`stiction fit --joint-out joint.yaml`):
+// a complete joint file that any scenario can use as `joint:`.
+
+#include <optional>
+#include <string>
+
+#include "stiction/identification/fit.h"
+
+namespace stiction::identification {
+
+struct TwinOptions {
+  double torque_limit_nm{0.0};  // the drive's, given by the user (> 0)
+  long counts_per_rev{0};       // encoder resolution; 0: ideal (unknown)
+  /// The inertia when the fit has none (static models) [kg·m²].
+  std::optional<double> inertia_kg_m2;
+  int integration_substeps{10};
+};
+
+/// The joint YAML: inertia (the fit's, or options.inertia_kg_m2), the fitted
+/// friction (the `friction:` section of FittedYaml, verbatim), the given
+/// torque limit and encoder resolution. C, K and gravity are written as 0:
+/// this fit does not identify them (a viscous C shows up in sigma2). The
+/// text loads with core::LoadJointFile. Throws core::ConfigError when the
+/// result is not usable, there is no inertia, or the torque limit is not
+/// positive.
+std::string TwinJointYaml(const FitResult& result, const TwinOptions& options);
+
+}  // namespace stiction::identification
