@@ -39,10 +39,19 @@ VelocitySweepParams ShortSweep(double servo_period_s) {
 struct Runs {
   std::vector<core::LaneSample> sweep;
   std::vector<core::LaneSample> presliding;
+  std::vector<core::LaneSample> trajectory;  // only with_trajectory
 };
 
-Runs Simulate(const core::JointParams& joint, double servo_period_s) {
+Runs Simulate(const core::JointParams& joint, double servo_period_s, bool with_trajectory) {
   Runs runs;
+  if (with_trajectory) {
+    // The paper's sine under the PD loop, two periods.
+    TrajectoryExperimentParams trajectory;
+    trajectory.servo_period_s = servo_period_s;
+    trajectory.duration_s = 12.0;
+    RunTrajectoryExperiment(joint, trajectory, 1,
+                            [&](const core::LaneSample& s) { runs.trajectory.push_back(s); });
+  }
   RunVelocitySweep(joint, ShortSweep(servo_period_s), 1,
                    [&](const core::LaneSample& s) { runs.sweep.push_back(s); });
   PreslidingParams presliding;
@@ -124,10 +133,15 @@ class DriveLog : public ::testing::Test {
                                      ("stiction_drive_log_test_" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
     joint_ = new core::JointParams(core::LoadJointFile(kConfig + "/joints/nominal.yaml"));
-    const Runs fine = Simulate(*joint_, 1e-4);
+    const Runs fine = Simulate(*joint_, 1e-4, false);
     WriteLog(File("scope_sweep.csv"), fine.sweep, kScopeColumns, 5, 11);
     WriteLog(File("scope_presliding.csv"), fine.presliding, kScopeColumns, 5, 12);
-    const Runs regular = Simulate(*joint_, 5e-4);
+    const Runs regular = Simulate(*joint_, 5e-4, true);
+    // A trajectory in the scope's format, logged at its servo rate (2 kHz,
+    // regular): the fit's prediction error holds each logged torque over
+    // its sample, as that servo did.
+    WriteLog(File("scope_regular_sweep.csv"), regular.sweep, kScopeColumns, 1);
+    WriteLog(File("scope_trajectory.csv"), regular.trajectory, kScopeColumns, 1);
     WriteLog(File("buffer_sweep.csv"), regular.sweep, kBufferColumns, 1);
     WriteLog(File("buffer_presliding.csv"), regular.presliding, kBufferColumns, 1);
   }
@@ -236,6 +250,21 @@ TEST_F(DriveLog, LuGreFromTheJitteredScopeExportWithinTheNominalTolerances) {
   ExpectRecovered(r, *joint_, {0.02, 0.05, 0.10, 0.25, 0.05});
 }
 
+TEST_F(DriveLog, ATrajectoryLogIsDetectedAndFittedAsPredictionError) {
+  const DriveLogImport trajectory = ImportDriveLog(File("scope_trajectory.csv"), Scope());
+  EXPECT_EQ(trajectory.kind, RecordingKind::kTrajectory);
+  EXPECT_TRUE(HasNote(trajectory, "experiment: trajectory (detected: moves "));
+  EXPECT_FALSE(trajectory.resampled);
+  const FitResult r = FitFriction(
+      {ImportDriveLog(File("scope_regular_sweep.csv"), Scope()).recording, trajectory.recording},
+      FitOptions{});
+  ASSERT_TRUE(r.usable) << r.failure;
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_NE(r.stages[1].data.find("trajectories as prediction error"), std::string::npos);
+  // The tolerances of FitFriction.WholeTrajectoryRecoversLuGreDynamicsFromNoiseFreeData.
+  ExpectRecovered(r, *joint_, {0.02, 0.05, 0.02, 0.02, 0.02});
+}
+
 TEST_F(DriveLog, LuGreFromCountsAndPerMilleOfRatedTorqueWithinTheEncoderTolerances) {
   const DriveLogImport sweep = ImportDriveLog(File("buffer_sweep.csv"), Buffer());
   const DriveLogImport presliding = ImportDriveLog(File("buffer_presliding.csv"), Buffer());
@@ -321,6 +350,15 @@ TEST_F(DriveLog, BadLogsFailWithOneLineNamingFileRowAndColumn) {
                          "unit right (deg declared as rad? counts?)"),
             std::string::npos)
       << degrees;
+  // mN·m declared as N·m: a 1.2 N·m break-away reads as 1200 N·m.
+  std::string milli = "t,pos,tau\n";
+  for (int k = 0; k < 50; ++k) {
+    milli +=
+        Number(1e-3 * k) + "," + Number(1e-3 * k) + "," + Number(k == 20 ? 1200.0 : 850.0) + "\n";
+  }
+  EXPECT_EQ(ImportError(f, milli, Plain()),
+            f + ":22: column 'tau': torque 1200 N·m (torque=Nm) is implausible for a joint (> 500 "
+                "N·m): is the unit right (mNm? rated:X?)");
   // Milliseconds declared as seconds: 1 Hz sampling.
   DriveLogOptions ms_as_s = Plain();
   ms_as_s.units = ParseDriveLogUnits("time=s");
