@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 #include <set>
@@ -111,6 +112,37 @@ std::string LaneCsvWithLine(int line, const std::string& replacement) {
   std::string text;
   for (const std::string& l : lines) text += l + "\n";
   return text;
+}
+
+// A valid drive log for `fit --columns`: a 1 kHz, 1 Hz sine in degrees and
+// mN·m, with a text column; `replace` swaps data line `line` (header = 1).
+std::string DriveLog(int line = 0, const std::string& replacement = "") {
+  std::string text = "t,state,pos_deg,tau_mNm\n";
+  for (int i = 0; i < 100; ++i) {
+    const std::string row = i + 2 == line
+                                ? replacement
+                                : std::to_string(i * 0.001) + ",OP," +
+                                      std::to_string(5.0 * std::sin(6.283 * i * 0.001)) + "," +
+                                      std::to_string(400.0 * std::cos(6.283 * i * 0.001));
+    text += row + "\n";
+  }
+  return text;
+}
+// `fit` of the drive log {dir}/log.csv with these units (and plots), into {out}.
+std::vector<std::string> FitDriveLog(const std::string& units = "position=deg,torque=mNm") {
+  return {"fit",
+          "--data",
+          "{dir}/log.csv",
+          "--columns",
+          "time=t,position=pos_deg,torque=tau_mNm",
+          "--units",
+          units,
+          "--model",
+          "lugre",
+          "--out",
+          "{out}/fitted.yaml",
+          "--plots",
+          "{out}/plots"};
 }
 
 // `compare` on {dir}/s.yaml, writing into {out}.
@@ -331,6 +363,43 @@ std::vector<Case> Catalogue() {
        Fit(),
        2,
        {"cannot read data file '{dir}/data.csv': not a regular file"}},
+      // ---- drive logs for fit --columns ---------------------------------------
+      {"drivelog_missing_column",
+       {{"log.csv", Replace(DriveLog(), "tau_mNm", "torque")}},
+       FitDriveLog(),
+       2,
+       {"{dir}/log.csv:1: column 'tau_mNm': missing column (--columns torque=tau_mNm; the header "
+        "has t, state, pos_deg, torque)"}},
+      {"drivelog_non_numeric",
+       {{"log.csv", DriveLog(7, "0.005,OP,1.5,12O.0")}},
+       FitDriveLog(),
+       2,
+       {"{dir}/log.csv:7: column 'tau_mNm': '12O.0' is not a number"}},
+      {"drivelog_time_backwards",
+       {{"log.csv", DriveLog(12, "0.002,OP,1.0,300.0")}},
+       FitDriveLog(),
+       2,
+       {"{dir}/log.csv:12: column 't': 0.002 does not come after the previous row's 0.009"}},
+      {"drivelog_constant_torque",
+       {{"log.csv",
+         [] {
+           std::string text = "t,state,pos_deg,tau_mNm\n";
+           for (int i = 0; i < 100; ++i) text += std::to_string(i * 0.001) + ",OP,0.0,250\n";
+           return text;
+         }()}},
+       FitDriveLog(),
+       2,
+       {"{dir}/log.csv:2: column 'tau_mNm': the torque is constant (250 in all 100 rows)"}},
+      {"drivelog_degrees_declared_as_rad",
+       {{"log.csv", DriveLog()}},
+       FitDriveLog("position=rad,torque=mNm"),
+       2,
+       {"column 'pos_deg': speed ", "(position=rad) is implausible for a joint (> 20 rad/s)"}},
+      {"drivelog_unknown_unit",
+       {{"log.csv", DriveLog()}},
+       FitDriveLog("position=grad,torque=mNm"),
+       2,
+       {"--units position=grad: must be rad, deg or counts:N (N counts per revolution)"}},
       // ---- command line -----------------------------------------------------
       {"cli_unknown_subcommand", {}, {"frobnicate"}, 2, {"unknown subcommand 'frobnicate'"}},
       {"cli_unknown_flag",
