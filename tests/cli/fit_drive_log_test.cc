@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli_test_support.h"
@@ -102,6 +103,25 @@ TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
   EXPECT_EQ(twin.friction.sigma0_nm_rad, fitted.sigma0_nm_rad);
   EXPECT_EQ(twin.friction.static_nm, fitted.static_nm);
   ExpectWithin(twin.inertia_kg_m2, truth.inertia_kg_m2, 0.10, "inertia");
+}
+
+// The example's source ran 10 sub-steps per 0.1 ms; the fit's default is 10
+// per 0.5 ms sample, whose numerical damping σ1 absorbs. Finer sub-steps
+// move σ1 towards the truth.
+TEST_F(FitDriveLog, FinerSubstepsMoveSigma1TowardsTheContinuousJoint) {
+  const core::JointParams truth = core::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
+  std::vector<double> sigma1;
+  for (const char* substeps : {"10", "50"}) {
+    std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
+    args.resize(args.size() - 6);  // no plots, no twin
+    args.insert(args.end(), {"--substeps", substeps});
+    const auto run = RunProgram(kBinary, dir_, args, 120);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    sigma1.push_back(core::LoadFrictionFile((dir_ / "fitted.yaml").string()).sigma1_nm_s_rad);
+  }
+  const double t = truth.friction.sigma1_nm_s_rad;
+  EXPECT_LT(std::abs(sigma1[1] - t), 0.5 * std::abs(sigma1[0] - t))
+      << "sigma1 at 10 sub-steps " << sigma1[0] << ", at 50 " << sigma1[1] << ", truth " << t;
 }
 
 TEST_F(FitDriveLog, AJointOutWithoutATorqueLimitIsRefusedBeforeAnything) {

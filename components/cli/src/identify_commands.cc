@@ -196,6 +196,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.max_iterations = options.max_iterations;
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.refine_static_in_dynamic_stage = options.refine_static;
+  fit.simulation_substeps = options.simulation_substeps;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -373,6 +374,11 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "output-injection observer: one solve per bandwidth [Hz], each from the last\n"
                   "one's estimate (e.g. 100,20); 0 = pure simulation error")
       ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--substeps", options->simulation_substeps,
+                  "lugre: implicit sub-steps per sample when the fit simulates a run (raise it\n"
+                  "until the estimates stop moving: the continuous-time parameters)")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--columns", options->columns,
                   "the data are drive logs with these columns:\n"

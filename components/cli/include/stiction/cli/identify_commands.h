@@ -56,6 +56,9 @@ struct FitCommandOptions {
   /// lugre: fit all seven parameters in the dynamic stage
   /// (identification::FitOptions::refine_static_in_dynamic_stage).
   bool refine_static{false};
+  /// Implicit sub-steps per sample in the simulation/prediction-error fit
+  /// (identification::FitOptions::simulation_substeps).
+  int simulation_substeps{identification::FitOptions{}.simulation_substeps};
   /// Foreign drive logs (identification/drive_log.h): `--columns` maps the
   /// log's columns (time=t,position=pos,torque=tau[,velocity=vel]); empty:
   /// the files are lane CSVs. `--units` and `--experiment` apply to every
