@@ -225,9 +225,15 @@ struct Plateau {
 std::vector<Plateau> FindPlateaus(const std::vector<double>& t, const std::vector<double>& theta,
                                   const std::vector<double>& v, const DriveLogOptions& options) {
   const std::size_t n = v.size();
+  // The noise of v from its nonzero sample-to-sample changes: for a
+  // quantised encoder most changes are exactly 0 and the others one velocity
+  // quantum, which is then the noise level.
   std::vector<double> steps;
   steps.reserve(n);
-  for (std::size_t k = 1; k < n; ++k) steps.push_back(std::abs(v[k] - v[k - 1]));
+  for (std::size_t k = 1; k < n; ++k) {
+    const double step = std::abs(v[k] - v[k - 1]);
+    if (step > 0.0) steps.push_back(step);
+  }
   const double noise = steps.empty() ? 0.0 : 1.4826 * Median(steps);
   const double floor = 3.0 * noise + 1e-7;
   std::vector<Plateau> plateaus;

@@ -77,7 +77,9 @@ struct DriveLogOptions {
   /// Zero-phase differentiator half-width [s] (velocity from position).
   double differentiator_half_width_s{0.005};
   /// Sweep plateaus: at least this long [s] and this many samples, the
-  /// velocity within relative_tolerance·|v| + the noise floor of v.
+  /// velocity within relative_tolerance·|v| + the noise floor of v (3 × 1.4826
+  /// × the median of its nonzero sample-to-sample changes: one velocity
+  /// quantum for a quantised encoder).
   double min_plateau_s{0.2};
   std::size_t min_plateau_samples{200};
   double plateau_relative_tolerance{0.02};
