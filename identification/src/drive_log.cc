@@ -580,7 +580,16 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const auto [pmin, pmax] =
       std::minmax_element(r.measured_position_rad.begin(), r.measured_position_rad.end());
   const double range = *pmax - *pmin;
-  const std::vector<Plateau> plateaus = FindPlateaus(r.time_s, r.measured_position_rad, v, options);
+  // Plateaus are looked for in a smoother velocity than v when v comes from
+  // the position: a quantised encoder's v jumps by a quantum q/(2w·Ts).
+  const std::size_t plateau_width =
+      static_cast<std::size_t>(std::max(1.0, std::round(options.plateau_half_width_s / ts)));
+  const std::vector<Plateau> plateaus =
+      FindPlateaus(r.time_s, r.measured_position_rad,
+                   out.velocity_from_position && plateau_width > half_width
+                       ? ZeroPhaseDerivative(r.time_s, r.measured_position_rad, plateau_width)
+                       : v,
+                   options);
   std::size_t covered = 0;
   for (const Plateau& p : plateaus) covered += p.end - p.begin;
   const bool sweep_like = plateaus.size() >= 3 && 2 * covered >= n;

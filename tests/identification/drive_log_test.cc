@@ -280,6 +280,18 @@ TEST_F(DriveLog, LuGreFromCountsAndPerMilleOfRatedTorqueWithinTheEncoderToleranc
   ExpectRecovered(r, *joint_, {0.10, 0.10, 0.25, 0.25, 0.10});
 }
 
+// Without the velocity column the velocity comes from quantised counts:
+// most of its sample-to-sample changes are exactly 0, the others one quantum.
+TEST_F(DriveLog, ASweepInRegularlySampledCountsIsFoundWithoutAVelocityColumn) {
+  DriveLogOptions options = Buffer();
+  options.columns.velocity.clear();
+  const DriveLogImport sweep = ImportDriveLog(File("buffer_sweep.csv"), options);
+  EXPECT_TRUE(sweep.velocity_from_position);
+  EXPECT_EQ(sweep.kind, RecordingKind::kVelocitySweep);
+  EXPECT_GE(sweep.plateaus, 20u);
+  EXPECT_EQ(sweep.counts_per_rev, 1048576);
+}
+
 TEST_F(DriveLog, TheGivenExperimentOverridesDetectionAndASweepNeedsPlateaus) {
   DriveLogOptions options = Scope();
   options.experiment = ExperimentHint::kTrajectory;

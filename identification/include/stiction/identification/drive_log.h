@@ -81,6 +81,9 @@ struct DriveLogOptions {
   /// × the median of its nonzero sample-to-sample changes: one velocity
   /// quantum for a quantised encoder).
   double min_plateau_s{0.2};
+  /// Half-width of the differentiator the plateaus are looked for in, when
+  /// the velocity comes from the position [s].
+  double plateau_half_width_s{0.025};
   std::size_t min_plateau_samples{200};
   double plateau_relative_tolerance{0.02};
   std::size_t min_samples{10};
