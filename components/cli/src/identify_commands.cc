@@ -341,9 +341,10 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   auto inertia = std::make_shared<double>(0.0);
   CLI::App* cmd = app.add_subcommand(
       "fit",
-      "Fit a friction model to recorded lane CSVs with Ceres and write fitted.yaml (only if\n"
-      "the fit is usable). Static models use the velocity sweep; lugre also needs presliding\n"
-      "or trajectory data for sigma0, sigma1.\n"
+      "Fit a friction model to recorded lane CSVs, or to a drive's own logs (--columns,\n"
+      "--units), with Ceres and write fitted.yaml (only if the fit is usable); optionally the\n"
+      "figures (--plots) and a digital twin (--joint-out). Static models use the velocity\n"
+      "sweep; lugre also needs presliding or trajectory data for sigma0, sigma1.\n"
       "Examples:\n"
       "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
       "               --model lugre --out out/id/fitted.yaml\n"
