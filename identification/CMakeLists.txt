@@ -7,6 +7,7 @@ add_library(stiction_identification
   src/experiments.cc
   src/fit.cc
   src/fit_views.cc
+  src/model_selection.cc
   src/recording.cc
   src/twin.cc
 )

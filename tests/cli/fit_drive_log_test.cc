@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -122,6 +123,22 @@ TEST_F(FitDriveLog, FinerSubstepsMoveSigma1TowardsTheContinuousJoint) {
   const double t = truth.friction.sigma1_nm_s_rad;
   EXPECT_LT(std::abs(sigma1[1] - t), 0.5 * std::abs(sigma1[0] - t))
       << "sigma1 at 10 sub-steps " << sigma1[0] << ", at 50 " << sigma1[1] << ", truth " << t;
+}
+
+TEST_F(FitDriveLog, SeveralModelsAreComparedAndTheRecommendedOneIsWritten) {
+  std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
+  args.resize(args.size() - 6);  // no plots, no twin
+  *std::find(args.begin(), args.end(), "lugre") = "coulomb-viscous,stribeck,lugre";
+  const auto run = RunProgram(kBinary, dir_, args, 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* row : {"| coulomb-viscous | 2 | ", "| stribeck | 4 | ", "| lugre | 7 | "}) {
+    EXPECT_NE(run.out.find(row), std::string::npos) << row << "\n" << run.out;
+  }
+  EXPECT_NE(run.out.find("recommended: lugre: its steady state is the Stribeck curve"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(core::LoadFrictionFile((dir_ / "fitted.yaml").string()).model,
+            core::FrictionModelType::kLuGre);
 }
 
 TEST_F(FitDriveLog, AJointOutWithoutATorqueLimitIsRefusedBeforeAnything) {

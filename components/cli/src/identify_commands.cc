@@ -22,6 +22,7 @@
 #include "stiction/identification/excitation_plan.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
+#include "stiction/identification/model_selection.h"
 #include "stiction/identification/recording.h"
 #include "stiction/identification/twin.h"
 
@@ -189,8 +190,18 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   // Ceres logs through glog; its one message here ("Covariance matrix is
   // near rank deficient") is what the summary table reports per parameter.
   FLAGS_minloglevel = google::GLOG_FATAL;
+  // --model a,b,c: each is fitted, and the recommended one written.
+  std::vector<core::FrictionModelType> models;
+  {
+    std::size_t begin = 0;
+    while (begin <= options.model.size()) {
+      const std::size_t end = std::min(options.model.find(',', begin), options.model.size());
+      models.push_back(ModelType(options.model.substr(begin, end - begin)));
+      begin = end + 1;
+    }
+  }
   identification::FitOptions fit;
-  fit.model = ModelType(options.model);
+  fit.model = models.front();
   fit.huber_scale_nm = options.huber_scale_nm;
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
   fit.max_iterations = options.max_iterations;
@@ -248,7 +259,36 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     }
   }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
-  const identification::FitResult result = identification::FitFriction(recordings, fit);
+  identification::FitResult result;
+  if (models.size() == 1) {
+    result = identification::FitFriction(recordings, fit);
+  } else {
+    std::vector<identification::Candidate> candidates;
+    for (const core::FrictionModelType model : models) {
+      identification::Candidate c;
+      c.model = model;
+      fit.model = model;
+      try {
+        c.result = identification::FitFriction(recordings, fit);
+        c.fitted = true;
+      } catch (const core::ConfigError& e) {
+        c.why_not = e.what();  // the data cannot determine this model
+      }
+      candidates.push_back(std::move(c));
+    }
+    std::fputs(identification::ModelSelectionTable(candidates).c_str(), stdout);
+    bool any = false;
+    for (const identification::Candidate& c : candidates)
+      any = any || (c.fitted && c.result.usable);
+    if (!any) {
+      log.error("no model fit is usable, {} not written", options.out_file);
+      return kExitRuntime;
+    }
+    const identification::Recommendation pick = identification::RecommendModel(candidates);
+    std::printf("\nrecommended: %s\n\n", pick.reason.c_str());
+    result = candidates[pick.index].result;
+    fit.model = candidates[pick.index].model;
+  }
   std::fputs(identification::FitSummaryTable(result).c_str(), stdout);
   std::fflush(stdout);
   if (!result.usable) {
@@ -359,8 +399,10 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "lane CSV file, or drive log with --columns (repeatable)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--model", options->model, "coulomb-viscous | stribeck | lugre")
-      ->check(CLI::IsMember({"coulomb-viscous", "stribeck", "lugre"}))
+  cmd->add_option("--model", options->model,
+                  "coulomb-viscous | stribeck | lugre, or several (e.g. coulomb-viscous,stribeck,"
+                  "lugre):\neach is fitted, a table compares them and the recommended one is "
+                  "written")
       ->capture_default_str();
   cmd->add_option("--out", options->out_file, "fitted YAML to write")->required();
   cmd->add_option("--huber-scale-nm", options->huber_scale_nm,
