@@ -100,6 +100,20 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
   return plan;
 }
 
+std::string ExperimentThatIdentifies(const std::string& parameter) {
+  if (parameter == "coulomb_nm" || parameter == "static_nm" ||
+      parameter == "stribeck_velocity_rad_s" || parameter == "sigma2_nm_s_rad") {
+    return "a velocity sweep with more steady plateaus, on both sides of the Stribeck velocity "
+           "(stiction excite --plan; a stiffer loop keeps the slow ones from stick-slipping)";
+  }
+  if (parameter == "sigma0_nm_rad" || parameter == "sigma1_nm_s_rad" ||
+      parameter == "inertia_kg_m2") {
+    return "a presliding run: open-loop torque ramps and steps below break-away, from rest "
+           "(stiction excite --plan writes one)";
+  }
+  return "";
+}
+
 std::string SweepReferenceCsv(const ExcitationPlan& plan) {
   core::TrajectoryParams params;
   params.type = core::TrajectoryType::kVelocitySweep;

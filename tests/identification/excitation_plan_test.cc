@@ -110,6 +110,16 @@ TEST(PlanExcitation, ADurationThatNoSweepFitsIsAnError) {
   EXPECT_THROW(PlanExcitation(shipped.sweep, shipped.presliding, limits), core::ConfigError);
 }
 
+TEST(ExperimentThatIdentifies, NamesTheSweepForStaticAndPreslidingForDynamicParameters) {
+  for (const char* p : {"coulomb_nm", "static_nm", "stribeck_velocity_rad_s", "sigma2_nm_s_rad"}) {
+    EXPECT_EQ(ExperimentThatIdentifies(p).rfind("a velocity sweep", 0), 0u) << p;
+  }
+  for (const char* p : {"sigma0_nm_rad", "sigma1_nm_s_rad", "inertia_kg_m2"}) {
+    EXPECT_EQ(ExperimentThatIdentifies(p).rfind("a presliding run", 0), 0u) << p;
+  }
+  EXPECT_EQ(ExperimentThatIdentifies("gravity_nm"), "");
+}
+
 TEST(ExcitePlan, WritesTheTwoCsvsAndAReadmeSayingWhatToRecord) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("stiction_excite_plan_test_" + std::to_string(::getpid()));

@@ -296,7 +296,10 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     return kExitRuntime;
   }
   for (const identification::ParameterEstimate& p : result.parameters) {
-    if (!p.identifiable) log.warn("{}: not identifiable from this data", p.name);
+    if (p.identifiable) continue;
+    const std::string experiment = identification::ExperimentThatIdentifies(p.name);
+    log.warn("{}: not identifiable from this data{}", p.name,
+             experiment.empty() ? "" : "; " + experiment + " would identify it");
   }
   WriteFileAtomically(options.out_file, identification::FittedYaml(result));
   log.info("wrote {}", options.out_file);

@@ -42,6 +42,12 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
                               const core::TorqueProfileParams& presliding,
                               const ExcitationLimits& limits);
 
+/// What experiment identifies a fitted parameter (by its name in FitResult),
+/// for the message on a parameter the data could not identify: the static
+/// ones need more steady sweep plateaus, σ0, σ1 and the inertia a presliding
+/// run; "" for a name it does not know.
+std::string ExperimentThatIdentifies(const std::string& parameter);
+
 /// CSV texts: "time_s,position_rad,velocity_rad_s,acceleration_rad_s2" of the
 /// sweep reference, "time_s,torque_nm" of the presliding profile, one row per
 /// 1/sample_rate_hz from 0 to the end.
