@@ -414,7 +414,7 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
 
 ExperimentHint ParseExperimentHint(const std::string& name) {
   if (name == "auto") return ExperimentHint::kAuto;
-  if (name == "sweep") return ExperimentHint::kSweep;
+  if (name == "sweep" || name == "velocity-sweep") return ExperimentHint::kSweep;
   if (name == "presliding") return ExperimentHint::kPresliding;
   if (name == "trajectory") return ExperimentHint::kTrajectory;
   throw core::ConfigError("--experiment " + name +

@@ -435,6 +435,7 @@ TEST(DriveLogOptions, ColumnAndUnitSpecsAreStrict) {
   EXPECT_EQ(message([] { ParseDriveLogColumns("time=t,pos=p,torque=q"); }),
             "--columns time=t,pos=p,torque=q: unknown key 'pos' (keys: time, position, torque, "
             "velocity)");
+  EXPECT_EQ(ParseExperimentHint("velocity-sweep"), ExperimentHint::kSweep);  // as excite says
   EXPECT_EQ(message([] { ParseExperimentHint("step"); }),
             "--experiment step must be one of: sweep, presliding, trajectory, auto");
 }

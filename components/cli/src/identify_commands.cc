@@ -435,7 +435,7 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "velocity=rad/s|deg/s|rpm|counts:N/s (default: position unit per second)");
   cmd->add_option("--experiment", options->experiment,
                   "what the drive logs hold: sweep | presliding | trajectory | auto (detected)")
-      ->check(CLI::IsMember({"sweep", "presliding", "trajectory", "auto"}))
+      ->check(CLI::IsMember({"sweep", "velocity-sweep", "presliding", "trajectory", "auto"}))
       ->capture_default_str();
   cmd->add_option("--plots", options->plots_dir,
                   "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"

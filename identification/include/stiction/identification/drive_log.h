@@ -55,7 +55,8 @@ DriveLogColumns ParseDriveLogColumns(const std::string& spec);
 /// N·m); time s | ms; velocity rad/s | deg/s | rpm | counts:N/s. Throws
 /// core::ConfigError naming the key and the accepted units.
 DriveLogUnits ParseDriveLogUnits(const std::string& spec);
-/// "sweep", "presliding", "trajectory" or "auto"; throws core::ConfigError.
+/// "sweep" (or "velocity-sweep", as `excite` names it), "presliding",
+/// "trajectory" or "auto"; throws core::ConfigError.
 ExperimentHint ParseExperimentHint(const std::string& name);
 
 struct DriveLogOptions {
