@@ -476,6 +476,15 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   double deviation = 0.0;
   for (double p : periods) deviation = std::max(deviation, std::abs(p - ts) / ts);
   out.sample_period_s = ts;
+  for (std::size_t k = 0; k + 1 < rows; ++k) {
+    if (periods[k] > options.max_gap_periods * ts) {
+      Fail(path, raw.line[k + 1], columns.time,
+           "a gap of " + Num(periods[k] / units.time_s) + " " + units.time_text +
+               " after the previous row (" + Num(periods[k] / ts, 3) + " × the median period " +
+               Num(ts / units.time_s) + " " + units.time_text +
+               "): a log with holes is not resampled; split it there");
+    }
+  }
   out.max_period_deviation = deviation;
   const double rate_hz = 1.0 / ts;
   if (rate_hz < options.min_plausible_rate_hz || rate_hz > options.max_plausible_rate_hz) {

@@ -362,6 +362,15 @@ TEST_F(DriveLog, BadLogsFailWithOneLineNamingFileRowAndColumn) {
                          "unit right (deg declared as rad? counts?)"),
             std::string::npos)
       << degrees;
+  // A hole of 20 ms in a 1 kHz log.
+  std::string hole = "t,pos,tau\n";
+  for (int k = 0; k < 200; ++k) {
+    if (k < 50 || k >= 70)
+      hole += Number(1e-3 * k) + "," + Number(1e-4 * k) + ",0." + std::to_string(k % 7 + 1) + "\n";
+  }
+  EXPECT_EQ(ImportError(f, hole, Plain()),
+            f + ":52: column 't': a gap of 0.021 s after the previous row (21 × the median "
+                "period 0.001 s): a log with holes is not resampled; split it there");
   // mN·m declared as N·m: a 1.2 N·m break-away reads as 1200 N·m.
   std::string milli = "t,pos,tau\n";
   for (int k = 0; k < 50; ++k) {

@@ -66,6 +66,9 @@ struct DriveLogOptions {
   /// Sample periods further than this fraction from their median make the
   /// log irregular: it is then resampled to a uniform grid at the median.
   double jitter_tolerance{0.01};
+  /// A period longer than this many median periods is a hole in the log: an
+  /// error, never interpolated over.
+  double max_gap_periods{10.0};
   /// Plausibility bounds of a joint's signals (after unit conversion). A
   /// log beyond them almost always carries a wrong unit (degrees declared as
   /// rad, counts as deg, mN·m as N·m, ms as s).
@@ -138,7 +141,8 @@ struct DriveLogImport {
 /// Throws core::ConfigError with one line "FILE:LINE: column 'NAME': ..."
 /// (LINE 1-based, the header is line 1) when: a named column is missing; a
 /// used cell is missing, empty, not a number or not finite; time does not
-/// increase strictly; the torque column is constant; the sample rate, the
+/// increase strictly; a period exceeds max_gap_periods medians (a hole);
+/// the torque column is constant; the sample rate, the
 /// speed or the torque is implausible for the declared units; a velocity
 /// column disagrees with the derivative of the position by more than a factor
 /// 1.5 (RMS); --experiment sweep finds fewer than 3 plateaus; there are fewer
