@@ -2,9 +2,14 @@
 # recorded runs, and the identification experiments. Depends on core only
 # (never on Fast DDS).
 add_library(stiction_identification
+  src/drive_log.cc
+  src/excitation_plan.cc
   src/experiments.cc
   src/fit.cc
+  src/fit_views.cc
+  src/model_selection.cc
   src/recording.cc
+  src/twin.cc
 )
 add_library(stiction::identification ALIAS stiction_identification)
 target_include_directories(stiction_identification PUBLIC

@@ -43,3 +43,12 @@ add_dependencies(suite_integration_test stiction)
 gtest_discover_tests(suite_integration_test DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS integration TIMEOUT 200
                                 ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
+
+# `stiction fit` on the shipped example drive logs, with --plots (gnuplot) and --joint-out.
+add_executable(fit_drive_log_test fit_drive_log_test.cc)
+target_link_libraries(fit_drive_log_test PRIVATE stiction_core GTest::gtest_main stiction_warnings)
+target_compile_definitions(fit_drive_log_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(fit_drive_log_test stiction)
+gtest_discover_tests(fit_drive_log_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180)

@@ -6,20 +6,26 @@
 #include <glog/logging.h>
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "stiction/cli/dds_compare.h"
 #include "stiction/cli/fit_dir.h"
+#include "stiction/cli/fit_plots.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
+#include "stiction/identification/drive_log.h"
+#include "stiction/identification/excitation_plan.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
+#include "stiction/identification/model_selection.h"
 #include "stiction/identification/recording.h"
+#include "stiction/identification/twin.h"
 
 namespace stiction::cli {
 
@@ -91,9 +97,53 @@ core::FrictionModelType ModelType(const std::string& name) {
   throw core::ConfigError("--model " + name + " must be one of: coulomb-viscous, stribeck, lugre");
 }
 
+// `excite --plan`: the shipped sweep and presliding experiments as CSVs for
+// a real drive.
+void WritePlan(const ExciteOptions& options, const std::string& dir) {
+  const core::ScenarioParams sweep = core::LoadScenarioFile(dir + "/velocity_sweep.yaml");
+  const core::ScenarioParams presliding = core::LoadScenarioFile(dir + "/presliding.yaml");
+  if (identification::ExperimentName(sweep) != "velocity-sweep" ||
+      identification::ExperimentName(presliding) != "presliding") {
+    throw core::ConfigError(dir + ": velocity_sweep.yaml and presliding.yaml must be the " +
+                            "velocity-sweep and presliding experiments");
+  }
+  identification::ExcitationLimits limits;
+  limits.max_speed_rad_s = options.max_speed_rad_s;
+  limits.max_torque_nm = options.max_torque_nm;
+  limits.duration_s = options.duration_s;
+  const identification::ExcitationPlan plan = identification::PlanExcitation(
+      sweep.trajectory.sweep, presliding.lanes.front().compensator.torque_profile, limits);
+  CreateDirectory(options.out_dir);
+  const std::pair<std::string, std::string> files[] = {
+      {"velocity_sweep_reference.csv", identification::SweepReferenceCsv(plan)},
+      {"presliding_torque.csv", identification::PreslidingTorqueCsv(plan)},
+      {"README.txt", identification::ExcitationReadme(plan)}};
+  for (const auto& [name, text] : files) {
+    const std::string path = options.out_dir + "/" + name;
+    WriteFileAtomically(path, text);
+    std::printf("wrote %s\n", path.c_str());
+  }
+  std::printf(
+      "sweep: %zu plateaus, %.6g to %.6g rad/s, %.1f s; presliding: peak %.6g N·m, %.1f s\n",
+      plan.sweep.Speeds().size(), plan.sweep.min_speed_rad_s, plan.sweep.max_speed_rad_s,
+      plan.sweep.Duration(), plan.presliding.peak_torque_nm, plan.presliding.Duration());
+  for (const std::string& a : plan.adjustments) std::printf("  adjusted: %s\n", a.c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
+  if (options.plan) {
+    WritePlan(options, options.experiments_dir.empty()
+                           ? DefaultConfigDir() + "/scenarios/identification"
+                           : options.experiments_dir);
+    return;
+  }
+  if (options.max_speed_rad_s || options.max_torque_nm || options.duration_s) {
+    throw core::ConfigError(
+        "--max-speed-rad-s, --max-torque-nm and --duration-s shape the --plan: give --plan");
+  }
   const bool all = options.experiment == "all";
   if (options.transport != "inproc" && options.transport != "dds-lockstep") {
     throw core::ConfigError("--transport " + options.transport +
@@ -143,13 +193,24 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   // Ceres logs through glog; its one message here ("Covariance matrix is
   // near rank deficient") is what the summary table reports per parameter.
   FLAGS_minloglevel = google::GLOG_FATAL;
+  // --model a,b,c: each is fitted, and the recommended one written.
+  std::vector<core::FrictionModelType> models;
+  {
+    std::size_t begin = 0;
+    while (begin <= options.model.size()) {
+      const std::size_t end = std::min(options.model.find(',', begin), options.model.size());
+      models.push_back(ModelType(options.model.substr(begin, end - begin)));
+      begin = end + 1;
+    }
+  }
   identification::FitOptions fit;
-  fit.model = ModelType(options.model);
+  fit.model = models.front();
   fit.huber_scale_nm = options.huber_scale_nm;
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
   fit.max_iterations = options.max_iterations;
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.refine_static_in_dynamic_stage = options.refine_static;
+  fit.simulation_substeps = options.simulation_substeps;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -161,15 +222,76 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     throw core::ConfigError(std::string("fit options: ") + e.what());
   }
 
+  if (options.columns.empty() && (!options.units.empty() || options.experiment != "auto")) {
+    throw core::ConfigError(
+        "--units and --experiment describe a drive log: give its --columns too");
+  }
+  if (!options.joint_out.empty() && !options.torque_limit_nm) {
+    throw core::ConfigError("--joint-out needs the drive's torque limit: give --torque-limit-nm");
+  }
   std::vector<identification::Recording> recordings;
-  for (const std::string& file : options.data_files) {
-    recordings.push_back(identification::ReadLaneCsv(file));
-    const identification::Recording& r = recordings.back();
-    log.info("read {}: {} samples, {} data", file, r.size(),
-             identification::RecordingKindName(identification::ClassifyRecording(r)));
+  long counts_per_rev = 0;
+  if (!options.columns.empty()) {
+    // Everything is read and checked before anything is fitted or written.
+    identification::DriveLogOptions import;
+    import.columns = identification::ParseDriveLogColumns(options.columns);
+    import.units = identification::ParseDriveLogUnits(options.units);
+    import.experiment = identification::ParseExperimentHint(options.experiment);
+    import.min_plateau_samples = fit.min_plateau_samples;
+    for (const std::string& file : options.data_files) {
+      identification::DriveLogImport imported = identification::ImportDriveLog(file, import);
+      std::printf("%s: %zu rows, %s\n", file.c_str(), imported.rows,
+                  identification::RecordingKindName(imported.kind));
+      for (const std::string& note : imported.notes) std::printf("  %s\n", note.c_str());
+      if (imported.counts_per_rev > 0 && counts_per_rev > 0 &&
+          imported.counts_per_rev != counts_per_rev) {
+        throw core::ConfigError(file + ": encoder of " + std::to_string(imported.counts_per_rev) +
+                                " counts/rev, the other logs' has " +
+                                std::to_string(counts_per_rev));
+      }
+      if (imported.counts_per_rev > 0) counts_per_rev = imported.counts_per_rev;
+      recordings.push_back(std::move(imported.recording));
+    }
+    std::fflush(stdout);
+  } else {
+    for (const std::string& file : options.data_files) {
+      recordings.push_back(identification::ReadLaneCsv(file));
+      const identification::Recording& r = recordings.back();
+      log.info("read {}: {} samples, {} data", file, r.size(),
+               identification::RecordingKindName(identification::ClassifyRecording(r)));
+    }
   }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
-  const identification::FitResult result = identification::FitFriction(recordings, fit);
+  identification::FitResult result;
+  if (models.size() == 1) {
+    result = identification::FitFriction(recordings, fit);
+  } else {
+    std::vector<identification::Candidate> candidates;
+    for (const core::FrictionModelType model : models) {
+      identification::Candidate c;
+      c.model = model;
+      fit.model = model;
+      try {
+        c.result = identification::FitFriction(recordings, fit);
+        c.fitted = true;
+      } catch (const core::ConfigError& e) {
+        c.why_not = e.what();  // the data cannot determine this model
+      }
+      candidates.push_back(std::move(c));
+    }
+    std::fputs(identification::ModelSelectionTable(candidates).c_str(), stdout);
+    bool any = false;
+    for (const identification::Candidate& c : candidates)
+      any = any || (c.fitted && c.result.usable);
+    if (!any) {
+      log.error("no model fit is usable, {} not written", options.out_file);
+      return kExitRuntime;
+    }
+    const identification::Recommendation pick = identification::RecommendModel(candidates);
+    std::printf("\nrecommended: %s\n\n", pick.reason.c_str());
+    result = candidates[pick.index].result;
+    fit.model = candidates[pick.index].model;
+  }
   std::fputs(identification::FitSummaryTable(result).c_str(), stdout);
   std::fflush(stdout);
   if (!result.usable) {
@@ -177,10 +299,29 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     return kExitRuntime;
   }
   for (const identification::ParameterEstimate& p : result.parameters) {
-    if (!p.identifiable) log.warn("{}: not identifiable from this data", p.name);
+    if (p.identifiable) continue;
+    const std::string experiment = identification::ExperimentThatIdentifies(p.name);
+    log.warn("{}: not identifiable from this data{}", p.name,
+             experiment.empty() ? "" : "; " + experiment + " would identify it");
   }
   WriteFileAtomically(options.out_file, identification::FittedYaml(result));
   log.info("wrote {}", options.out_file);
+  if (!options.joint_out.empty()) {
+    identification::TwinOptions twin;
+    twin.torque_limit_nm = *options.torque_limit_nm;
+    twin.counts_per_rev = counts_per_rev;
+    twin.inertia_kg_m2 = options.inertia_kg_m2;
+    WriteFileAtomically(options.joint_out, identification::TwinJointYaml(result, twin));
+    std::printf("wrote %s (digital twin: use it as a scenario's joint:)\n",
+                options.joint_out.c_str());
+    std::fflush(stdout);
+  }
+  if (!options.plots_dir.empty()) {
+    for (const std::string& png : WriteFitPlots(options.plots_dir, recordings, result, fit)) {
+      std::printf("wrote %s\n", png.c_str());
+    }
+    std::fflush(stdout);
+  }
   return kExitOk;
 }
 
@@ -192,7 +333,8 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
       "on the joint, in process or over DDS with the recorder, and write them as lane CSVs.\n"
       "Examples:\n"
       "  stiction excite --experiment all --out out/identification\n"
-      "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire");
+      "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire\n"
+      "  stiction excite --plan --max-speed-rad-s 0.5 --max-torque-nm 0.4 --out out/drive-plan");
   cmd->add_option("--experiment", options->experiment,
                   "velocity-sweep | presliding | trajectory | all")
       ->check(CLI::IsMember({"velocity-sweep", "presliding", "trajectory", "all"}))
@@ -218,7 +360,24 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--timeout", options->timeout_s,
                   "bound on each DDS run [s wall] (default 60 + duration·2)")
       ->check(PositiveNumber());
-  list.push_back({cmd, [options](spdlog::logger& log) {
+  cmd->add_flag("--plan", options->plan,
+                "run nothing: write the sweep reference and the presliding torque profile as\n"
+                "CSV to play on a real drive, and README.txt (what to record, at what rate)");
+  auto limits = std::make_shared<std::array<double, 3>>();
+  CLI::Option* speed = cmd->add_option("--max-speed-rad-s", (*limits)[0],
+                                       "--plan: the sweep's fastest plateau [rad/s]")
+                           ->check(PositiveNumber());
+  CLI::Option* torque =
+      cmd->add_option("--max-torque-nm", (*limits)[1],
+                      "--plan: the presliding peak torque [N·m], below break-away")
+          ->check(PositiveNumber());
+  CLI::Option* duration =
+      cmd->add_option("--duration-s", (*limits)[2], "--plan: bound on each experiment's length [s]")
+          ->check(PositiveNumber());
+  list.push_back({cmd, [options, limits, speed, torque, duration](spdlog::logger& log) {
+                    if (speed->count() > 0) options->max_speed_rad_s = (*limits)[0];
+                    if (torque->count() > 0) options->max_torque_nm = (*limits)[1];
+                    if (duration->count() > 0) options->duration_s = (*limits)[2];
                     RunExcite(*options, log);
                     return kExitOk;
                   }});
@@ -229,20 +388,28 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   auto inertia = std::make_shared<double>(0.0);
   CLI::App* cmd = app.add_subcommand(
       "fit",
-      "Fit a friction model to recorded lane CSVs with Ceres and write fitted.yaml (only if\n"
-      "the fit is usable). Static models use the velocity sweep; lugre also needs presliding\n"
-      "or trajectory data for sigma0, sigma1.\n"
+      "Fit a friction model to recorded lane CSVs, or to a drive's own logs (--columns,\n"
+      "--units), with Ceres and write fitted.yaml (only if the fit is usable); optionally the\n"
+      "figures (--plots) and a digital twin (--joint-out). Static models use the velocity\n"
+      "sweep; lugre also needs presliding or trajectory data for sigma0, sigma1.\n"
       "Examples:\n"
       "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
       "               --model lugre --out out/id/fitted.yaml\n"
       "  stiction fit --data out/id/velocity_sweep.csv --data out/id/presliding.csv \\\n"
       "               --data out/id/trajectory.csv --refine-static --model lugre --out "
-      "out/id/all.yaml");
-  cmd->add_option("--data", options->data_files, "lane CSV file (repeatable)")
+      "out/id/all.yaml\n"
+      "  stiction fit --data sweep.csv --data presliding.csv --columns "
+      "time=t,position=pos,torque=tau "
+      "\\\n"
+      "               --units position=deg,torque=mNm,time=ms --model lugre --out fitted.yaml");
+  cmd->add_option("--data", options->data_files,
+                  "lane CSV file, or drive log with --columns (repeatable)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--model", options->model, "coulomb-viscous | stribeck | lugre")
-      ->check(CLI::IsMember({"coulomb-viscous", "stribeck", "lugre"}))
+  cmd->add_option("--model", options->model,
+                  "coulomb-viscous | stribeck | lugre, or several (e.g. coulomb-viscous,stribeck,"
+                  "lugre):\neach is fitted, a table compares them and the recommended one is "
+                  "written")
       ->capture_default_str();
   cmd->add_option("--out", options->out_file, "fitted YAML to write")->required();
   cmd->add_option("--huber-scale-nm", options->huber_scale_nm,
@@ -258,11 +425,39 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "one's estimate (e.g. 100,20); 0 = pure simulation error")
       ->delimiter(',')
       ->capture_default_str();
+  cmd->add_option("--substeps", options->simulation_substeps,
+                  "lugre: implicit sub-steps per sample when the fit simulates a run (raise it\n"
+                  "until the estimates stop moving: the continuous-time parameters)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--columns", options->columns,
+                  "the data are drive logs with these columns:\n"
+                  "time=NAME,position=NAME,torque=NAME[,velocity=NAME] (other columns ignored)");
+  cmd->add_option("--units", options->units,
+                  "units of the drive log's columns (default SI): position=rad|deg|counts:N,\n"
+                  "torque=Nm|mNm|rated:X (per-mille of X N·m), time=s|ms,\n"
+                  "velocity=rad/s|deg/s|rpm|counts:N/s (default: position unit per second)");
+  cmd->add_option("--experiment", options->experiment,
+                  "what the drive logs hold: sweep | presliding | trajectory | auto (detected)")
+      ->check(CLI::IsMember({"sweep", "velocity-sweep", "presliding", "trajectory", "auto"}))
+      ->capture_default_str();
+  cmd->add_option("--plots", options->plots_dir,
+                  "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"
+                  "static map, measured vs simulated runs, parameters with 95 % intervals");
+  cmd->add_option("--joint-out", options->joint_out,
+                  "write the digital twin here: a joint file (fitted inertia and friction, the\n"
+                  "--torque-limit-nm given, the encoder resolution seen in the logs)");
+  auto torque_limit = std::make_shared<double>(0.0);
+  CLI::Option* torque_limit_option = cmd->add_option("--torque-limit-nm", *torque_limit,
+                                                     "the drive's torque limit, for --joint-out")
+                                         ->check(PositiveNumber());
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");
-  list.push_back({cmd, [options, inertia, inertia_option](spdlog::logger& log) {
+  list.push_back({cmd, [options, inertia, inertia_option, torque_limit,
+                        torque_limit_option](spdlog::logger& log) {
                     if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
+                    if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
                     return RunFit(*options, log);
                   }});
 }

@@ -23,6 +23,12 @@ struct ExciteOptions {
   std::uint32_t domain_id{0};
   double timeout_s{0.0};  // bound per DDS run [s wall]; 0: derived from the duration
   std::string fit_dir;    // --fit-dir, for experiment scenarios whose lanes name fits
+  /// --plan: write the experiments for a real drive instead of running them
+  /// (identification/excitation_plan.h), within these limits.
+  bool plan{false};
+  std::optional<double> max_speed_rad_s;
+  std::optional<double> max_torque_nm;
+  std::optional<double> duration_s;
 };
 
 /// `stiction excite`: runs the identification experiment(s) — the scenarios
@@ -32,6 +38,9 @@ struct ExciteOptions {
 /// config/qos/identification.xml, the CSV rebuilt from what the recorder saw
 /// on the wire; DIR/scenarios/ holds the scenario files that ran, DIR/dds/ the
 /// runs' logs and recordings). Prints one line per file.
+/// With `plan`: runs nothing, writes DIR/velocity_sweep_reference.csv,
+/// DIR/presliding_torque.csv and DIR/README.txt (what to play on a real drive
+/// and what to record), the shipped experiments met to the limits.
 /// Throws core::ConfigError for bad input, std::runtime_error when a run fails.
 void RunExcite(const ExciteOptions& options, spdlog::logger& log);
 
@@ -48,13 +57,31 @@ struct FitCommandOptions {
   /// lugre: fit all seven parameters in the dynamic stage
   /// (identification::FitOptions::refine_static_in_dynamic_stage).
   bool refine_static{false};
+  /// Implicit sub-steps per sample in the simulation/prediction-error fit
+  /// (identification::FitOptions::simulation_substeps).
+  int simulation_substeps{identification::FitOptions{}.simulation_substeps};
+  /// Foreign drive logs (identification/drive_log.h): `--columns` maps the
+  /// log's columns (time=t,position=pos,torque=tau[,velocity=vel]); empty:
+  /// the files are lane CSVs. `--units` and `--experiment` apply to every
+  /// drive log.
+  std::string columns;
+  std::string units;
+  std::string experiment{"auto"};  // sweep | presliding | trajectory | auto
+  /// Non-empty: the fit's figures (cli/fit_plots.h) go here, after out_file.
+  std::string plots_dir;
+  /// Non-empty: the digital twin (identification/twin.h) goes here, with this
+  /// torque limit (required with it) and the encoder resolution the drive
+  /// logs show.
+  std::string joint_out;
+  std::optional<double> torque_limit_nm;
 };
 
 /// `stiction fit`: reads the CSVs strictly (core::ConfigError naming file, row
-/// and column on bad data), fits, logs one line per Ceres iteration, prints the
-/// summary table and writes `out_file` atomically — only when the fit is
-/// usable. Returns kExitOk, or kExitRuntime (nothing written) for an unusable
-/// fit.
+/// and column on bad data) — lane CSVs, or drive logs when `columns` is set,
+/// printing per log the units, the sample time (resampled if irregular), the
+/// velocity's source and the experiment assumed — fits, logs one line per Ceres iteration, prints
+/// the summary table and writes `out_file` atomically — only when the fit is usable. Returns
+/// kExitOk, or kExitRuntime (nothing written) for an unusable fit.
 int RunFit(const FitCommandOptions& options, spdlog::logger& log);
 
 }  // namespace stiction::cli
