@@ -30,8 +30,8 @@ gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integrati
 
 # Real-time recovery (issue 13): stalls, SIGSTOP and restarts of real nodes,
 # 18 s runs of two lanes at a time. RUN_SERIAL: the real-time lanes need the
-# whole machine (README "Real-time capacity"); label `recovery` keeps them out
-# of the sanitizer stages, whose 5–15× slower code cannot keep a 1 ms period.
+# whole machine (README "Real-time capacity"). The sanitizer presets leave
+# them out by name (^Recovery): 5–15× slower code cannot keep a 1 ms period.
 add_executable(recovery_test recovery_test.cc)
 target_link_libraries(recovery_test PRIVATE stiction_cli stiction_dds GTest::gtest_main
                                             stiction_warnings)
@@ -40,6 +40,6 @@ target_compile_definitions(recovery_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(recovery_test stiction)
 gtest_discover_tests(recovery_test DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "integration;recovery" TIMEOUT 300 RUN_SERIAL TRUE
+                     PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE
                                 FIXTURES_REQUIRED fitted_friction
                                 ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
