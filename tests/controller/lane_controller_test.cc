@@ -167,9 +167,10 @@ TEST(LaneController, ReEntryAfterASafeStateHasNoTorqueStep) {
       << "re-entry commanded " << o.peak_torque_after_nm << " N·m; a plain PD step is "
       << plain_step_nm;
   EXPECT_LT(o.peak_torque_after_nm, kLimit);
-  std::printf("[ measured ] re-entry at %.4f rad error: peak |τ| %.3f N·m in 0.5 s (plain PD "
-              "step %.3f N·m), peak |e| over the last second %.3e rad\n",
-              o.error_at_reentry_rad, o.peak_torque_after_nm, plain_step_nm, o.peak_error_end_rad);
+  std::printf(
+      "[ measured ] re-entry at %.4f rad error: peak |τ| %.3f N·m in 0.5 s (plain PD "
+      "step %.3f N·m), peak |e| over the last second %.3e rad\n",
+      o.error_at_reentry_rad, o.peak_torque_after_nm, plain_step_nm, o.peak_error_end_rad);
   // Back on the trajectory: the paper's PD peak error is 4.9e-3 rad.
   EXPECT_LT(o.peak_error_end_rad, 6e-3);
 }
@@ -180,8 +181,7 @@ std::unique_ptr<core::Compensator> ShippedCompensator(const std::string& file) {
 }
 
 TEST(LaneController, SrwnnWeightsDoNotWindUpDuringAnOutage) {
-  const Outage o =
-      RunOutage(ShippedCompensator("srwnn_tuned.yaml"), 6.0, 1.0, 12.0);
+  const Outage o = RunOutage(ShippedCompensator("srwnn_tuned.yaml"), 6.0, 1.0, 12.0);
   ASSERT_GT(o.weight_norm_before, 0.0);
   EXPECT_DOUBLE_EQ(o.weight_norm_after, o.weight_norm_before);
   EXPECT_LT(o.peak_torque_after_nm, kLimit);
@@ -201,8 +201,7 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
       // The joint lags θd by 10 % (an error to learn from), and stands still
       // while flagged.
       const bool flagged = k >= 1000 && k < 2000;
-      LaneStateSample s =
-          State(k, 0.9 * trajectory.At(flagged ? 1.0 : t).position_rad);
+      LaneStateSample s = State(k, 0.9 * trajectory.At(flagged ? 1.0 : t).position_rad);
       s.safe_state = flagged && std::string(flag) == "safe_state";
       s.command_rejected = flagged && std::string(flag) == "command_rejected";
       s.torque_saturated = flagged && std::string(flag) == "torque_saturated";

@@ -137,11 +137,10 @@ TEST_F(Faults, ControllerKilledAndRestarted) {
   const fs::path record = dir_ / "record";
   fs::create_directories(record);
   StateProbe probe(domain_, "pd", suffix_);
-  Start("joint",
-        With(UdpOnly(Realtime({"joint", "--state-readers", "2", "--command-timeout-ms", "50",
-                               "--record", record.string(), "--stats",
-                               (dir_ / "stats.json").string()})),
-             scenario));
+  Start("joint", With(UdpOnly(Realtime({"joint", "--state-readers", "2", "--command-timeout-ms",
+                                        "50", "--record", record.string(), "--stats",
+                                        (dir_ / "stats.json").string()})),
+                      scenario));
   Start("control1", With(UdpOnly(Realtime({"control"})), scenario));
 
   wire::JointState s;
@@ -280,8 +279,7 @@ TEST_F(Faults, JointKilled) {
       noticed_ms, waited_ms, cpu_fraction * 100.0);
 
   // A joint started again (from cycle 0) is answered: it arms and runs.
-  Start("joint2",
-        With(UdpOnly({"joint", "--mode", "realtime", "--state-readers", "2"}), scenario));
+  Start("joint2", With(UdpOnly({"joint", "--mode", "realtime", "--state-readers", "2"}), scenario));
   // (The probe still holds the killed joint's last state, near killed_at.)
   ASSERT_TRUE(WaitForState(
       probe, s, seconds(30),

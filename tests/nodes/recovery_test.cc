@@ -58,13 +58,13 @@ const std::vector<LaneDef> kTunedLane = {{"srwnn-tuned", "srwnn_tuned.yaml"}};
 
 // What one lane's joint record says about its recovery.
 struct LaneRecovery {
-  double peak_error_rad{0.0};      // over [kWindowFromS, end]
+  double peak_error_rad{0.0};  // over [kWindowFromS, end]
   double inproc_peak_error_rad{0.0};
   /// Seconds from the stall's end to the start of the first 0.5 s without a
   /// safe state (0: the lane never left; NaN: never armed for 0.5 s again).
   double rearmed_after_s{std::nan("")};
-  int later_safe_entries{0};       // safe-state entries after that (machine hiccups)
-  double peak_commanded_nm{0.0};   // after the stall
+  int later_safe_entries{0};      // safe-state entries after that (machine hiccups)
+  double peak_commanded_nm{0.0};  // after the stall
   std::uint64_t longest_rejected_run{0};
   bool armed_at_end{false};
   std::size_t rows{0};
@@ -146,14 +146,15 @@ class Recovery : public nodetest::NodeTest {
 
   // Reads lane `lane`'s joint record and measures its recovery from a stall
   // that ended at `stall_end_s` of simulated time.
-  LaneRecovery Measure(const std::string& scenario, const std::string& lane,
-                       double stall_end_s) {
+  LaneRecovery Measure(const std::string& scenario, const std::string& lane, double stall_end_s) {
     LaneRecovery r;
     const core::ScenarioParams params = core::LoadScenarioFile(scenario);
     for (const core::LaneSpec& spec : params.lanes) {
-      if (spec.name == lane) r.inproc_peak_error_rad = core::RunLane(params, spec).metrics.peak_error_rad;
+      if (spec.name == lane)
+        r.inproc_peak_error_rad = core::RunLane(params, spec).metrics.peak_error_rad;
     }
-    const core::CsvTable t = core::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), lane));
+    const core::CsvTable t =
+        core::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), lane));
     const std::size_t time = t.Column("time_s");
     const std::size_t pos = t.Column("true_position_rad");
     const std::size_t flags = t.Column("fault_flags");
@@ -179,7 +180,8 @@ class Recovery : public nodetest::NodeTest {
         ++r.later_safe_entries;
       }
       was_safe = safe;
-      if (s >= stall_end_s) r.peak_commanded_nm = std::max(r.peak_commanded_nm, std::abs(row[commanded]));
+      if (s >= stall_end_s)
+        r.peak_commanded_nm = std::max(r.peak_commanded_nm, std::abs(row[commanded]));
       run = row[rejected] > previous_rejected ? run + 1 : 0;
       previous_rejected = row[rejected];
       r.longest_rejected_run = std::max(r.longest_rejected_run, run);
@@ -247,7 +249,8 @@ TEST_P(RecoveryStall, EveryLaneIsArmedAndTracksAgain) {
   // A stalled joint pauses its simulated time with it; a stalled controller
   // leaves the joint running (it goes to its safe state) for the stall.
   const double stall_end_s = joint ? kStallAtS : kStallAtS + c.stall_ms * 1e-3;
-  const std::string what = std::string(c.node) + " stall " + std::to_string(int(c.stall_ms)) + " ms";
+  const std::string what =
+      std::string(c.node) + " stall " + std::to_string(int(c.stall_ms)) + " ms";
   for (const auto* lanes : {&kPdLanes, &kLearningLanes, &kTunedLane}) {
     RunGroup(*lanes, joint ? stall : std::vector<std::string>{},
              joint ? std::vector<std::string>{} : stall, what, stall_end_s);
@@ -258,11 +261,11 @@ TEST_P(RecoveryStall, EveryLaneIsArmedAndTracksAgain) {
 INSTANTIATE_TEST_SUITE_P(, RecoveryStall,
                          ::testing::Values(StallCase{"joint", 20}, StallCase{"joint", 100},
                                            StallCase{"joint", 500}, StallCase{"control", 20},
-                                           StallCase{"control", 100},
-                                           StallCase{"control", 500}),
+                                           StallCase{"control", 100}, StallCase{"control", 500}),
                          [](const ::testing::TestParamInfo<StallCase>& param_info) {
                            return std::string(param_info.param.node) + "_" +
-                                  std::to_string(static_cast<int>(param_info.param.stall_ms)) + "ms";
+                                  std::to_string(static_cast<int>(param_info.param.stall_ms)) +
+                                  "ms";
                          });
 
 // SIGSTOP of each joint process for 100 ms, sent from this test at about
@@ -391,14 +394,16 @@ TEST_F(Recovery, OverloadedRunEndsByItselfAndSaysSo) {
   const int status = WaitFor("compare", seconds(kTimeoutS + 10));
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("[ measured ] overloaded run (6 lanes + recorder, 2 cores): ended after %.1f s, "
-              "exit %d\n",
-              wall_s, status);
+  std::printf(
+      "[ measured ] overloaded run (6 lanes + recorder, 2 cores): ended after %.1f s, "
+      "exit %d\n",
+      wall_s, status);
   EXPECT_NE(status, -1) << "compare still running after its timeout + 10 s";
   EXPECT_EQ(status, 1) << Log("compare");
   EXPECT_NE(Log("compare").find("overload"), std::string::npos) << Log("compare");
   std::this_thread::sleep_for(milliseconds(200));
-  EXPECT_TRUE(ProcessesOnDomain(domain_).empty()) << "left behind: " << ProcessesOnDomain(domain_).size();
+  EXPECT_TRUE(ProcessesOnDomain(domain_).empty())
+      << "left behind: " << ProcessesOnDomain(domain_).size();
   EXPECT_FALSE(fs::exists(dir_ / "out" / "report.json")) << "no report passed off as complete";
 }
 

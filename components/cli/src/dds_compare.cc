@@ -43,8 +43,8 @@ std::vector<const std::vector<double>*> IndexBySequence(const core::CsvTable& ta
     if (rows[k] == nullptr) {
       // A run-time failure (exit 1), not bad input: the run lost samples.
       throw std::runtime_error("recording of lane " + lane + " is incomplete: " + topic +
-                              " has no sample for sequence " + std::to_string(k) + " (" +
-                              table.path + ")");
+                               " has no sample for sequence " + std::to_string(k) + " (" +
+                               table.path + ")");
     }
   }
   return rows;
@@ -249,7 +249,7 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
     return args;
   };
   for (const core::LaneSpec& lane : scenario.lanes) {
-    std::vector<std::string> joint = {"joint",           "--lane", lane.name,  "--mode", mode,
+    std::vector<std::string> joint = {"joint",           "--lane",      lane.name,  "--mode", mode,
                                       "--state-readers", state_readers, "--record", nodes_dir};
     if (options.lanes_from_recorder) {  // the recorder must get every state before the joint goes
       joint.insert(joint.end(), {"--drain-timeout", "60"});

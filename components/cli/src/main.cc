@@ -4,7 +4,6 @@
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
-
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -14,8 +13,8 @@
 #include <exception>
 #include <string>
 
-#include "stiction/cli/process_group.h"
 #include "stiction/cli/fit_dir.h"
+#include "stiction/cli/process_group.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"

@@ -2,12 +2,11 @@
 // node library to the command line, the scenario file and the QoS profiles.
 
 #include <sched.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
-
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -301,7 +300,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     joint::JointNodeOptions o;
                     o.record_dir = st->record_dir;
                     RequireWritableDirectory(o.record_dir, "--record");
-                                        o.scenario = LoadNodeScenario(st->node, true, log);
+                    o.scenario = LoadNodeScenario(st->node, true, log);
                     OverrideDuration(o.scenario, st->duration_s);
                     RequireLaneOfScenario(o.scenario, st->node);
                     o.lane = st->node.lane;
@@ -337,9 +336,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                     std::fflush(stdout);
                     if (!st->stats_file.empty()) WriteJointStats(st->stats_file, o, s);
                     if (s.overloaded) {
-                      log.error("joint {}: stopped by overload: this machine could not keep "
-                                "the servo period (see the OVERLOAD lines above)",
-                                o.lane);
+                      log.error(
+                          "joint {}: stopped by overload: this machine could not keep "
+                          "the servo period (see the OVERLOAD lines above)",
+                          o.lane);
                     }
                     // Stopped by a signal is a clean exit; a lost lockstep peer is not.
                     if (s.completed || shutdown.requested()) return kExitOk;
@@ -409,7 +409,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                     o.inject_stall = st->stall.ToInjection();
                     o.record_dir = st->record_dir;
                     RequireWritableDirectory(o.record_dir, "--record");
-                                        o.scenario = LoadNodeScenario(st->node, st->compensator_file.empty(), log);
+                    o.scenario = LoadNodeScenario(st->node, st->compensator_file.empty(), log);
                     OverrideDuration(o.scenario, st->duration_s);
                     const core::LaneSpec* lane = FindLane(o.scenario, st->node.lane);
                     if (!st->compensator_file.empty()) {

@@ -313,8 +313,8 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
     tick.tv_sec = static_cast<time_t>(tick_ns / 1000000000LL);
     tick.tv_nsec = static_cast<long>(tick_ns % 1000000000LL);
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &tick, nullptr);
-    if (stall_pending && static_cast<double>(loop.sequence_) * o.scenario.servo_period_s >=
-                             o.inject_stall.at_s) {
+    if (stall_pending &&
+        static_cast<double>(loop.sequence_) * o.scenario.servo_period_s >= o.inject_stall.at_s) {
       stall_pending = false;
       loop.log_->warn("lane {}: injected stall of {:.0f} ms at cycle {}", o.lane,
                       o.inject_stall.duration_s * 1e3, loop.sequence_);
@@ -341,11 +341,11 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
       if (!loop.summary_.stepped_down) {
         loop.summary_.stepped_down = true;
         const bool was_realtime = LeaveRealtimeScheduling();
-        loop.log_->error(
-            "lane {}: OVERLOAD at cycle {}: {} of the last {} wake-ups were late; {}", o.lane,
-            loop.sequence_, overload.late_in_window(), o.overload_window_periods,
-            was_realtime ? "left SCHED_FIFO (the machine stays usable), going on"
-                         : "going on at normal priority");
+        loop.log_->error("lane {}: OVERLOAD at cycle {}: {} of the last {} wake-ups were late; {}",
+                         o.lane, loop.sequence_, overload.late_in_window(),
+                         o.overload_window_periods,
+                         was_realtime ? "left SCHED_FIFO (the machine stays usable), going on"
+                                      : "going on at normal priority");
         overload.Clear();
       } else {
         loop.summary_.overloaded = true;
@@ -421,8 +421,8 @@ void SafetyParams::Validate() const {
                             " must be > 0");
   }
   if (rearm_after_commands < 1) {
-    throw core::ConfigError("safety.rearm_after_commands = " +
-                            std::to_string(rearm_after_commands) + " must be >= 1");
+    throw core::ConfigError(
+        "safety.rearm_after_commands = " + std::to_string(rearm_after_commands) + " must be >= 1");
   }
 }
 

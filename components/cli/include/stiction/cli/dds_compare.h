@@ -4,11 +4,10 @@
 
 #include <cstdint>
 #include <string>
-
-#include "stiction/dds/fault_injection.h"
 #include <vector>
 
 #include "stiction/core/scenario.h"
+#include "stiction/dds/fault_injection.h"
 
 namespace stiction::cli {
 

@@ -36,22 +36,22 @@ struct ControllerNodeOptions {
   /// Non-empty: keep every command and diagnostics sample (preallocated) and
   /// write DIR/<lane>.torque_command.csv and .diagnostics.csv at the end.
   std::string record_dir;
-  RecoveryParams recovery;      // re-entry after the joint's safe state
+  RecoveryParams recovery;           // re-entry after the joint's safe state
   dds::StallInjection inject_stall;  // the answering thread stalls once
 };
 
 struct ControllerRunSummary {
   std::uint64_t answered_states{0};
-  std::uint64_t skipped_states{0};           // real-time: states superseded before we saw them
-  std::uint64_t ignored_states{0};           // other lane, duplicate or out of order
-  std::uint64_t repeated_answers{0};         // lockstep: the joint resent a state
-  std::uint64_t rejected_inputs{0};          // non-finite measurements (compensator)
-  std::uint64_t joint_losses{0};             // times the joint was lost (liveliness or silence)
-  std::uint64_t joint_restarts{0};           // new joint runs (a new state writer): compensator reset
-  std::uint64_t clamped_commands{0};         // commands limited to the joint's torque limit
-  std::uint64_t not_applied_states{0};       // states saying the previous command was not applied
-  std::uint64_t safe_state_reentries{0};     // times the joint's states went into the safe state
-  std::uint64_t transport_data_messages{0};  // --drop-data-percent: outgoing DATA
+  std::uint64_t skipped_states{0};        // real-time: states superseded before we saw them
+  std::uint64_t ignored_states{0};        // other lane, duplicate or out of order
+  std::uint64_t repeated_answers{0};      // lockstep: the joint resent a state
+  std::uint64_t rejected_inputs{0};       // non-finite measurements (compensator)
+  std::uint64_t joint_losses{0};          // times the joint was lost (liveliness or silence)
+  std::uint64_t joint_restarts{0};        // new joint runs (a new state writer): compensator reset
+  std::uint64_t clamped_commands{0};      // commands limited to the joint's torque limit
+  std::uint64_t not_applied_states{0};    // states saying the previous command was not applied
+  std::uint64_t safe_state_reentries{0};  // times the joint's states went into the safe state
+  std::uint64_t transport_data_messages{0};     // --drop-data-percent: outgoing DATA
   std::uint64_t transport_dropped_messages{0};  // ... and how many were dropped
   bool completed{false};                        // saw the joint's final state
   std::string stop_reason;

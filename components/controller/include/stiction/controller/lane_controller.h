@@ -20,11 +20,11 @@ namespace stiction::controller {
 /// What the controller reads of one joint state (wire::JointState, mapped by
 /// the node).
 struct LaneStateSample {
-  std::uint64_t sequence{0};           // servo cycle k
-  double measured_position_rad{0.0};   // θm(k) [rad]
-  bool safe_state{false};              // the joint applies zero torque (safe or not armed)
-  bool torque_saturated{false};        // the joint clipped the previous command
-  bool command_rejected{false};        // the joint's gate rejected the previous command
+  std::uint64_t sequence{0};          // servo cycle k
+  double measured_position_rad{0.0};  // θm(k) [rad]
+  bool safe_state{false};             // the joint applies zero torque (safe or not armed)
+  bool torque_saturated{false};       // the joint clipped the previous command
+  bool command_rejected{false};       // the joint's gate rejected the previous command
   /// Which joint run sent the state (a hash of its DDS writer's GUID): a new
   /// source is a restarted joint. 0: unknown.
   std::uint64_t source_id{0};
@@ -56,22 +56,22 @@ enum class LaneAction {
 struct LaneAnswer {
   LaneAction action{LaneAction::kIgnore};
   std::uint64_t answers_sequence{0};
-  double torque_nm{0.0};         // τ sent, within ±torque_limit_nm [N·m]
-  core::ControlOutput output;    // the compensator's output (τ before the limit)
-  core::Setpoint desired;        // θd(k·Ts) of the trajectory
-  core::Setpoint reference;      // what the compensator tracked (θd, or the re-entry path)
-  bool clamped{false};           // |output.torque_nm| was beyond the limit
+  double torque_nm{0.0};       // τ sent, within ±torque_limit_nm [N·m]
+  core::ControlOutput output;  // the compensator's output (τ before the limit)
+  core::Setpoint desired;      // θd(k·Ts) of the trajectory
+  core::Setpoint reference;    // what the compensator tracked (θd, or the re-entry path)
+  bool clamped{false};         // |output.torque_nm| was beyond the limit
 };
 
 struct LaneControllerCounters {
   std::uint64_t answered{0};
-  std::uint64_t skipped{0};        // states superseded before they were seen (gaps)
-  std::uint64_t ignored{0};        // out of order, or from a replaced joint run
-  std::uint64_t repeated{0};       // resent answers
-  std::uint64_t restarts{0};       // a new joint run was detected (compensator reset)
-  std::uint64_t clamped{0};        // answers limited to the torque limit
-  std::uint64_t not_applied{0};    // states saying the previous output was not applied
-  std::uint64_t reentries{0};      // safe state → applying again
+  std::uint64_t skipped{0};      // states superseded before they were seen (gaps)
+  std::uint64_t ignored{0};      // out of order, or from a replaced joint run
+  std::uint64_t repeated{0};     // resent answers
+  std::uint64_t restarts{0};     // a new joint run was detected (compensator reset)
+  std::uint64_t clamped{0};      // answers limited to the torque limit
+  std::uint64_t not_applied{0};  // states saying the previous output was not applied
+  std::uint64_t reentries{0};    // safe state → applying again
 };
 
 class LaneController {

@@ -75,8 +75,8 @@ class LatestBox {
  private:
   mutable std::mutex mutex_;
   T value_{};
-  std::uint64_t version_{0};        // Set() count
-  std::uint64_t taken_version_{0};  // version_ at the last successful Take()
+  std::uint64_t version_{0};          // Set() count
+  std::uint64_t taken_version_{0};    // version_ at the last successful Take()
   std::uint64_t contended_takes_{0};  // consumer's own count (only Take() writes it)
 };
 

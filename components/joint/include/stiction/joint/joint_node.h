@@ -95,11 +95,11 @@ struct JointRunSummary {
   /// late commands).
   std::uint64_t transport_data_messages{0};
   std::uint64_t transport_dropped_messages{0};
-  std::uint64_t schedule_resyncs{0};   // real time: backlogs dropped (see max_catch_up_periods)
-  std::uint64_t skipped_periods{0};    // ... periods of wall time they held
-  bool stepped_down{false};            // left SCHED_FIFO after an overload
-  bool overloaded{false};              // stopped: could not keep the period
-  bool completed{false};  // ran the whole duration
+  std::uint64_t schedule_resyncs{0};  // real time: backlogs dropped (see max_catch_up_periods)
+  std::uint64_t skipped_periods{0};   // ... periods of wall time they held
+  bool stepped_down{false};           // left SCHED_FIFO after an overload
+  bool overloaded{false};             // stopped: could not keep the period
+  bool completed{false};              // ran the whole duration
   std::string stop_reason;
 };
 
