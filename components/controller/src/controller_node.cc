@@ -80,6 +80,8 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     sample.safe_state = (s.fault_flags() & wire::kFaultSafeState) != 0;
     sample.torque_saturated = (s.fault_flags() & wire::kFaultTorqueSaturated) != 0;
     sample.command_rejected = (s.fault_flags() & wire::kFaultCommandRejectedLastCycle) != 0;
+    sample.command_missing = (s.fault_flags() & wire::kFaultCommandMissing) != 0;
+    sample.command_late = (s.fault_flags() & wire::kFaultCommandLate) != 0;
     sample.source_id = source_id;
     const std::uint64_t restarts_before = lane.counters().restarts;
     const std::int64_t start = dds::SteadyClockNs();
@@ -213,6 +215,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   summary.joint_restarts = lc.restarts;
   summary.clamped_commands = lc.clamped;
   summary.not_applied_states = lc.not_applied;
+  summary.held_states = lc.held;
   summary.safe_state_reentries = lc.reentries;
   summary.rejected_inputs = lane.compensator().rejected_inputs();
   const dds::InjectedLoss loss = participant.injected_loss();
@@ -233,11 +236,11 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   log->info(
       "lane {}: controller stopped ({}): answered {}, repeated {}, skipped {}, ignored "
       "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s), limited to the "
-      "torque limit {}, not applied {} (safe-state entries seen {})",
+      "torque limit {}, not applied {}, held {} (safe-state entries seen {})",
       options.lane, summary.stop_reason, summary.answered_states, summary.repeated_answers,
       summary.skipped_states, summary.ignored_states, summary.rejected_inputs, summary.joint_losses,
       summary.joint_restarts, summary.clamped_commands, summary.not_applied_states,
-      summary.safe_state_reentries);
+      summary.held_states, summary.safe_state_reentries);
   return summary;
 }
 

@@ -114,8 +114,17 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
 
   if (s.safe_state && !was_safe_) ++counters_.reentries;
   was_safe_ = s.safe_state;
-  const bool applied = !s.safe_state && !s.command_rejected;
-  if (!applied) ++counters_.not_applied;
+  // What the weight law may integrate: the previous output, applied as
+  // commanded. A held older command (missing or late answer) is a torque the
+  // law did not compute either, so it counts as not applied for adaptation —
+  // but the joint did apply a torque, so the reference is not re-seeded.
+  const bool held = s.command_missing || s.command_late;
+  const bool applied = !s.safe_state && !s.command_rejected && !held;
+  if (s.safe_state || s.command_rejected) {
+    ++counters_.not_applied;
+  } else if (held) {
+    ++counters_.held;
+  }
 
   LaneAnswer answer;
   answer.action = LaneAction::kAnswer;

@@ -50,6 +50,7 @@ struct ControllerRunSummary {
   std::uint64_t joint_restarts{0};        // new joint runs (a new state writer): compensator reset
   std::uint64_t clamped_commands{0};      // commands limited to the joint's torque limit
   std::uint64_t not_applied_states{0};    // states saying the previous command was not applied
+  std::uint64_t held_states{0};           // ... that the joint held an older one (missing, late)
   std::uint64_t safe_state_reentries{0};  // times the joint's states went into the safe state
   std::uint64_t transport_data_messages{0};     // --drop-data-percent: outgoing DATA
   std::uint64_t transport_dropped_messages{0};  // ... and how many were dropped

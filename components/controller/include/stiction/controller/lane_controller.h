@@ -25,6 +25,10 @@ struct LaneStateSample {
   bool safe_state{false};             // the joint applies zero torque (safe or not armed)
   bool torque_saturated{false};       // the joint clipped the previous command
   bool command_rejected{false};       // the joint's gate rejected the previous command
+  /// Real time: no answer to the previous state arrived in its window (the
+  /// joint held the command before), or an older answer was applied.
+  bool command_missing{false};
+  bool command_late{false};
   /// Which joint run sent the state (a hash of its DDS writer's GUID): a new
   /// source is a restarted joint. 0: unknown.
   std::uint64_t source_id{0};
@@ -71,6 +75,7 @@ struct LaneControllerCounters {
   std::uint64_t restarts{0};     // a new joint run was detected (compensator reset)
   std::uint64_t clamped{0};      // answers limited to the torque limit
   std::uint64_t not_applied{0};  // states saying the previous output was not applied
+  std::uint64_t held{0};         // ... or that the joint held an older command (missing, late)
   std::uint64_t reentries{0};    // safe state → applying again
 };
 
