@@ -28,9 +28,9 @@ domain=$((100 + $$ % 100))
 "$build/bin/recovery_test" --gtest_filter='RecoveryStall.*:Recovery.JointStopped*:Recovery.*Killed*' \
   >"$out/recovery_test.log" 2>&1 || echo "bench-recovery: some recovery tests failed (see $out/recovery_test.log)" >&2
 {
-  echo "| case | lane | armed after the stall's end [s] | peak error 12–18 s [rad] | in process [rad] | ratio | peak torque after [N·m] | longest rejected run |"
-  echo "|---|---|---:|---:|---:|---:|---:|---:|"
-  sed -n 's/^\[ measured \] \(.*\) lane \([^:]*\): armed \([0-9.na-]*\) s after .*peak error \([0-9.e+-]*\) rad (in process \([0-9.e+-]*\), ratio \([0-9.na-]*\)), peak |τ| after the stall \([0-9.]*\) N·m .*longest rejected run \([0-9]*\)$/| \1 | \2 | \3 | \4 | \5 | \6 | \7 | \8 |/p' \
+  echo "| case | lane | armed after the stall's end [s] | later safe-state entries | peak error 12–18 s [rad] | in process [rad] | ratio | peak torque after [N·m] | longest rejected run |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|"
+  sed -n 's/^\[ measured \] \(.*\) lane \([^:]*\): armed \([0-9.na-]*\) s after the stall.s end (later safe-state entries \([0-9]*\)), peak error \([0-9.e+-]*\) rad (in process \([0-9.e+-]*\), ratio \([0-9.na-]*\); [0-9.e+-]* with the later entries), peak |τ| after the stall \([0-9.]*\) N·m .*longest rejected run \([0-9]*\)$/| \1 | \2 | \3 | \4 | \5 | \6 | \7 | \8 | \9 |/p' \
     "$out/recovery_test.log"
 } >"$out/recovery.md"
 cat "$out/recovery.md"

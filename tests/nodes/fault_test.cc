@@ -90,16 +90,6 @@ class Faults : public nodetest::NodeTest {
     return args;
   }
 
-  // Waits (bounded) until the file contains `text`; returns the time it took.
-  bool WaitForLog(const std::string& name, const std::string& text, milliseconds bound) {
-    const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (Log(name).find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(milliseconds(5));
-    }
-    return false;
-  }
-
   // SCHED_FIFO for the real-time nodes when the test runs as root (as
   // `compare --transport dds-realtime` does): on a loaded 2-core machine a
   // joint without it can stall past the command timeout on its own.

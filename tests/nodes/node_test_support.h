@@ -100,6 +100,16 @@ class NodeTest : public ::testing::Test {
     return -1;
   }
 
+  // Waits (bounded) until `name`'s log contains `text`.
+  bool WaitForLog(const std::string& name, const std::string& text,
+                  std::chrono::milliseconds bound) {
+    const auto deadline = std::chrono::steady_clock::now() + bound;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (Log(name).find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
   std::string Log(const std::string& name) {
     std::ifstream in(dir_ / (name + ".log"));
     return std::string(std::istreambuf_iterator<char>(in), {});

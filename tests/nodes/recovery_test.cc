@@ -9,7 +9,8 @@
 //     the model lane, whose in-process peak of 3.6 µrad is below one count:
 //     one late command at a reversal moves it by that much in a run with no
 //     stall at all — see the README, "Recovery");
-//   - no run of more than 100 consecutive rejected commands.
+//   - no run of more than 100 consecutive rejected commands;
+//   - at most one unplanned safe state later in the run (kUnplannedRecoveryS).
 // Lanes run two at a time without a recorder: on 2 cores a real-time lane
 // costs about 0.85 of a core (README "Real-time capacity").
 #include <gtest/gtest.h>
@@ -46,6 +47,11 @@ constexpr double kDurationS = 18.0;
 constexpr double kStallAtS = 8.0;
 constexpr double kWindowFromS = 12.0;  // the last full period of the 6 s sine
 constexpr double kEncoderCountRad = 2.0 * M_PI / 1048576.0;
+// An unplanned safe state later in the run (the machine stalling on its own:
+// seen in about one lane-run in ten while the other core compiled, none on
+// an idle machine in most runs) gets the injected stall's own allowance: its
+// next 1.5 s are left out of the peak, and the line printed says so.
+constexpr double kUnplannedRecoveryS = 1.5;
 
 struct LaneDef {
   std::string name;
@@ -63,7 +69,11 @@ struct LaneRecovery {
   /// Seconds from the stall's end to the start of the first 0.5 s without a
   /// safe state (0: the lane never left; NaN: never armed for 0.5 s again).
   double rearmed_after_s{std::nan("")};
-  int later_safe_entries{0};      // safe-state entries after that (machine hiccups)
+  int later_safe_entries{0};  // safe-state entries after that (machine hiccups)
+  /// Peak over the window with the kUnplannedRecoveryS after each later
+  /// safe-state entry left out (peak_error_rad is over the window without
+  /// them); the same as peak_error_rad when there were none.
+  double peak_error_all_rad{0.0};
   double peak_commanded_nm{0.0};  // after the stall
   std::uint64_t longest_rejected_run{0};
   bool armed_at_end{false};
@@ -126,14 +136,20 @@ class Recovery : public nodetest::NodeTest {
             std::to_string(kStallAtS)};
   }
 
-  // Waits (bounded) for the process's log to contain `text`.
-  bool WaitForLog(const std::string& name, const std::string& text, milliseconds bound) {
-    const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (Log(name).find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(milliseconds(5));
+  // Starts every lane's joint and controller (with `extra` flags for both)
+  // and returns about kStallAtS s after they are all running.
+  void StartLanesAndWaitForTheStallTime(const std::vector<LaneDef>& lanes,
+                                        const std::string& scenario,
+                                        const std::vector<std::string>& extra) {
+    for (const LaneDef& l : lanes) {
+      Start("joint " + l.name, JointArgs(scenario, l.name, extra));
+      Start("control " + l.name, ControlArgs(scenario, l.name, extra));
     }
-    return false;
+    for (const LaneDef& l : lanes) {
+      ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)))
+          << Log("joint " + l.name);
+    }
+    std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
   }
 
   // Waits for every process to end (bounded) and expects clean exits.
@@ -165,6 +181,7 @@ class Recovery : public nodetest::NodeTest {
     double previous_rejected = 0.0;
     double armed_since = -1.0;
     bool was_safe = false;
+    double excluded_until_s = -1.0;
     for (const std::vector<double>& row : t.rows) {
       const double s = row[time];
       const bool safe = (static_cast<std::uint64_t>(row[flags]) & wire::kFaultSafeState) != 0;
@@ -178,6 +195,7 @@ class Recovery : public nodetest::NodeTest {
         }
       } else if (!std::isnan(r.rearmed_after_s) && safe && !was_safe) {
         ++r.later_safe_entries;
+        excluded_until_s = s + kUnplannedRecoveryS;
       }
       was_safe = safe;
       if (s >= stall_end_s)
@@ -186,8 +204,9 @@ class Recovery : public nodetest::NodeTest {
       previous_rejected = row[rejected];
       r.longest_rejected_run = std::max(r.longest_rejected_run, run);
       if (s >= kWindowFromS) {
-        const double desired = 0.05 * std::sin(2.0 * M_PI * s / 6.0);
-        r.peak_error_rad = std::max(r.peak_error_rad, std::abs(desired - row[pos]));
+        const double error = std::abs(0.05 * std::sin(2.0 * M_PI * s / 6.0) - row[pos]);
+        r.peak_error_all_rad = std::max(r.peak_error_all_rad, error);
+        if (s > excluded_until_s) r.peak_error_rad = std::max(r.peak_error_rad, error);
       }
     }
     if (!t.rows.empty()) {
@@ -204,16 +223,20 @@ class Recovery : public nodetest::NodeTest {
         std::max(1.5 * r.inproc_peak_error_rad, r.inproc_peak_error_rad + 2.0 * kEncoderCountRad);
     std::printf(
         "[ measured ] %s lane %s: armed %.3f s after the stall's end (later safe-state entries "
-        "%d), peak error %.3e rad (in process %.3e, ratio %.2f), peak |τ| after the stall "
-        "%.3f N·m (limit 10), longest rejected run %llu\n",
+        "%d), peak error %.3e rad (in process %.3e, ratio %.2f; %.3e with the later entries), "
+        "peak |τ| after the stall %.3f N·m (limit 10), longest rejected run %llu\n",
         what.c_str(), lane.c_str(), r.rearmed_after_s, r.later_safe_entries, r.peak_error_rad,
-        r.inproc_peak_error_rad, r.peak_error_rad / r.inproc_peak_error_rad, r.peak_commanded_nm,
-        static_cast<unsigned long long>(r.longest_rejected_run));
+        r.inproc_peak_error_rad, r.peak_error_rad / r.inproc_peak_error_rad, r.peak_error_all_rad,
+        r.peak_commanded_nm, static_cast<unsigned long long>(r.longest_rejected_run));
     std::fflush(stdout);
     EXPECT_EQ(r.rows, static_cast<std::size_t>(kDurationS * 1000.0) + 1) << what << " " << lane;
     EXPECT_TRUE(r.armed_at_end) << what << " " << lane;
     EXPECT_LE(r.rearmed_after_s, 1.0) << what << " " << lane;  // (false for NaN)
     EXPECT_LE(r.peak_error_rad, bound) << what << " " << lane;
+    // One unplanned safe state (this machine stalling on its own, see the
+    // file comment) is tolerated and reported; more is a lane that does not
+    // hold its ground.
+    EXPECT_LE(r.later_safe_entries, 1) << what << " " << lane;
     EXPECT_LE(r.longest_rejected_run, 100u) << what << " " << lane;
   }
 
@@ -273,15 +296,7 @@ INSTANTIATE_TEST_SUITE_P(, RecoveryStall,
 TEST_F(Recovery, JointStoppedBySignalFor100ms) {
   for (const auto* lanes : {&kPdLanes, &kLearningLanes, &kTunedLane}) {
     const std::string scenario = GroupScenario(*lanes);
-    for (const LaneDef& l : *lanes) {
-      Start("joint " + l.name, JointArgs(scenario, l.name));
-      Start("control " + l.name, ControlArgs(scenario, l.name));
-    }
-    for (const LaneDef& l : *lanes) {
-      ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)))
-          << Log("joint " + l.name);
-    }
-    std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+    ASSERT_NO_FATAL_FAILURE(StartLanesAndWaitForTheStallTime(*lanes, scenario, {}));
     for (const LaneDef& l : *lanes) ASSERT_TRUE(group_.Signal("joint " + l.name, SIGSTOP));
     std::this_thread::sleep_for(milliseconds(100));
     for (const LaneDef& l : *lanes) ASSERT_TRUE(group_.Signal("joint " + l.name, SIGCONT));
@@ -305,14 +320,7 @@ TEST_F(Recovery, ControllerKilledAndRestartedMidRun) {
   const std::vector<LaneDef> lanes = {{"model", "model_lugre.yaml"},
                                       {"srwnn-tuned", "srwnn_tuned.yaml"}};
   const std::string scenario = GroupScenario(lanes);
-  for (const LaneDef& l : lanes) {
-    Start("joint " + l.name, JointArgs(scenario, l.name, UdpOnly()));
-    Start("control " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
-  }
-  for (const LaneDef& l : lanes) {
-    ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
-  }
-  std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+  ASSERT_NO_FATAL_FAILURE(StartLanesAndWaitForTheStallTime(lanes, scenario, UdpOnly()));
   for (const LaneDef& l : lanes) {
     ASSERT_TRUE(group_.Signal("control " + l.name, SIGKILL));
     Start("control2 " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
@@ -336,14 +344,7 @@ TEST_F(Recovery, JointKilledAndRestartedMidRun) {
   const std::vector<LaneDef> lanes = {{"model", "model_lugre.yaml"},
                                       {"srwnn-tuned", "srwnn_tuned.yaml"}};
   const std::string scenario = GroupScenario(lanes);
-  for (const LaneDef& l : lanes) {
-    Start("joint " + l.name, JointArgs(scenario, l.name, UdpOnly()));
-    Start("control " + l.name, ControlArgs(scenario, l.name, UdpOnly()));
-  }
-  for (const LaneDef& l : lanes) {
-    ASSERT_TRUE(WaitForLog("joint " + l.name, "peers matched, running", seconds(30)));
-  }
-  std::this_thread::sleep_for(milliseconds(static_cast<int>(kStallAtS * 1e3)));
+  ASSERT_NO_FATAL_FAILURE(StartLanesAndWaitForTheStallTime(lanes, scenario, UdpOnly()));
   for (const LaneDef& l : lanes) {
     ASSERT_TRUE(group_.Signal("joint " + l.name, SIGKILL));
   }

@@ -298,19 +298,6 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
       static_cast<std::int64_t>(std::llround(o.scenario.servo_period_s * 1e9));
   const std::int64_t window_ns = static_cast<std::int64_t>(
       std::llround(o.answer_window_fraction * static_cast<double>(period_ns)));
-  // Under SCHED_FIFO every Fast DDS thread of this process inherited the
-  // loop's priority, and FIFO does not time-slice: a busy discovery, event or
-  // receive thread on this core would delay the tick. The loop thread goes
-  // one step above them (this thread only; Linux priorities are per thread).
-  sched_param fifo{};
-  if (sched_getscheduler(0) == SCHED_FIFO && sched_getparam(0, &fifo) == 0 &&
-      fifo.sched_priority < sched_get_priority_max(SCHED_FIFO)) {
-    ++fifo.sched_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &fifo) == 0) {
-      loop.log_->info("lane {}: loop thread at SCHED_FIFO {}, above the process's DDS threads",
-                      o.lane, fifo.sched_priority);
-    }
-  }
   JointState state;
   std::int64_t start_ns = dds::SteadyClockNs();
   loop.gate_.StartDisarmed(start_ns);  // disarmed until the re-arm rule is met
@@ -350,7 +337,11 @@ void RunRealtime(JointLoop& loop, dds::Writer<JointStatePubSubType>& state_write
       start_ns = woke_ns - static_cast<std::int64_t>(loop.sequence_) * period_ns;
       tick_ns = woke_ns;
     }
-    if (overload.Add(late)) {
+    // The first overload window starts once discovery is over (the other
+    // nodes' SCHED_FIFO start-up work delays every tick of the first second
+    // on a loaded machine; that is not this loop failing its period).
+    if (loop.sequence_ >= static_cast<std::uint64_t>(o.overload_window_periods) &&
+        overload.Add(late)) {
       if (!loop.summary_.stepped_down) {
         loop.summary_.stepped_down = true;
         const bool was_realtime = LeaveRealtimeScheduling();
