@@ -4,8 +4,10 @@
 # and killed-and-restarted peers — the recovery tests' own runs, their
 # "[ measured ]" lines collected — then the suite's transport entry
 # (transport.yaml, dds-realtime, 1 % DATA loss) RUNS times in a row, each
-# lane's improvement over pd against its in-process one, and a figure of one
-# 500 ms controller stall (error and torque around it).
+# lane's peak error against its in-process one (in-process peak / real-time
+# peak: 1 is as good as in process, 0.5 twice the error; the improvement over
+# pd would divide by the run's own pd lane, which is itself at the stability
+# edge in real time), and a figure of one 500 ms controller stall.
 #
 # Usage: bash scripts/bench-recovery.sh [BUILD_DIR] [RUNS]   (as root: SCHED_FIFO)
 # Writes out/bench-recovery/: recovery.md, transport.md, transport.png,
@@ -43,9 +45,9 @@ for i in $(seq 1 "$runs"); do
     --domain "$domain" --out "$out/transport-$i" >/dev/null 2>"$out/transport-$i.err" ||
     echo "bench-recovery: transport run $i failed: $(tail -1 "$out/transport-$i.err")" >&2
 done
-# lane and improvement over pd, from a report.md table row ("| lane | … | 9.1× | …").
+# lane and peak error, from a report.md table row ("| lane | … | 4.851e-03 | …").
 improvements() {
-  awk -F'|' '/^\| [^-]/ && $6 ~ /×/ {gsub(/ /, "", $2); v = $6; gsub(/[ ×]/, "", v); print $2, v}' "$1" | sort
+  awk -F'|' '/^\| [^-]/ && $6 ~ /×/ {gsub(/ /, "", $2); v = $4; gsub(/ /, "", v); print $2, v}' "$1" | sort
 }
 improvements "$out/transport-inproc/report.md" >"$out/transport-inproc.txt"
 {
@@ -56,24 +58,24 @@ improvements "$out/transport-inproc/report.md" >"$out/transport-inproc.txt"
   awk '{printf "---:|"}' "$out/transport-inproc.txt"
   echo
   printf "| in process |"
-  awk '{printf " %.1f× |", $2}' "$out/transport-inproc.txt"
+  awk '{printf " %.3e |", $2}' "$out/transport-inproc.txt"
   echo
   for i in $(seq 1 "$runs"); do
     if [ -f "$out/transport-$i/report.md" ]; then
       improvements "$out/transport-$i/report.md" >"$out/transport-$i.txt"
       printf "| %d |" "$i"
       join "$out/transport-inproc.txt" "$out/transport-$i.txt" 2>/dev/null |
-        awk '{r = ($2 > 0) ? $3 / $2 : 0; printf " %.1f× (%.2f) |", $3, r}'
+        awk '{r = ($3 > 0) ? $2 / $3 : 0; printf " %.3e (%.2f) |", $3, r}'
       echo
       join "$out/transport-inproc.txt" "$out/transport-$i.txt" 2>/dev/null |
-        awk -v run="$i" -v dir="$out" '{r = ($2 > 0) ? $3 / $2 : 0; print run, r >>(dir "/transport-" $1 ".dat")}' 
+        awk -v run="$i" -v dir="$out" '{r = ($3 > 0) ? $2 / $3 : 0; print run, r >>(dir "/transport-" $1 ".dat")}' 
     else
       echo "| $i | failed: $(tail -1 "$out/transport-$i.err") |"
     fi
   done
 } >"$out/transport.md"
 echo
-echo "transport.yaml over dds-realtime, 1 % DATA loss: improvement over pd (ratio to in process)"
+echo "transport.yaml over dds-realtime, 1 % DATA loss: peak error [rad] (in-process peak / this peak)"
 cat "$out/transport.md"
 
 plots=""
@@ -84,7 +86,7 @@ done <"$out/transport-inproc.txt"
 cat >"$out/transport.gp" <<EOF
 set terminal pngcairo size 900,500
 set output '$out/transport.png'
-set title "transport.yaml, dds-realtime, 1 % DATA loss: improvement over pd / in-process improvement"
+set title "transport.yaml, dds-realtime, 1 % DATA loss: in-process peak error / real-time peak error"
 set xlabel 'run'
 set ylabel 'ratio to in process'
 set yrange [0:1.3]
