@@ -460,7 +460,10 @@ TEST_F(Security, SameRogueReachesAJointWithoutSecurity) {
   Rogue plain(domain_, "control_loop_participant", "control_loop_writer", "control_loop_reader",
               suffix_);
   const std::string scenario = Scenario(2.0);
-  RunLoop(Node(JointArgs(scenario, qos, "control_loop")),
+  // The joint starts only when the rogue's reader is matched too (a bounded
+  // discovery wait, not a race with the 2 s run: under ASan the rogue once
+  // matched only after the run had ended).
+  RunLoop(Node(JointArgs(scenario, qos, "control_loop", 2)),
           Node(ControlArgs(scenario, qos, "control_loop")));
   EXPECT_GT(plain.states_received(), 0u);
   EXPECT_GT(RogueTracesAtJoint(), 0);

@@ -242,8 +242,15 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
   ASSERT_EQ(run.record.rows.size(), 3001u);
   const std::uint64_t decoded = CheckSamples(run, 0, 10, "base_link", "shoulder");
   // Reliable keep-last 10 (ROS 2's default QoS) may drop a sample the writer no
-  // longer holds when it is lost on a loaded host; allow 2 % of them.
-  EXPECT_GE(decoded, expected * 98 / 100) << "of " << expected << " mirrored states";
+  // longer holds when it is lost on a loaded host; allow 2 % of them — 10 %
+  // in instrumented builds, whose 5–15× slower reader lost 19 of 301 (6.3 %)
+  // once under ASan with two tests at a time.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  constexpr std::uint64_t kDecodedPercent = 90;
+#else
+  constexpr std::uint64_t kDecodedPercent = 98;
+#endif
+  EXPECT_GE(decoded, expected * kDecodedPercent / 100) << "of " << expected << " mirrored states";
   EXPECT_LE(decoded, expected);
 }
 
