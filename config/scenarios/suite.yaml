@@ -3,7 +3,10 @@
 #   scenario:  the file (relative to this one)
 #   transport: inproc (default) | dds-lockstep | dds-realtime
 #   note:      one line shown in suite.md next to the scenario (optional)
-#   sweep:     optional; runs the scenario once per (period, amplitude) of its
+#   drop_data_percent: dds transports: the UDP test transport drops this % of DATA
+#   recorder:  dds transports: true (default) | false — start the recorder, a
+#              check of the wire (the report comes from the nodes' own records)
+#   sweep:     optional, in process only; runs the scenario once per (period, amplitude) of its
 #              sine trajectory, named <name>-T<period>s-A<amplitude>. Each period
 #              gives its own duration (steady-state window: one period on).
 # All files are loaded and validated before anything runs. A model lane whose
@@ -27,4 +30,5 @@ suite:
   - scenario: transport.yaml
     transport: dds-realtime
     drop_data_percent: 1
+    recorder: false
     note: "dds-realtime on UDP with 1 % of DATA messages dropped (Fast DDS test transport); no jitter injected (see transport.yaml)"

@@ -10,8 +10,11 @@
 # Jitter is not injected: the test transport has no delay option; the run sees
 # this machine's own scheduling jitter. 18 s (three periods) keeps the suite's
 # wall time under a minute; the window starts after one period as usual.
-# Lanes: pd, pd-robust, model, srwnn-tuned. 4 joints + 4 controllers + a
-# recorder at 1 kHz on 2 cores; as root the nodes run SCHED_FIFO.
+# Lanes: pd, model, srwnn-tuned — 3 joints + 3 controllers at 1 kHz, which
+# keep their periods on 2 cores (README "Real-time capacity": 0.3 % late
+# wake-ups); the suite runs it without the recorder (recorder: false), whose
+# share four lanes plus a recorder did not have (some runs stepped down,
+# OVERLOAD). As root the nodes run SCHED_FIFO.
 name: transport
 description: "Paper sine over Fast DDS in real time (dds-realtime; 1 % DATA loss on UDP in the suite, no jitter injected)."
 servo_period_s: 0.001
@@ -25,11 +28,6 @@ trajectory:
 lanes:
   - name: pd
     compensator: ../compensators/pd.yaml
-  # The paper's kv = 40 sits at the discrete stability edge; a late or lost
-  # command is a period of delay, which it does not survive. pd_robust has the
-  # same stiffness with kv = 10 (see its file).
-  - name: pd-robust
-    compensator: ../compensators/pd_robust.yaml
   - name: model
     compensator: ../compensators/model_lugre.yaml
   - name: srwnn-tuned

@@ -41,7 +41,8 @@ target_link_libraries(suite_integration_test PRIVATE nlohmann_json::nlohmann_jso
 target_compile_definitions(suite_integration_test PRIVATE STICTION_BINARY="$<TARGET_FILE:stiction>")
 add_dependencies(suite_integration_test stiction)
 gtest_discover_tests(suite_integration_test DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS integration TIMEOUT 200
+                     PROPERTIES LABELS integration TIMEOUT 200 RUN_SERIAL TRUE
+                                FIXTURES_REQUIRED fitted_friction
                                 ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")
 
 # `stiction fit` on the shipped example drive logs, with --plots (gnuplot) and --joint-out.

@@ -1,12 +1,15 @@
 // The shipped suite (config/scenarios/suite.yaml) end to end with --short,
-// its dds-realtime entry included: every run writes its report and figure.
-// Labelled integration (it starts DDS processes).
+// its dds-realtime entry included: every run writes its report and figure, and
+// the DDS nodes run the shortened experiment too (they load the scenario file
+// themselves). Labelled integration and run alone (RUN_SERIAL): its real-time
+// entry needs the cores.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +48,22 @@ TEST(SuiteIntegration, ShippedSuiteShortWritesEveryRun) {
     EXPECT_TRUE(fs::is_regular_file(run_dir / "figure4.gp"));
     EXPECT_GT(fs::file_size(run_dir / "figure4.png"), 20000u);
     EXPECT_EQ(run.at("report").at("transport"), run.at("transport"));
-    realtime = realtime || run.at("transport") == "dds-realtime";
+    if (run.at("transport") != "dds-realtime") continue;
+    realtime = true;
+    // Every joint recorded exactly the scaled run: duration / Ts + 1 states
+    // and a header, not the file's full duration.
+    const nlohmann::json& report = run.at("report");
+    const long expected_rows = std::lround(report.at("duration_s").get<double>() /
+                                           report.at("servo_period_s").get<double>()) +
+                               2;
+    for (const nlohmann::json& lane : report.at("lanes")) {
+      const std::string name = lane.at("name").get<std::string>();
+      std::ifstream states(run_dir / "nodes" / (name + ".joint_state.csv"));
+      ASSERT_TRUE(states) << name;
+      long rows = 0;
+      for (std::string line; std::getline(states, line);) ++rows;
+      EXPECT_EQ(rows, expected_rows) << name;
+    }
   }
   EXPECT_TRUE(realtime);
   fs::remove_all(dir);

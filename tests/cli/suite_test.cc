@@ -335,6 +335,27 @@ TEST_F(SuiteErrorTest, UnknownSuiteKeyIsAnError) {
   EXPECT_THAT(run.err, HasSubstr(suite.string() + ":7: unknown key suite[2].sweep.amplitude_rad"));
 }
 
+// A DDS node loads the scenario file itself and would not see the sweep's
+// amplitude and period: refused, not run as something else.
+TEST_F(SuiteErrorTest, SweepOnADdsTransportIsAnError) {
+  const fs::path suite = Scenarios() / "suite.yaml";
+  Replace(suite, "  - scenario: speed_sweep.yaml\n",
+          "  - scenario: speed_sweep.yaml\n    transport: dds-lockstep\n");
+  const RunResult run = RunSuite();
+  ExpectOneErrorLineAndNothingWritten(run);
+  EXPECT_THAT(run.err, HasSubstr(suite.string() + ":6: suite[2].sweep runs in process only "
+                                                  "(transport = dds-lockstep)"));
+}
+
+TEST_F(SuiteErrorTest, RecorderKeyOnAnInProcessEntryIsAnError) {
+  const fs::path suite = Scenarios() / "suite.yaml";
+  Replace(suite, "    note: \"a note\"\n", "    recorder: false\n");
+  const RunResult run = RunSuite();
+  ExpectOneErrorLineAndNothingWritten(run);
+  EXPECT_THAT(run.err, HasSubstr(suite.string() + ":4: suite[1].recorder applies to a dds "
+                                                  "transport only"));
+}
+
 TEST_F(SuiteErrorTest, DurationScaleThatBreaksAScenarioIsAnError) {
   const RunResult run =
       RunStiction(dir_here_, {"compare", "--suite", "--scenarios", Scenarios().string(), "--out",

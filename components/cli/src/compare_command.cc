@@ -70,6 +70,7 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
     dds.allow_overcommit = options.allow_overcommit;
     dds.record_wire = options.record_wire;
     dds.fit_dir = options.fit_dir;
+    dds.duration_scale = options.duration_scale;
     if (options.on_lane_start) options.on_lane_start(0);
     const auto start = std::chrono::steady_clock::now();
     results = RunLanesOverDds(scenario, dds, out_dir, log);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -205,6 +206,11 @@ std::vector<core::LaneResult> RunLanesOverDds(const core::ScenarioParams& scenar
   std::vector<std::string> common = {"--config", scenario.source_file, "--domain",
                                      domain,     "--topic-suffix",     suffix};
   if (!options.fit_dir.empty()) common.insert(common.end(), {"--fit-dir", options.fit_dir});
+  if (options.duration_scale != 1.0) {
+    char scale[32];
+    std::snprintf(scale, sizeof(scale), "%.17g", options.duration_scale);
+    common.insert(common.end(), {"--duration-scale", scale});
+  }
   const auto argv = [&](std::vector<std::string> head) {
     std::vector<std::string> all = {self, "--log-level", "info"};
     all.insert(all.end(), head.begin(), head.end());

@@ -60,6 +60,10 @@ void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default
                  "fault injection: Fast DDS test UDP transport dropping this % of DATA messages "
                  "(use with --qos config/qos/udp_only.xml --profile udp_only)")
       ->check(CLI::Range(0, 100));
+  cmd.add_option("--duration-scale", o.duration_scale,
+                 "run the scenario with its duration and event times scaled by this factor "
+                 "(what `compare --suite --short` passes its DDS nodes)")
+      ->check(CLI::PositiveNumber);
 }
 
 namespace {
@@ -176,6 +180,13 @@ core::ScenarioParams LoadNodeScenario(const NodeCliOptions& node, bool own_lane_
   for (const core::LeftOutLane& lane : left_out) {
     if (lane.lane == node.lane && own_lane_needs_it) throw lane.error;
     log.warn("lane '{}' left out: {}", lane.lane, lane.error.what());
+  }
+  core::ScaleTimes(scenario, node.duration_scale);
+  try {
+    scenario.Validate();
+  } catch (const core::ValidationError& e) {
+    throw core::ConfigError(node.config_file + ": with --duration-scale " +
+                            std::to_string(node.duration_scale) + ": " + e.what());
   }
   return scenario;
 }

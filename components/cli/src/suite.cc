@@ -45,6 +45,7 @@ struct SuiteEntry {
   std::string transport{"inproc"};
   std::string note;
   int drop_data_percent{0};  // DDS entries: injected DATA loss (UDP test transport)
+  bool recorder{true};       // DDS entries: start the recorder
   bool sweep{false};
   std::vector<double> amplitudes_rad;
   std::vector<SweepPeriod> periods;
@@ -113,7 +114,8 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = "suite[" + std::to_string(i) + "]";
     const YAML::Node item = list[i];
-    CheckKeys(file, item, key, {"scenario", "transport", "note", "sweep", "drop_data_percent"});
+    CheckKeys(file, item, key,
+              {"scenario", "transport", "note", "sweep", "drop_data_percent", "recorder"});
     SuiteEntry entry;
     const std::string scenario =
         ScalarString(file, RequiredKey(file, item, key, "scenario"), key + ".scenario");
@@ -137,8 +139,24 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
       }
       entry.drop_data_percent = static_cast<int>(percent);
     }
+    if (item["recorder"]) {
+      const std::string value = ScalarString(file, item["recorder"], key + ".recorder");
+      if (value != "true" && value != "false") {
+        Fail(file, item["recorder"], key + ".recorder = " + value + " must be true or false");
+      }
+      if (entry.transport == "inproc") {
+        Fail(file, item["recorder"], key + ".recorder applies to a dds transport only");
+      }
+      entry.recorder = value == "true";
+    }
     if (item["sweep"]) {
       const std::string sweep_key = key + ".sweep";
+      // A DDS node loads the scenario file itself; it cannot see a sweep's
+      // amplitude and period.
+      if (entry.transport != "inproc") {
+        Fail(file, item["transport"], sweep_key + " runs in process only (transport = " +
+                                          entry.transport + ")");
+      }
       const YAML::Node sweep = item["sweep"];
       CheckKeys(file, sweep, sweep_key, {"amplitudes_rad", "periods"});
       entry.sweep = true;
@@ -188,19 +206,6 @@ LoadedScenario LoadScenarioSkippingUnfitted(const std::string& path,
         {lane.lane, std::string(lane.error.what()) + "; " + MissingFitHint(lane.error)});
   }
   return loaded;
-}
-
-// --duration-scale: durations and every time in the scenario scaled, the
-// trajectory kept (the physics does not change, the run gets shorter).
-void ScaleTimes(core::ScenarioParams& s, double scale) {
-  if (scale == 1.0) return;
-  s.steady_state_from_s = s.SteadyStateFrom() * scale;
-  s.duration_s *= scale;
-  for (core::DriftEvent& d : s.drift) {
-    d.start_s *= scale;
-    d.ramp_s *= scale;
-  }
-  for (core::LoadStep& step : s.load.steps) step.at_s *= scale;
 }
 
 std::string Compact(double value) {
@@ -357,12 +362,13 @@ std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options) {
     base.file = entry.scenario_file;
     base.transport = entry.transport;
     base.drop_data_percent = entry.drop_data_percent;
+    base.recorder = entry.recorder;
     base.note = entry.note;
     base.skipped = loaded.skipped;
     if (!entry.sweep) {
       base.name = loaded.params.name;
       base.scenario = loaded.params;
-      ScaleTimes(base.scenario, options.duration_scale);
+      core::ScaleTimes(base.scenario, options.duration_scale);
       ValidateScaled(base.scenario, entry.scenario_file, scale_note);
       plan.push_back(base);
       continue;
@@ -385,7 +391,7 @@ std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options) {
         run.scenario.trajectory.period_s = period.period_s;
         run.scenario.duration_s = period.duration_s;
         run.scenario.steady_state_from_s = std::nan("");  // one period
-        ScaleTimes(run.scenario, options.duration_scale);
+        core::ScaleTimes(run.scenario, options.duration_scale);
         ValidateScaled(run.scenario, suite_file,
                        run.name + " (sweep of " + entry.scenario_file + "), " + scale_note);
         plan.push_back(run);
@@ -446,10 +452,12 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     ScenarioRunOptions run;
     run.transport = s.transport;
     run.drop_data_percent = s.drop_data_percent;
+    run.record_wire = s.recorder;
     run.domain_id = domain;
     run.topic_suffix = "_suite" + std::to_string(::getpid()) + "_" + std::to_string(i);
     run.timeout_s = options.timeout_s;
     run.fit_dir = fit_dir;
+    run.duration_scale = options.duration_scale;
     run.on_lane_start = [&](std::size_t lane) {
       const std::string lanes =
           s.transport == "inproc"

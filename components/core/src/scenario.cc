@@ -7,6 +7,17 @@
 
 namespace stiction::core {
 
+void ScaleTimes(ScenarioParams& s, double scale) {
+  if (scale == 1.0) return;
+  s.steady_state_from_s = s.SteadyStateFrom() * scale;
+  s.duration_s *= scale;
+  for (DriftEvent& d : s.drift) {
+    d.start_s *= scale;
+    d.ramp_s *= scale;
+  }
+  for (LoadStep& step : s.load.steps) step.at_s *= scale;
+}
+
 void ScenarioParams::Validate() const {
   RequirePositive("servo_period_s", servo_period_s);
   RequireAtMost("servo_period_s", servo_period_s, 1.0);

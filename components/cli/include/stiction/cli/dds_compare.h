@@ -40,6 +40,10 @@ struct DdsRunOptions {
   /// nodes' own records). It costs about as much CPU as a joint
   /// (README "Real-time capacity"); lanes_from_recorder implies it.
   bool record_wire{true};
+  /// The nodes' --duration-scale: `scenario` was scaled by this (core::ScaleTimes)
+  /// after it was loaded from scenario.source_file, and every node must run the
+  /// same experiment.
+  double duration_scale{1.0};
 };
 
 /// Real-time lanes (a joint and a controller process each) one core can be

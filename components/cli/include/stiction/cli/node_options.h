@@ -20,6 +20,7 @@ struct NodeCliOptions {
   std::string lane;
   std::string topic_suffix;
   int drop_data_percent{0};  // fault injection (udp test transport)
+  double duration_scale{1.0};  // core::ScaleTimes on the loaded scenario (suite --short)
 };
 
 /// Registers the options on `cmd` with the given defaults for the QoS file and

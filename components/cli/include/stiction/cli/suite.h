@@ -39,6 +39,7 @@ struct SuiteScenario {
   std::string transport;  // inproc | dds-lockstep | dds-realtime
   std::string note;
   int drop_data_percent{0};  // DDS: injected DATA loss on UDP
+  bool recorder{true};       // DDS: start the recorder (a check of the wire)
   core::ScenarioParams scenario;
   std::vector<SkippedLane> skipped;
 };

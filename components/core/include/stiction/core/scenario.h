@@ -44,6 +44,12 @@ struct ScenarioParams {
   std::uint64_t Cycles() const;
 };
 
+/// A shorter (scale < 1) or longer run of the same experiment: the duration,
+/// the steady-state window and every scheduled event (drift, load steps)
+/// scaled by `scale`; the trajectory and the physics kept. What the suite's
+/// --duration-scale/--short does, in process and on every DDS node alike.
+void ScaleTimes(ScenarioParams& scenario, double scale);
+
 /// Everything recorded about one servo cycle k (t = k·Ts): the command τ(k)
 /// computed from the measurement at t, and the state at t.
 struct LaneSample {
