@@ -26,8 +26,9 @@ rm -rf "$out"
 mkdir -p "$out"
 domain=$((100 + $$ % 100))
 
-# 1. The stall / stop / restart matrix (recovery_test, one run of each case).
-"$build/bin/recovery_test" --gtest_filter='RecoveryStall.*:Recovery.JointStopped*:Recovery.*Killed*' \
+# 1. The stall / stop / restart matrix (recovery_test, one run of each case,
+#    every lane group in every case; CI runs one group per case).
+STICTION_RECOVERY_ALL_GROUPS=1 "$build/bin/recovery_test" --gtest_filter='RecoveryStall.*:Recovery.JointStopped*:Recovery.*Killed*' \
   >"$out/recovery_test.log" 2>&1 || echo "bench-recovery: some recovery tests failed (see $out/recovery_test.log)" >&2
 {
   echo "| case | lane | armed after the stall's end [s] | later safe-state entries | peak error 12–18 s [rad] | in process [rad] | ratio | peak torque after [N·m] | longest rejected run |"
@@ -37,11 +38,11 @@ domain=$((100 + $$ % 100))
 } >"$out/recovery.md"
 cat "$out/recovery.md"
 
-# 2. The suite's transport entry, RUNS times.
+# 2. The suite's transport entry, RUNS times (as the suite runs it: no recorder).
 scenario="$repo/config/scenarios/transport.yaml"
 "$bin" --log-level warn compare --scenario "$scenario" --out "$out/transport-inproc" >/dev/null
 for i in $(seq 1 "$runs"); do
-  "$bin" --log-level warn compare --scenario "$scenario" --transport dds-realtime --drop-data-percent 1 \
+  "$bin" --log-level warn compare --scenario "$scenario" --transport dds-realtime --drop-data-percent 1 --no-recorder \
     --domain "$domain" --out "$out/transport-$i" >/dev/null 2>"$out/transport-$i.err" ||
     echo "bench-recovery: transport run $i failed: $(tail -1 "$out/transport-$i.err")" >&2
 done

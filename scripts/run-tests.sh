@@ -13,7 +13,18 @@ bash scripts/build.sh
 # Every test must pass on its first run: no --repeat. A timing-bound test takes its bound
 # from a measurement of this machine (see its comment); the real-time recovery tests run
 # alone (RUN_SERIAL) because each real-time lane takes most of a core.
-ctest --test-dir build --output-on-failure --parallel 2 --timeout 600
+# The output is kept in build/ctest.log; if a test fails, what its assertions
+# said is repeated at the end (the end of a long log is what a reader sees).
+ctest_status=0
+ctest --test-dir build --output-on-failure --parallel 2 --timeout 600 2>&1 |
+  tee build/ctest.log || ctest_status=$?
+if [ "$ctest_status" -ne 0 ]; then
+  echo "== run-tests: ctest failed ($ctest_status); the failed assertions (all in build/ctest.log):"
+  grep -E -A4 '^[^ ]+:[0-9]+: Failure$|^unknown file: Failure' build/ctest.log | head -150 || true
+  grep -E '^\[ measured \]' build/ctest.log | tail -40 || true
+  grep -E -A30 '^The following tests FAILED' build/ctest.log || true
+  exit "$ctest_status"
+fi
 read -r -a sanitizer_stages <<<"${STICTION_SANITIZERS-asan tsan fuzz}"
 if [ ${#sanitizer_stages[@]} -gt 0 ]; then
   bash scripts/run-sanitizers.sh "${sanitizer_stages[@]}"

@@ -177,5 +177,29 @@ TEST_F(FitDriveLog, ABadDriveLogWritesNothingAndExitsTwo) {
   EXPECT_FALSE(fs::exists(dir_ / "joint.yaml"));
 }
 
+// --out into a directory that does not exist yet: it is made. Into one that
+// cannot be made (its parent is a file): refused once the logs are read, in
+// one line, before the fit runs (it used to fit for seconds and then fail).
+TEST_F(FitDriveLog, OutputDirectoriesAreMadeOrRefusedBeforeTheFit) {
+  std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
+  const auto out = std::find(args.begin(), args.end(), "--out") + 1;
+  *out = (dir_ / "new" / "fits" / "fitted.yaml").string();
+  const auto made = RunProgram(kBinary, dir_, args, 120);
+  EXPECT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "new" / "fits" / "fitted.yaml"));
+
+  test_support::WriteFile(dir_ / "a_file", "x\n");
+  *out = (dir_ / "a_file" / "fitted.yaml").string();
+  const auto refused = RunProgram(kBinary, dir_, args, 60);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("stiction: error: --out " + (dir_ / "a_file").string() +
+                             ": cannot create or write the directory"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(test_support::Lines(refused.err).size(), 1u) << refused.err;
+  EXPECT_EQ(refused.out.find("| parameter | estimate"), std::string::npos) << "no fit ran:\n"
+                                                                           << refused.out;
+}
+
 }  // namespace
 }  // namespace stiction::cli

@@ -208,7 +208,9 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
       const LaneAnswer a = lane.Update(s);
       if (k == 1000) norm_before = a.output.weight_norm;
       if (k == 1999) norm_after = a.output.weight_norm;
-      if (k == 2999) EXPECT_NE(a.output.weight_norm, norm_after) << flag << ": adapts again";
+      if (k == 2999) {
+        EXPECT_NE(a.output.weight_norm, norm_after) << flag << ": adapts again";
+      }
     }
     EXPECT_GT(norm_before, 0.0) << flag;
     EXPECT_EQ(norm_after, norm_before) << flag;

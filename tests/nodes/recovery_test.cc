@@ -10,7 +10,11 @@
 //   - no run of more than 100 consecutive rejected commands;
 //   - at most one unplanned safe state later in the run (kUnplannedRecoveryS).
 // Lanes run two at a time without a recorder: on 2 cores a real-time lane
-// costs about 0.85 of a core (README "Real-time capacity").
+// costs about 0.85 of a core (README "Real-time capacity"). In CI each stall
+// case runs one of the three lane groups (every group gets one joint and one
+// controller stall; each group is 18 s of wall time, alone on the machine);
+// STICTION_RECOVERY_ALL_GROUPS=1 runs every group in every case
+// (scripts/bench-recovery.sh does).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -19,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -74,6 +79,12 @@ const std::vector<std::vector<LaneDef>> kLaneGroups = {
     {{"pd", "pd.yaml"}, {"srwnn-tuned", "srwnn_tuned.yaml"}},
     {{"pd-robust", "pd_robust.yaml"}, {"model", "model_lugre.yaml"}},
     {{"srwnn", "srwnn_paper.yaml"}, {"pd", "pd.yaml"}}};
+
+// The groups a case runs: its own (CI), or all of them.
+std::vector<std::vector<LaneDef>> GroupsFor(std::size_t own_group) {
+  if (std::getenv("STICTION_RECOVERY_ALL_GROUPS") != nullptr) return kLaneGroups;
+  return {kLaneGroups.at(own_group)};
+}
 
 // What one lane's joint record says about its recovery.
 struct LaneRecovery {
@@ -230,8 +241,7 @@ class Recovery : public nodetest::NodeTest {
   }
 
   // The rule for one lane, and a line for the closing note.
-  void ExpectRecovered(const std::string& what, const std::string& lane, const LaneRecovery& r,
-                       double stall_end_s) {
+  void ExpectRecovered(const std::string& what, const std::string& lane, const LaneRecovery& r) {
     const double bound = std::max(1.5 * r.inproc_peak_error_rad,
                                   r.inproc_peak_error_rad + kJitterFloorCounts * kEncoderCountRad);
     std::printf(
@@ -265,7 +275,7 @@ class Recovery : public nodetest::NodeTest {
     }
     ExpectAllFinish();
     for (const LaneDef& l : lanes) {
-      ExpectRecovered(what, l.name, Measure(scenario, l.name, stall_end_s), stall_end_s);
+      ExpectRecovered(what, l.name, Measure(scenario, l.name, stall_end_s));
     }
   }
 };
@@ -273,6 +283,7 @@ class Recovery : public nodetest::NodeTest {
 struct StallCase {
   const char* node;  // "joint" or "control"
   double stall_ms;
+  std::size_t group;  // its lane group in CI (GroupsFor)
 };
 
 class RecoveryStall : public Recovery, public ::testing::WithParamInterface<StallCase> {};
@@ -287,7 +298,7 @@ TEST_P(RecoveryStall, EveryLaneIsArmedAndTracksAgain) {
   const double stall_end_s = joint ? kStallAtS : kStallAtS + c.stall_ms * 1e-3;
   const std::string what =
       std::string(c.node) + " stall " + std::to_string(int(c.stall_ms)) + " ms";
-  for (const std::vector<LaneDef>& group : kLaneGroups) {
+  for (const std::vector<LaneDef>& group : GroupsFor(c.group)) {
     const std::vector<LaneDef>* lanes = &group;
     RunGroup(*lanes, joint ? stall : std::vector<std::string>{},
              joint ? std::vector<std::string>{} : stall, what, stall_end_s);
@@ -296,9 +307,10 @@ TEST_P(RecoveryStall, EveryLaneIsArmedAndTracksAgain) {
 }
 
 INSTANTIATE_TEST_SUITE_P(, RecoveryStall,
-                         ::testing::Values(StallCase{"joint", 20}, StallCase{"joint", 100},
-                                           StallCase{"joint", 500}, StallCase{"control", 20},
-                                           StallCase{"control", 100}, StallCase{"control", 500}),
+                         ::testing::Values(StallCase{"joint", 20, 0}, StallCase{"joint", 100, 1},
+                                           StallCase{"joint", 500, 2}, StallCase{"control", 20, 1},
+                                           StallCase{"control", 100, 2},
+                                           StallCase{"control", 500, 0}),
                          [](const ::testing::TestParamInfo<StallCase>& param_info) {
                            return std::string(param_info.param.node) + "_" +
                                   std::to_string(static_cast<int>(param_info.param.stall_ms)) +
@@ -308,7 +320,7 @@ INSTANTIATE_TEST_SUITE_P(, RecoveryStall,
 // SIGSTOP of each joint process for 100 ms, sent from this test at about
 // t = 8 s of the run, then SIGCONT.
 TEST_F(Recovery, JointStoppedBySignalFor100ms) {
-  for (const std::vector<LaneDef>& group : kLaneGroups) {
+  for (const std::vector<LaneDef>& group : GroupsFor(2)) {
     const std::vector<LaneDef>* lanes = &group;
     const std::string scenario = GroupScenario(*lanes);
     ASSERT_NO_FATAL_FAILURE(StartLanesAndWaitForTheStallTime(*lanes, scenario, {}));
@@ -319,7 +331,7 @@ TEST_F(Recovery, JointStoppedBySignalFor100ms) {
     for (const LaneDef& l : *lanes) {
       // The stopped joint re-bases its schedule: its simulated time paused.
       const LaneRecovery r = Measure(scenario, l.name, kStallAtS + 1.0);
-      ExpectRecovered("SIGSTOP 100 ms", l.name, r, kStallAtS + 1.0);
+      ExpectRecovered("SIGSTOP 100 ms", l.name, r);
       EXPECT_NE(Log("joint " + l.name).find("behind schedule"), std::string::npos)
           << "the stop was not seen\n"
           << Log("joint " + l.name);
@@ -347,7 +359,7 @@ TEST_F(Recovery, ControllerKilledAndRestartedMidRun) {
     EXPECT_NE(Log("joint " + l.name).find("SAFE STATE"), std::string::npos);
     // The new controller needs discovery (about 1–2 s) before it answers.
     const LaneRecovery r = Measure(scenario, l.name, kStallAtS);
-    ExpectRecovered("controller restart", l.name, r, kStallAtS + 2.5);
+    ExpectRecovered("controller restart", l.name, r);
   }
 }
 
@@ -372,7 +384,7 @@ TEST_F(Recovery, JointKilledAndRestartedMidRun) {
     EXPECT_NE(Log("control " + l.name).find("restarted 1 time(s)"), std::string::npos)
         << Log("control " + l.name);
     const LaneRecovery r = Measure(scenario, l.name, 0.0);
-    ExpectRecovered("joint restart", l.name, r, 0.0);
+    ExpectRecovered("joint restart", l.name, r);
   }
 }
 

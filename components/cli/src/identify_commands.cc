@@ -261,6 +261,13 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
                identification::RecordingKindName(identification::ClassifyRecording(r)));
     }
   }
+  // The outputs' directories are made (or refused) once the data is read and checked, before a fit
+  // that may take minutes, not found missing after it.
+  RequireWritableDirectory(std::filesystem::path(options.out_file).parent_path().string(), "--out");
+  if (!options.joint_out.empty()) {
+    RequireWritableDirectory(std::filesystem::path(options.joint_out).parent_path().string(),
+                             "--joint-out");
+  }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
   identification::FitResult result;
   if (models.size() == 1) {

@@ -140,18 +140,6 @@ void RequireLaneOfScenario(const core::ScenarioParams& s, const NodeCliOptions& 
   }
 }
 
-// A node with --record DIR writes DIR at the end of its run: DIR is made (or
-// refused) before the run starts, not found missing after it.
-void RequireWritableDirectory(const std::string& dir, const std::string& flag) {
-  if (dir.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || access(dir.c_str(), W_OK) != 0) {
-    throw core::ConfigError(flag + " " + dir + ": cannot create or write the directory" +
-                            (ec ? " (" + ec.message() + ")" : std::string()));
-  }
-}
-
 // --inject-stall-ms / --inject-stall-at-s (both nodes).
 struct StallCliOptions {
   double stall_ms{0.0};

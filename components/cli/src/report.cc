@@ -1,11 +1,15 @@
 #include "stiction/cli/report.h"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "stiction/core/atomic_file.h"
+#include "stiction/core/config.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::cli {
@@ -129,6 +133,16 @@ std::string ReportMarkdown(const Report& report) {
   }
   out += ".\n";
   return out;
+}
+
+void RequireWritableDirectory(const std::string& dir, const std::string& flag) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || access(dir.c_str(), W_OK) != 0) {
+    throw core::ConfigError(flag + " " + dir + ": cannot create or write the directory" +
+                            (ec ? " (" + ec.message() + ")" : std::string()));
+  }
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {

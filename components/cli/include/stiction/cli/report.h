@@ -49,6 +49,12 @@ std::string ReportMarkdown(const Report& report);
 /// the path.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
+/// Makes directory `dir` (and its parents) and checks it is writable, before
+/// the work whose output goes there starts: a node's --record DIR, fit's
+/// --out FILE's directory. Throws core::ConfigError naming `flag` and `dir`.
+/// An empty `dir` is the working directory: nothing to do.
+void RequireWritableDirectory(const std::string& dir, const std::string& flag);
+
 /// Streams lane samples to CSV (time first, one column per signal, a header
 /// row with units). Written to PATH.partial and renamed by Commit().
 class LaneCsvWriter {
