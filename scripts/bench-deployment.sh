@@ -4,7 +4,9 @@
 # (control_loop), UDP only (udp_only), DDS Security (secure_joint /
 # secure_controller), and UDP across two network namespaces linked by a veth
 # pair (root). Runs the configurations interleaved, ROUNDS times each, and
-# prints the median of the runs' medians and the ratio to shared memory.
+# prints the median of the runs' medians, the ratio to shared memory and the
+# ratio to Cyclone's ddsperf ping/pong (64 B, reliable, on this host), which
+# the shared-memory run measures right after itself (--reference ddsperf).
 #
 # Usage: bash scripts/bench-deployment.sh [BUILD_DIR] [ROUNDS] [DURATION_S]
 # Writes out/bench-deployment/<config>-<round>/latency.json and summary.txt.
@@ -55,23 +57,28 @@ args_for() {
 
 for ((r = 1; r <= rounds; r++)); do
   for c in "${configs[@]}"; do
-    # shellcheck disable=SC2046
-    line="$("$bin" --log-level warn bench latency --out "$out/$c-$r" --duration "$duration" $(args_for "$c"))"
+    reference=""
+    [ "$c" = shm ] && reference="--reference ddsperf --rounds 1"
+    # shellcheck disable=SC2046,SC2086
+    line="$("$bin" --log-level warn bench latency --out "$out/$c-$r" --duration "$duration" $reference $(args_for "$c"))"
     echo "$c round $r: $line"
   done
 done
 
-value() { sed -n "s/.*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1"; }
+# The top-level value of KEY in latency.json (its keys are sorted: before "rounds").
+value() { sed -n "s/.*\"$2\": \([0-9.e+-]*\).*/\1/p" "$1" | head -1; }
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 {
-  echo "| configuration | median round trip [us] | p99 [us] | rate [Hz] | vs shm |"
-  echo "|---|---:|---:|---:|---:|"
+  ref="$(for ((r = 1; r <= rounds; r++)); do value "$out/shm-$r/latency.json" reference_median_us; done | median)"
+  echo "| configuration | median round trip [us] | p99 [us] | rate [Hz] | vs shm | vs ddsperf (median ${ref} us) |"
+  echo "|---|---:|---:|---:|---:|---:|"
   base=""
   for c in "${configs[@]}"; do
     m="$(for ((r = 1; r <= rounds; r++)); do value "$out/$c-$r/latency.json" median_us; done | median)"
     p="$(for ((r = 1; r <= rounds; r++)); do value "$out/$c-$r/latency.json" p99_us; done | median)"
     h="$(for ((r = 1; r <= rounds; r++)); do value "$out/$c-$r/latency.json" rate_hz; done | median)"
     [ -n "$base" ] || base="$m"
-    printf '| %s | %.1f | %.1f | %.0f | %.2fx |\n' "$c" "$m" "$p" "$h" "$(awk -v a="$m" -v b="$base" 'BEGIN {print a / b}')"
+    printf '| %s | %.1f | %.1f | %.0f | %.2fx | %.2fx |\n' "$c" "$m" "$p" "$h" \
+      "$(awk -v a="$m" -v b="$base" 'BEGIN {print a / b}')" "$(awk -v a="$m" -v b="$ref" 'BEGIN {print (b > 0) ? a / b : 0}')"
   done
 } | tee "$out/summary.txt"

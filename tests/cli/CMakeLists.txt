@@ -53,3 +53,11 @@ target_compile_definitions(fit_drive_log_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(fit_drive_log_test stiction)
 gtest_discover_tests(fit_drive_log_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180)
+
+# `stiction bench latency --reference ddsperf` (two processes and Cyclone's ddsperf).
+add_executable(bench_latency_test bench_latency_test.cc)
+target_link_libraries(bench_latency_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main
+                                                 stiction_warnings)
+target_compile_definitions(bench_latency_test PRIVATE STICTION_BINARY="$<TARGET_FILE:stiction>")
+add_dependencies(bench_latency_test stiction)
+gtest_discover_tests(bench_latency_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180)

@@ -1,14 +1,20 @@
 // `stiction bench latency`: a lockstep loop between a joint and a PD
-// controller, two processes on the control-loop profile, for a bounded time.
+// controller, two processes on the control-loop profile, for a bounded time;
+// with --reference ddsperf, each round is followed by Cyclone's ddsperf
+// ping/pong on the same machine, and the ratio is reported.
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
@@ -30,15 +36,61 @@ struct LatencyOptions {
   double duration_s{10.0};
   std::uint32_t domain_id{0};
   double timeout_s{120.0};
-  int rt_priority{-1};  // -1: SCHED_FIFO 50 when run as root, else none
+  int rt_priority{-1};             // -1: SCHED_FIFO 50 when run as root, else none
+  std::string reference{"none"};   // none | ddsperf
+  std::string ddsperf{"ddsperf"};  // the program (PATH is searched)
+  int rounds{0};                   // 0: 3 with a reference, else 1
 };
 
-int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) throw std::runtime_error("cannot create '" + o.out_dir + "': " + ec.message());
+// One measurement of the stiction loop (the joint's --stats).
+struct LoopRound {
+  double median_us{0.0};
+  double p99_us{0.0};
+  double max_us{0.0};
+  double rate_hz{0.0};
+  unsigned long long cycles{0};
+};
+
+// One measurement of Cyclone's ddsperf ping/pong. ddsperf prints percentiles
+// per second only; the figures are the medians over its seconds, the first
+// (matching, warm-up) left out.
+struct ReferenceRound {
+  double median_us{0.0};
+  double p99_us{0.0};
+  int seconds{0};
+  long long round_trips{0};
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Waits for every child of `group` (bounded by timeout_s); a child that fails
+// stops the others and throws with the last line of its log.
+void WaitForGroup(ProcessGroup& group, double timeout_s, const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (group.running() > 0) {
+    for (const ProcessGroup::Exit& e : group.Poll()) {
+      if (e.status != 0) {
+        group.StopAll();
+        throw std::runtime_error(e.name + " failed (exit " + std::to_string(e.status) +
+                                 "): " + LastLogLine(e.log_path));
+      }
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      group.StopAll();
+      throw std::runtime_error(what + " did not finish within " + std::to_string(timeout_s) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int priority) {
   const std::string self = SelfExecutable();
-  const std::string stats = o.out_dir + "/joint_stats.json";
+  const std::string stats = dir + "/joint_stats.json";
   const std::string suffix = "_bench_" + std::to_string(getpid());
   std::vector<std::string> common = {"--config",       o.scenario,
                                      "--lane",         "pd",
@@ -46,7 +98,6 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                                      "--topic-suffix", suffix,
                                      "--qos",          o.qos_file,
                                      "--duration",     std::to_string(o.duration_s)};
-  const int priority = o.rt_priority >= 0 ? o.rt_priority : (geteuid() == 0 ? 50 : 0);
   if (priority > 0) {
     common.push_back("--rt-priority");
     common.push_back(std::to_string(priority));
@@ -65,56 +116,211 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
       "joint",
       InNetworkNamespace(o.joint_netns,
                          with({"joint", "--mode", "lockstep", "--stats", stats}, o.profile)),
-      o.out_dir + "/joint.log");
+      dir + "/joint.log");
   group.Start("control",
               InNetworkNamespace(
                   o.control_netns,
                   with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile)),
-              o.out_dir + "/control.log");
-  log.info(
-      "bench latency: lockstep joint + pd controller, {} s simulated, profiles {} / {} ({}), "
-      "SCHED_FIFO {}",
-      o.duration_s, o.profile, control_profile, o.qos_file, priority);
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
-  while (group.running() > 0) {
-    for (const ProcessGroup::Exit& e : group.Poll()) {
-      if (e.status != 0) {
-        group.StopAll();
-        throw std::runtime_error(e.name + " failed (exit " + std::to_string(e.status) +
-                                 "): " + LastLogLine(e.log_path));
-      }
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      group.StopAll();
-      throw std::runtime_error("bench latency did not finish within " +
-                               std::to_string(o.timeout_s) + " s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+              dir + "/control.log");
+  WaitForGroup(group, o.timeout_s, "bench latency");
   std::ifstream in(stats);
   const nlohmann::json j = nlohmann::json::parse(in);
-  const nlohmann::json result = {{"median_us", j.at("round_trip_median_us")},
-                                 {"p99_us", j.at("round_trip_p99_us")},
-                                 {"max_us", j.at("round_trip_max_us")},
-                                 {"rate_hz", j.at("rate_hz")},
-                                 {"cycles", j.at("cycles")},
-                                 {"profile", o.profile},
-                                 {"control_profile", control_profile},
-                                 {"joint_netns", o.joint_netns},
-                                 {"control_netns", o.control_netns},
-                                 {"sched_fifo_priority", priority},
-                                 {"qos_file", o.qos_file},
-                                 {"what",
-                                  "state write -> answering command taken, in the joint; "
-                                  "lockstep, joint and pd controller in two processes"}};
+  LoopRound r;
+  r.median_us = j.at("round_trip_median_us").get<double>();
+  r.p99_us = j.at("round_trip_p99_us").get<double>();
+  r.max_us = j.at("round_trip_max_us").get<double>();
+  r.rate_hz = j.at("rate_hz").get<double>();
+  r.cycles = j.at("cycles").get<unsigned long long>();
+  return r;
+}
+
+// The ddsperf ping/pong arguments: 64-byte samples, reliable (ddsperf's
+// default), waitset delivery, its own domain (next to the loop's).
+std::uint32_t ReferenceDomain(const LatencyOptions& o) { return (o.domain_id + 1) % 233; }
+
+std::vector<std::string> WithPriority(int priority, const std::string& chrt,
+                                      std::vector<std::string> argv) {
+  if (priority <= 0 || chrt.empty()) return argv;
+  std::vector<std::string> all = {chrt, "-f", std::to_string(priority)};
+  all.insert(all.end(), argv.begin(), argv.end());
+  return all;
+}
+
+// "... size 64 mean 53.1us min 18.8us 50% 27.2us 90% 39.6us 99% 1046.8us max 4937.6us cnt 9390"
+ReferenceRound ParsePing(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::vector<double> medians;
+  std::vector<double> p99s;
+  ReferenceRound r;
+  bool first = true;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at50 = line.find(" 50% ");
+    const std::size_t at99 = line.find(" 99% ");
+    const std::size_t cnt = line.find(" cnt ");
+    if (line.find(" size ") == std::string::npos || at50 == std::string::npos ||
+        at99 == std::string::npos || cnt == std::string::npos) {
+      continue;
+    }
+    if (first) {  // the second in which ping and pong matched
+      first = false;
+      continue;
+    }
+    medians.push_back(std::strtod(line.c_str() + at50 + 5, nullptr));
+    p99s.push_back(std::strtod(line.c_str() + at99 + 5, nullptr));
+    r.round_trips += std::strtoll(line.c_str() + cnt + 5, nullptr, 10);
+  }
+  if (medians.empty()) {
+    throw std::runtime_error(
+        "ddsperf ping printed no round-trip statistics after its first "
+        "second (" +
+        log_path + ": " + LastLogLine(log_path) + ")");
+  }
+  r.median_us = Median(medians);
+  r.p99_us = Median(p99s);
+  r.seconds = static_cast<int>(medians.size());
+  return r;
+}
+
+ReferenceRound RunReferenceRound(const LatencyOptions& o, const std::string& ddsperf,
+                                 const std::string& dir, int priority) {
+  const std::string domain = std::to_string(ReferenceDomain(o));
+  // +1 s for the matching second, which is left out.
+  const std::string seconds = std::to_string(static_cast<int>(std::ceil(o.duration_s)) + 1);
+  const std::string chrt = FindProgram("chrt");
+  ProcessGroup group;
+  // pong bounds itself too, in case this process is killed.
+  group.Start(
+      "ddsperf pong",
+      WithPriority(priority, chrt,
+                   {ddsperf, "-i", domain, "-D",
+                    std::to_string(static_cast<int>(o.duration_s) + 30), "pong", "waitset"}),
+      dir + "/ddsperf_pong.log");
+  ProcessGroup ping;
+  ping.Start("ddsperf ping",
+             WithPriority(priority, chrt,
+                          {ddsperf, "-i", domain, "-D", seconds, "-Qminmatch:1", "-Qinitwait:10",
+                           "ping", "size", "64", "waitset"}),
+             dir + "/ddsperf_ping.log");
+  WaitForGroup(ping, o.timeout_s, "ddsperf ping");
+  group.StopAll();
+  return ParsePing(dir + "/ddsperf_ping.log");
+}
+
+int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
+  const bool with_reference = o.reference == "ddsperf";
+  const int rounds = o.rounds > 0 ? o.rounds : (with_reference ? 3 : 1);
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) throw std::runtime_error("cannot create '" + o.out_dir + "': " + ec.message());
+  std::string ddsperf;
+  std::string reference_problem;
+  if (with_reference) {
+    ddsperf = FindProgram(o.ddsperf);
+    if (ddsperf.empty()) {
+      reference_problem = o.ddsperf + " not found (Debian package cyclonedds-tools)";
+      log.warn("--reference ddsperf: {}; writing stiction's own figures only", reference_problem);
+    }
+  }
+  const int priority = o.rt_priority >= 0 ? o.rt_priority : (geteuid() == 0 ? 50 : 0);
+  const std::string control_profile = o.control_profile.empty() ? o.profile : o.control_profile;
+  log.info(
+      "bench latency: lockstep joint + pd controller, {} s simulated, profiles {} / {} ({}), "
+      "SCHED_FIFO {}, {} round(s){}",
+      o.duration_s, o.profile, control_profile, o.qos_file, priority, rounds,
+      ddsperf.empty() ? "" : ", each followed by ddsperf ping/pong (64 B, reliable, waitset)");
+
+  std::vector<LoopRound> loop;
+  std::vector<ReferenceRound> reference;
+  nlohmann::json per_round = nlohmann::json::array();
+  for (int r = 0; r < rounds; ++r) {
+    const std::string dir = rounds == 1 ? o.out_dir : o.out_dir + "/round-" + std::to_string(r + 1);
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
+    loop.push_back(RunLoopRound(o, dir, priority));
+    nlohmann::json round = {{"median_us", loop.back().median_us},
+                            {"p99_us", loop.back().p99_us},
+                            {"rate_hz", loop.back().rate_hz}};
+    if (!ddsperf.empty()) {
+      reference.push_back(RunReferenceRound(o, ddsperf, dir, priority));
+      round["reference_median_us"] = reference.back().median_us;
+      round["reference_p99_us"] = reference.back().p99_us;
+      round["ratio"] = loop.back().median_us / reference.back().median_us;
+      round["ratio_p99"] = loop.back().p99_us / reference.back().p99_us;
+    }
+    per_round.push_back(round);
+  }
+  const auto median_of = [](const auto& rounds_of, auto field) {
+    std::vector<double> v;
+    for (const auto& x : rounds_of) v.push_back(field(x));
+    return Median(v);
+  };
+  const double median_us = median_of(loop, [](const LoopRound& x) { return x.median_us; });
+  const double p99_us = median_of(loop, [](const LoopRound& x) { return x.p99_us; });
+  double max_us = 0.0;
+  unsigned long long cycles = 0;
+  for (const LoopRound& x : loop) {
+    max_us = std::max(max_us, x.max_us);
+    cycles += x.cycles;
+  }
+  const double rate_hz = median_of(loop, [](const LoopRound& x) { return x.rate_hz; });
+  nlohmann::json result = {{"median_us", median_us},
+                           {"p99_us", p99_us},
+                           {"max_us", max_us},
+                           {"rate_hz", rate_hz},
+                           {"cycles", cycles},
+                           {"rounds", per_round},
+                           {"profile", o.profile},
+                           {"control_profile", control_profile},
+                           {"joint_netns", o.joint_netns},
+                           {"control_netns", o.control_netns},
+                           {"sched_fifo_priority", priority},
+                           {"qos_file", o.qos_file},
+                           {"reference", o.reference},
+                           {"what",
+                            "state write -> answering command taken, in the joint; "
+                            "lockstep, joint and pd controller in two processes; with several "
+                            "rounds the medians of the rounds' figures (max: the largest)"}};
+  if (with_reference) {
+    result["reference_median_us"] = nullptr;
+    result["reference_p99_us"] = nullptr;
+    result["ratio"] = nullptr;
+    result["ratio_p99"] = nullptr;
+    if (!reference.empty()) {
+      std::vector<double> ratios;
+      std::vector<double> ratios_p99;
+      for (const nlohmann::json& round : per_round) {
+        ratios.push_back(round.at("ratio").get<double>());
+        ratios_p99.push_back(round.at("ratio_p99").get<double>());
+      }
+      result["reference_median_us"] =
+          median_of(reference, [](const ReferenceRound& x) { return x.median_us; });
+      result["reference_p99_us"] =
+          median_of(reference, [](const ReferenceRound& x) { return x.p99_us; });
+      result["ratio"] = Median(ratios);
+      result["ratio_p99"] = Median(ratios_p99);
+      result["reference_what"] =
+          "Cyclone ddsperf ping/pong, 64 B, reliable, waitset, same SCHED_FIFO priority, its own "
+          "domain " +
+          std::to_string(ReferenceDomain(o)) +
+          ", run after each stiction round; ddsperf prints percentiles per second, so its "
+          "median and p99 are the medians over its seconds (the first, matching, left out); "
+          "ratio: the median over the rounds of stiction's median / ddsperf's median";
+    } else {
+      result["reference_problem"] = reference_problem;
+    }
+  }
   WriteFileAtomically(o.out_dir + "/latency.json", result.dump(2) + "\n");
   std::printf(
       "lockstep round trip: median %.1f us, p99 %.1f us, max %.1f us; %.0f cycles/s "
       "(%llu cycles) -> %s/latency.json\n",
-      j.at("round_trip_median_us").get<double>(), j.at("round_trip_p99_us").get<double>(),
-      j.at("round_trip_max_us").get<double>(), j.at("rate_hz").get<double>(),
-      j.at("cycles").get<unsigned long long>(), o.out_dir.c_str());
+      median_us, p99_us, max_us, rate_hz, cycles, o.out_dir.c_str());
+  if (!reference.empty()) {
+    std::printf(
+        "ddsperf ping/pong (64 B, reliable): median %.1f us, p99 %.1f us; ratio %.2f (p99 "
+        "%.2f), median of %d round(s)\n",
+        result["reference_median_us"].get<double>(), result["reference_p99_us"].get<double>(),
+        result["ratio"].get<double>(), result["ratio_p99"].get<double>(), rounds);
+  }
   std::fflush(stdout);
   return kExitOk;
 }
@@ -136,6 +342,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       "profile; writes DIR/latency.json (median_us, p99_us, max_us, rate_hz).\n"
       "Example:\n"
       "  stiction bench latency --out out/bench --duration 10\n"
+      "  stiction bench latency --duration 10 --reference ddsperf\n"
       "  stiction bench latency --qos out/security/secure.xml --profile secure_joint \\\n"
       "      --control-profile secure_controller");
   latency->add_option("--out", o->out_dir, "output directory")->capture_default_str();
@@ -158,7 +365,17 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->add_option("--rt-priority", o->rt_priority,
                    "SCHED_FIFO priority of both nodes (0: none; default 50 as root)")
       ->check(CLI::Range(0, 99));
-  latency->add_option("--timeout", o->timeout_s, "bound on the whole run [s]")
+  latency
+      ->add_option("--reference", o->reference,
+                   "ddsperf: after each round, Cyclone's ddsperf ping/pong (64 B, reliable) on "
+                   "the next domain; latency.json gets reference_median_us and ratio")
+      ->check(CLI::IsMember({"none", "ddsperf"}))
+      ->capture_default_str();
+  latency->add_option("--ddsperf", o->ddsperf, "the ddsperf program (PATH is searched)")
+      ->capture_default_str();
+  latency->add_option("--rounds", o->rounds, "rounds (default: 3 with --reference, else 1)")
+      ->check(CLI::Range(1, 100));
+  latency->add_option("--timeout", o->timeout_s, "bound on each run [s]")
       ->check(PositiveNumber())
       ->capture_default_str();
   list.push_back({latency, [o](spdlog::logger& log) { return RunLatency(*o, log); }});

@@ -156,17 +156,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
 
 std::string FindGnuplot() {
   if (::access("/usr/bin/gnuplot", X_OK) == 0) return "/usr/bin/gnuplot";
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return "";
-  std::string dirs = path;
-  std::size_t begin = 0;
-  while (begin <= dirs.size()) {
-    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
-    const std::string candidate = dirs.substr(begin, end - begin) + "/gnuplot";
-    if (end > begin && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-    begin = end + 1;
-  }
-  return "";
+  return FindProgram("gnuplot");
 }
 
 GnuplotRunner::GnuplotRunner(std::string gnuplot, std::size_t max_parallel,

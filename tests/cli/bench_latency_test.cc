@@ -1,0 +1,85 @@
+// `stiction bench latency --reference ddsperf`: the lockstep loop and Cyclone's
+// ddsperf ping/pong in one run, both figures and their ratio in latency.json;
+// without ddsperf, stiction's own figures and the reason. Real processes on
+// their own domains (labelled integration).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_test_support.h"
+
+namespace stiction::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::ReadFile;
+using test_support::RunProgram;
+
+class BenchLatency : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("stiction_bench_latency_test_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::vector<std::string> Args(std::vector<std::string> extra) const {
+    std::vector<std::string> args = {
+        "bench",      "latency", "--out",    (dir_ / "out").string(),
+        "--duration", "2",       "--domain", std::to_string(20 + getpid() % 100 * 2)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+  nlohmann::json Latency() const {
+    return nlohmann::json::parse(ReadFile(dir_ / "out" / "latency.json"));
+  }
+  fs::path dir_;
+};
+
+TEST_F(BenchLatency, ReferenceDdsperfRunsInTheSameRunAndGivesTheRatio) {
+  const auto run =
+      RunProgram(STICTION_BINARY, dir_, Args({"--reference", "ddsperf", "--rounds", "2"}), 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = Latency();
+  ASSERT_EQ(j.at("rounds").size(), 2u);
+  for (const nlohmann::json& round : j.at("rounds")) {
+    EXPECT_GT(round.at("median_us").get<double>(), 0.0);
+    EXPECT_GT(round.at("reference_median_us").get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(
+        round.at("ratio").get<double>(),
+        round.at("median_us").get<double>() / round.at("reference_median_us").get<double>());
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "out" / "round-1" / "ddsperf_ping.log"));
+  }
+  // Two rounds: the medians are the means of the two.
+  const double r0 = j.at("rounds")[0].at("ratio").get<double>();
+  const double r1 = j.at("rounds")[1].at("ratio").get<double>();
+  EXPECT_DOUBLE_EQ(j.at("ratio").get<double>(), 0.5 * (r0 + r1));
+  EXPECT_GT(j.at("reference_p99_us").get<double>(), 0.0);
+  EXPECT_NE(run.out.find("ddsperf ping/pong (64 B, reliable): median "), std::string::npos)
+      << run.out;
+}
+
+TEST_F(BenchLatency, WithoutDdsperfItSaysSoAndStillWritesItsOwnFigures) {
+  const auto run = RunProgram(
+      STICTION_BINARY, dir_,
+      Args({"--reference", "ddsperf", "--rounds", "1", "--ddsperf", "/nonexistent/ddsperf"}), 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("/nonexistent/ddsperf not found (Debian package cyclonedds-tools)"),
+            std::string::npos)
+      << run.err;
+  const nlohmann::json j = Latency();
+  EXPECT_GT(j.at("median_us").get<double>(), 0.0);
+  EXPECT_TRUE(j.at("reference_median_us").is_null());
+  EXPECT_TRUE(j.at("ratio").is_null());
+  EXPECT_NE(j.at("reference_problem").get<std::string>().find("not found"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stiction::cli
