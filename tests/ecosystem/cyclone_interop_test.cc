@@ -132,16 +132,12 @@ class CycloneInterop : public ::testing::Test {
     const std::string topic = "rt/joint_states" + suffix_;
     const std::string domain = std::to_string(domain_);
     const std::string qos = fastdds_xml.string();
-    std::vector<std::string> joint = {kBinary,          "joint",
-                                      "--config",       scenario.string(),
-                                      "--lane",         "pd",
-                                      "--mode",         mode,
-                                      "--domain",       domain,
-                                      "--topic-suffix", suffix_,
-                                      "--qos",          qos,
-                                      "--profile",      "udp_loopback",
-                                      "--record",       (dir_ / "record").string(),
-                                      "--ros-readers",  "1"};
+    std::vector<std::string> joint = {kBinary, "joint", "--config", scenario.string(), "--lane",
+                                      "pd", "--mode", mode, "--domain", domain, "--topic-suffix",
+                                      suffix_, "--qos", qos, "--profile", "udp_loopback",
+                                      "--record", (dir_ / "record").string(), "--ros-readers", "1",
+                                      // the mirror is not suffixed: this test's own topic
+                                      "--ros-topic", topic};
     joint.insert(joint.end(), joint_args.begin(), joint_args.end());
 
     run.wall_start_ns = SystemNs();

@@ -87,6 +87,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 cmd.answers_sequence <= k);
         newest = cmd;
         have_new = true;
+      } else if (verdict == CommandVerdict::kDuplicate) {
+        // The applied answer again: dropped, neither applied nor a rejection.
+        Require(cmd.torque_nm == held && gate.counters().rejected == rejected);
       } else {
         ++rejected;
         Require(gate.counters().rejected == rejected);

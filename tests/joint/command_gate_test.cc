@@ -91,8 +91,22 @@ TEST(CommandGate, RejectsStaleSequence) {
   ExpectRejectedAndNotApplied(Cmd(4, 3.0), CommandVerdict::kStale);
 }
 
-TEST(CommandGate, RejectsDuplicateSequence) {
+// Another torque for the state already answered: a second controller, not a repeat.
+TEST(CommandGate, RejectsADifferentAnswerToTheSameState) {
   ExpectRejectedAndNotApplied(Cmd(5, 3.0), CommandVerdict::kStale);
+}
+
+// The controller repeats its answer when the lockstep joint resends a state
+// (seen under TSan: the original answer arrived after the resend). The
+// repeat is dropped and counted as a duplicate: no rejection, no fault flag.
+TEST(CommandGate, ARepeatOfTheAppliedAnswerIsADuplicateNotARejection) {
+  CommandGate gate = GateHolding5();
+  EXPECT_EQ(gate.Screen(Cmd(5, 1.5), 6), CommandVerdict::kDuplicate);
+  EXPECT_EQ(gate.counters().duplicates, 1u);
+  EXPECT_EQ(gate.counters().rejected, 0u);
+  EXPECT_EQ(gate.counters().applied, 1u);
+  EXPECT_FALSE(gate.rejected_this_cycle());
+  EXPECT_EQ(gate.TorqueToApply(), 1.5);
 }
 
 TEST(CommandGate, RejectsCommandAnsweringAStateNotYetPublished) {
@@ -222,7 +236,7 @@ TEST(CommandGate, RealtimeLateCommandIsAppliedButCountedAndBreaksTheStreak) {
   CommandGate gate(Params());
   gate.StartDisarmed(0);
   OnTimeCycles(gate, 0, 5, 2.0);
-  const GateCommand late = Cmd(4, 2.0);  // duplicate of 4: rejected
+  const GateCommand late = Cmd(3, 2.0);  // older than the applied answer to 4: rejected
   EXPECT_EQ(gate.Screen(late, 5), CommandVerdict::kStale);
   GateCommand older = Cmd(5, 2.5);
   ASSERT_EQ(gate.Screen(older, 6), CommandVerdict::kAccept);

@@ -48,6 +48,11 @@ TEST_F(Nodes, LockstepOverDdsEqualsInProcess) {
     ASSERT_EQ(a.rows.size(), 3000u);
     ASSERT_EQ(b.rows.size(), a.rows.size());
     EXPECT_LE(cli::test_support::MaxAbsDifference(a, b), 1e-12);
+    // The ROS 2 mirror is on ROS 2's /joint_states, not on the run's suffixed
+    // topics: `ros2 topic echo /joint_states` sees the compare's lanes.
+    EXPECT_NE(cli::test_support::ReadFile(dds / "logs" / ("joint_" + lane + ".log"))
+                  .find("lane " + lane + ": ROS 2 mirror on rt/joint_states at "),
+              std::string::npos);
   }
   const nlohmann::json report = nlohmann::json::parse(std::ifstream(dds / "report.json"));
   EXPECT_EQ(report.at("transport"), "dds-lockstep");

@@ -191,6 +191,7 @@ void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
       {"late_commands", s.late_commands},
       {"missing_commands", s.missing_commands},
       {"rejected_commands", s.rejected_commands},
+      {"duplicate_commands", s.duplicate_commands},
       {"late_cycles", s.late_cycles},
       {"max_wakeup_lateness_us", s.max_wakeup_lateness_us},
       {"safe_state_entries", s.safe_state_entries},
@@ -238,7 +239,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       "  stiction joint --config config/scenarios/paper.yaml --lane pd --mode realtime");
   cmd->footer(
       "ROS 2 mirror: the joint also publishes sensor_msgs/msg/JointState on rt/joint_states\n"
-      "(+ --topic-suffix) every round(servo rate / --ros-rate-hz) cycles: name =\n"
+      "(not suffixed by --topic-suffix) every round(servo rate / --ros-rate-hz) cycles: name =\n"
       "--ros-joint-name, position = measured (encoder) position [rad], velocity [rad/s],\n"
       "effort = applied torque [N·m]. header.stamp: simulated time in lockstep, the system\n"
       "clock (the scheduled tick) in realtime. Example (ROS 2 tools see joint 'shoulder'):\n"

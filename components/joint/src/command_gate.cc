@@ -15,7 +15,9 @@ const char* CommandVerdictName(CommandVerdict verdict) {
     case CommandVerdict::kBeyondLimit:
       return "beyond twice the torque limit";
     case CommandVerdict::kStale:
-      return "stale or duplicate sequence";
+      return "stale sequence";
+    case CommandVerdict::kDuplicate:
+      return "duplicate of the applied answer";
     case CommandVerdict::kFuture:
       return "answers a state not yet published";
   }
@@ -32,6 +34,9 @@ CommandVerdict CommandGate::Check(const GateCommand& cmd, std::uint64_t current_
   if (std::abs(cmd.torque_nm) > kRejectAboveLimitFactor * params_.torque_limit_nm) {
     return CommandVerdict::kBeyondLimit;
   }
+  if (have_applied_ && cmd.answers_sequence == last_answered_ && cmd.torque_nm == held_torque_nm_) {
+    return CommandVerdict::kDuplicate;
+  }
   if (have_applied_ && cmd.answers_sequence <= last_answered_) return CommandVerdict::kStale;
   if (cmd.answers_sequence > current_sequence) return CommandVerdict::kFuture;
   return CommandVerdict::kAccept;
@@ -39,7 +44,9 @@ CommandVerdict CommandGate::Check(const GateCommand& cmd, std::uint64_t current_
 
 CommandVerdict CommandGate::Screen(const GateCommand& cmd, std::uint64_t current_sequence) {
   const CommandVerdict verdict = Check(cmd, current_sequence);
-  if (verdict != CommandVerdict::kAccept) {
+  if (verdict == CommandVerdict::kDuplicate) {
+    ++counters_.duplicates;
+  } else if (verdict != CommandVerdict::kAccept) {
     ++counters_.rejected;
     rejected_this_cycle_ = true;
     fresh_streak_ = 0;

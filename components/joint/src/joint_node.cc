@@ -56,7 +56,8 @@ class JointLoop {
   // (the first 10), never applied.
   CommandVerdict Screen(const TorqueCommand& cmd) {
     const CommandVerdict verdict = gate_.Screen(Plain(cmd), sequence_);
-    if (verdict != CommandVerdict::kAccept && gate_.counters().rejected <= 10) {
+    if (verdict != CommandVerdict::kAccept && verdict != CommandVerdict::kDuplicate &&
+        gate_.counters().rejected <= 10) {
       log_->warn("lane {}: command answering {} rejected ({}): torque {}", options_.lane,
                  cmd.answers_sequence(), CommandVerdictName(verdict), cmd.torque_nm());
     }
@@ -68,6 +69,7 @@ class JointLoop {
     const GateCounters& c = gate_.counters();
     summary_.applied_commands = c.applied;
     summary_.rejected_commands = c.rejected;
+    summary_.duplicate_commands = c.duplicates;
     summary_.late_commands = c.late;
     summary_.missing_commands = c.missing;
     summary_.safe_state_entries = c.safe_state_entries;
@@ -451,7 +453,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
     ros.stamp_clock =
         options.mode == TimingMode::kLockstep ? RosStampClock::kSimulated : RosStampClock::kSystem;
     ros_mirror = std::make_unique<RosJointStatesMirror>(
-        participant, ros, options.topic_suffix, options.scenario.servo_period_s, options.lane);
+        participant, ros, options.scenario.servo_period_s, options.lane);
     loop.ros_mirror_ = ros_mirror.get();
     log->info("lane {}: ROS 2 mirror on {} at {} Hz", options.lane, ros_mirror->topic(),
               options.ros.rate_hz);

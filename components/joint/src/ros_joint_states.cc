@@ -68,14 +68,13 @@ struct RosJointStatesMirror::Impl {
 };
 
 RosJointStatesMirror::RosJointStatesMirror(dds::Participant& participant,
-                                           const RosMirrorOptions& options,
-                                           const std::string& topic_suffix, double servo_period_s,
+                                           const RosMirrorOptions& options, double servo_period_s,
                                            const std::string& lane) {
   const std::uint64_t decimation = RosMirrorDecimation(servo_period_s, options.rate_hz);
   if (decimation == 0) {
     throw core::ConfigError("--ros-rate-hz 0: the ROS 2 mirror is off, nothing to construct");
   }
-  impl_ = std::make_unique<Impl>(participant, options.topic + topic_suffix, options.writer_profile);
+  impl_ = std::make_unique<Impl>(participant, options.topic, options.writer_profile);
   impl_->decimation = decimation;
   impl_->stamp_clock = options.stamp_clock;
   // One joint: the strings and the three value sequences are set up here, so

@@ -17,8 +17,12 @@ enum class CommandVerdict {
   kOtherLane,    // lane_id is not the joint's
   kNotFinite,    // NaN or ±inf torque
   kBeyondLimit,  // |torque| > 2 × torque limit
-  kStale,        // answers a state at or before the last applied command's
-  kFuture,       // answers a state the joint has not published yet
+  kStale,        // answers a state at or before the last applied command's (not a repeat)
+  /// The last applied command again (same state, same torque): the
+  /// controller's repeat after a resent state (lockstep), or a redelivery.
+  /// Dropped and counted as a duplicate, not a rejection (no fault flag).
+  kDuplicate,
+  kFuture,  // answers a state the joint has not published yet
 };
 const char* CommandVerdictName(CommandVerdict verdict);
 
@@ -41,8 +45,9 @@ struct CommandGateParams {
 struct GateCounters {
   std::uint64_t applied{0};
   std::uint64_t rejected{0};
-  std::uint64_t late{0};     // answered an older state (lockstep: dropped; real time: applied)
-  std::uint64_t missing{0};  // real time: no valid command in a cycle's answer window
+  std::uint64_t duplicates{0};  // CommandVerdict::kDuplicate: dropped, not rejected
+  std::uint64_t late{0};        // answered an older state (lockstep: dropped; real time: applied)
+  std::uint64_t missing{0};     // real time: no valid command in a cycle's answer window
   std::uint64_t safe_state_entries{0};
 };
 

@@ -81,7 +81,8 @@ struct JointRunSummary {
   std::uint64_t late_commands{0};
   std::uint64_t missing_commands{0};
   std::uint64_t rejected_commands{0};
-  std::uint64_t late_cycles{0};  // real-time: wake-ups more than half a period late
+  std::uint64_t duplicate_commands{0};  // repeats of the applied answer (dropped, not rejected)
+  std::uint64_t late_cycles{0};         // real-time: wake-ups more than half a period late
   std::uint64_t safe_state_entries{0};
   double max_wakeup_lateness_us{0.0};
   double max_write_us{0.0};  // longest state write (a blocked reliable writer shows here)

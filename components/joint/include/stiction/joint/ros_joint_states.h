@@ -36,12 +36,14 @@ enum class RosStampClock {
 
 /// `stiction joint --ros-*`.
 struct RosMirrorOptions {
-  double rate_hz{100.0};                 // 0 turns the mirror off
-  std::string topic{"rt/joint_states"};  // the node's --topic-suffix is appended
-  std::string joint_name;                // JointState.name[0]; empty: the lane name
-  std::string frame_id;                  // header.frame_id; may be empty
-  std::string writer_profile;            // a loaded <data_writer> profile; empty: defaults
-  int readers{0};  // the joint starts when this many mirror readers matched too
+  double rate_hz{100.0};  // 0 turns the mirror off
+  /// ROS 2's /joint_states, whatever --topic-suffix the loop's own topics get:
+  /// `ros2 topic echo /joint_states` during a compare sees every lane.
+  std::string topic{"rt/joint_states"};
+  std::string joint_name;      // JointState.name[0]; empty: the lane name
+  std::string frame_id;        // header.frame_id; may be empty
+  std::string writer_profile;  // a loaded <data_writer> profile; empty: defaults
+  int readers{0};              // the joint starts when this many mirror readers matched too
   RosStampClock stamp_clock{RosStampClock::kSimulated};
 };
 
@@ -75,8 +77,7 @@ class RosJointStatesMirror {
   /// for a bad rate (see RosMirrorDecimation). Not constructed when the rate
   /// is 0.
   RosJointStatesMirror(dds::Participant& participant, const RosMirrorOptions& options,
-                       const std::string& topic_suffix, double servo_period_s,
-                       const std::string& lane);
+                       double servo_period_s, const std::string& lane);
   ~RosJointStatesMirror();
   RosJointStatesMirror(const RosJointStatesMirror&) = delete;
   RosJointStatesMirror& operator=(const RosJointStatesMirror&) = delete;
