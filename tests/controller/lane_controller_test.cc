@@ -116,6 +116,7 @@ TEST(RecoveryParams, ValidateNamesTheField) {
 // then applies commands again. Returns the peak |τ| commanded in the 0.5 s
 // after re-entry, and the peak |e| over the last second.
 struct Outage {
+  double peak_torque_during_nm{0.0};  // commanded while safe (the joint applies none of it)
   double peak_torque_after_nm{0.0};
   double peak_error_end_rad{0.0};
   double error_at_reentry_rad{0.0};
@@ -141,6 +142,7 @@ Outage RunOutage(std::unique_ptr<core::Compensator> compensator, double outage_f
     const LaneAnswer a = lane.Update(s);
     const double error = trajectory.At(t).position_rad - plant.state().position_rad;
     if (previous_safe && !safe) o.error_at_reentry_rad = std::abs(error);
+    if (safe) o.peak_torque_during_nm = std::max(o.peak_torque_during_nm, std::abs(a.torque_nm));
     if (!safe && t >= outage_from_s + outage_s && t < outage_from_s + outage_s + 0.5) {
       o.peak_torque_after_nm = std::max(o.peak_torque_after_nm, std::abs(a.torque_nm));
     }
@@ -178,6 +180,28 @@ TEST(LaneController, ReEntryAfterASafeStateHasNoTorqueStep) {
 std::unique_ptr<core::Compensator> ShippedCompensator(const std::string& file) {
   return core::MakeCompensator(
       core::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/" + file));
+}
+
+// A short outage (15 ms, as a 20 ms controller stall gives in real time):
+// the reference jumps onto the joint at its first safe state, and ė must not
+// be differenced across that jump (seen over DDS: a one-cycle −e/Ts spike to
+// the 10 N·m limit, which the SRWNN's recurrent states carried past the
+// re-arm, 4.7–6.3× its in-process peak error). Every lane of the paper: no
+// command beyond its normal range, the same tracking afterwards.
+TEST(LaneController, AShortOutageCommandsNoSpikeAndTracksAsBefore) {
+  for (const char* file : {"pd.yaml", "srwnn_paper.yaml", "srwnn_tuned.yaml", "pd_robust.yaml"}) {
+    SCOPED_TRACE(file);
+    const Outage none = RunOutage(ShippedCompensator(file), 8.0, 0.0, 18.0);
+    const Outage o = RunOutage(ShippedCompensator(file), 8.0, 0.015, 18.0);
+    std::printf(
+        "[ measured ] %s, 15 ms outage at 8 s: peak |τ| during %.3f N·m, after %.3f N·m; peak |e| "
+        "over 17–18 s %.3e rad (no outage %.3e)\n",
+        file, o.peak_torque_during_nm, o.peak_torque_after_nm, o.peak_error_end_rad,
+        none.peak_error_end_rad);
+    EXPECT_LT(o.peak_torque_during_nm, 2.0);
+    EXPECT_LT(o.peak_torque_after_nm, 2.0);
+    EXPECT_LT(o.peak_error_end_rad, 1.5 * none.peak_error_end_rad);
+  }
 }
 
 TEST(LaneController, SrwnnWeightsDoNotWindUpDuringAnOutage) {

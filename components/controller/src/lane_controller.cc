@@ -112,7 +112,9 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   have_previous_ = true;
   const double dt_s = static_cast<double>(gap) * servo_period_s_;
 
-  if (s.safe_state && !was_safe_) ++counters_.reentries;
+  // The first safe state of an outage moves the reference onto the joint.
+  const bool entering_safe = s.safe_state && !was_safe_;
+  if (entering_safe) ++counters_.reentries;
   was_safe_ = s.safe_state;
   // What the weight law may integrate: the previous output, applied as
   // commanded. A held older command (missing or late answer) is a torque the
@@ -137,6 +139,7 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   input.measured_position_rad = s.measured_position_rad;
   input.previous.applied = applied;
   input.previous.saturated = s.torque_saturated || clamped_last_;
+  input.reference_reseeded = entering_safe && std::isfinite(s.measured_position_rad);
   answer.output = compensator_->Update(input, dt_s);
 
   // Anti-windup at the limit: the joint applies at most the limit anyway, so

@@ -33,6 +33,11 @@ void FilteredError::Update(double desired_position_rad, double measured_position
   filtered_error_rad_s_ = error_rate_rad_s_ + params_.lambda_per_s * error_rad_;
 }
 
+void FilteredError::Update(const ControlInput& input, double servo_period_s) {
+  if (input.reference_reseeded) Reset();
+  Update(input.desired.position_rad, input.measured_position_rad, servo_period_s);
+}
+
 void FilteredError::Reset() {
   has_previous_ = false;
   error_rad_ = 0.0;
@@ -59,7 +64,7 @@ PdCompensator::PdCompensator(const FeedbackParams& params) : params_(params), er
 ControlOutput PdCompensator::Update(const ControlInput& input, double servo_period_s) {
   ControlOutput out;
   if (RejectIfNotFinite(input, out)) return out;
-  error_.Update(input.desired.position_rad, input.measured_position_rad, servo_period_s);
+  error_.Update(input, servo_period_s);
   out.tracking_error_rad = error_.error_rad();
   out.filtered_error_rad_s = error_.filtered_error_rad_s();
   out.torque_nm = params_.kv_nm_s_rad * out.filtered_error_rad_s;

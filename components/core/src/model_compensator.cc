@@ -53,7 +53,7 @@ ModelCompensator::ModelCompensator(const ModelCompensatorParams& params)
 ControlOutput ModelCompensator::Update(const ControlInput& input, double servo_period_s) {
   ControlOutput out;
   if (RejectIfNotFinite(input, out)) return out;
-  error_.Update(input.desired.position_rad, input.measured_position_rad, servo_period_s);
+  error_.Update(input, servo_period_s);
   const double velocity = input.desired.velocity_rad_s;
   const double h_s = servo_period_s / params_.observer_substeps;
   double friction_nm = 0.0;

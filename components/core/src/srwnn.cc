@@ -198,7 +198,7 @@ SrwnnCompensator::SrwnnCompensator(const SrwnnParams& params)
 ControlOutput SrwnnCompensator::Update(const ControlInput& input, double servo_period_s) {
   ControlOutput out;
   if (RejectIfNotFinite(input, out)) return out;
-  error_.Update(input.desired.position_rad, input.measured_position_rad, servo_period_s);
+  error_.Update(input, servo_period_s);
   const double r = error_.filtered_error_rad_s();
 
   // The weight law runs on the previous cycle's data (Φ(k−1), r(k−1)), and

@@ -33,6 +33,10 @@ struct ControlInput {
   Setpoint desired;
   double measured_position_rad{0.0};
   Actuation previous;
+  /// The reference (`desired`) was moved onto the joint this cycle, a jump
+  /// (the lane controller's safe-state entry, DESIGN.md "Recovery"): ė is not
+  /// differenced across it (the error filter restarts, ė = 0 this cycle).
+  bool reference_reseeded{false};
 };
 
 /// What it computes.
@@ -62,6 +66,9 @@ class FilteredError {
   explicit FilteredError(const FeedbackParams& params) : params_(params) {}
   /// Updates e, ė, r from one sample. The first sample after Reset() gives ė = 0.
   void Update(double desired_position_rad, double measured_position_rad, double servo_period_s);
+  /// The same from a compensator's input, restarting first if its reference
+  /// was reseeded (ControlInput::reference_reseeded).
+  void Update(const ControlInput& input, double servo_period_s);
   double error_rad() const { return error_rad_; }
   double error_rate_rad_s() const { return error_rate_rad_s_; }
   double filtered_error_rad_s() const { return filtered_error_rad_s_; }
