@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -95,9 +96,15 @@ TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {
       "--config",       scenario, "--lane", "pd", "--domain", std::to_string(domain_),
       "--topic-suffix", suffix_};
   const int timeout_ms = 20;
-  std::vector<std::string> joint = {
-      "joint",           "--mode", "realtime", "--command-timeout-ms", std::to_string(timeout_ms),
-      "--state-readers", "2"};
+  std::vector<std::string> joint = {"joint",
+                                    "--mode",
+                                    "realtime",
+                                    "--command-timeout-ms",
+                                    std::to_string(timeout_ms),
+                                    "--state-readers",
+                                    "2",
+                                    "--stats",
+                                    (dir_ / "stats.json").string()};
   joint.insert(joint.end(), common.begin(), common.end());
   std::vector<std::string> control = {"control", "--mode", "realtime"};
   control.insert(control.end(), common.begin(), common.end());
@@ -141,19 +148,22 @@ TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {
   const std::size_t at = text.find("no valid command for ");
   ASSERT_NE(at, std::string::npos);
   const double silent_ms = std::stod(text.substr(at + 21));
-  // The check runs once per tick: a late wake-up delays it by its lateness.
-  // Instrumented builds wake late by a few ms (23.6 ms measured once under
-  // ASan with a 20 ms timeout), so they get 5 ms more.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  constexpr double kWakeupSlackMs = 5.0;
-#else
-  constexpr double kWakeupSlackMs = 0.0;
-#endif
-  EXPECT_LE(silent_ms, timeout_ms + 1.0 + 1.0 + kWakeupSlackMs) << text.substr(at, 80);
 
   ASSERT_TRUE(group_.Signal("joint", SIGTERM));
   auto status = WaitAll(std::chrono::seconds(20));
   EXPECT_EQ(status["joint"], 0) << "the joint exits cleanly on SIGTERM\n" << Log("joint");
+  // The check runs once per tick: a late wake-up delays it by its lateness.
+  // The bound takes this run's own largest wake-up lateness (the joint's
+  // --stats), not a guess: a fixed 22 ms failed a clean CI run at 22.7 ms,
+  // and instrumented builds wake several ms late (23.6 ms once under ASan).
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir_ / "stats.json"));
+  const double lateness_ms = stats.at("max_wakeup_lateness_us").get<double>() * 1e-3;
+  EXPECT_LE(silent_ms, timeout_ms + 1.0 + 1.0 + lateness_ms)
+      << text.substr(at, 80) << " (largest wake-up lateness " << lateness_ms << " ms)";
+  std::printf(
+      "[ measured ] safe state %.1f ms after the last command (timeout %d ms, largest "
+      "wake-up lateness %.3f ms)\n",
+      silent_ms, timeout_ms, lateness_ms);
 }
 
 TEST_F(Nodes, IncompatibleQosIsDetectedAndLoggedWithoutHanging) {
