@@ -154,8 +154,8 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
       // A DDS node loads the scenario file itself; it cannot see a sweep's
       // amplitude and period.
       if (entry.transport != "inproc") {
-        Fail(file, item["transport"], sweep_key + " runs in process only (transport = " +
-                                          entry.transport + ")");
+        Fail(file, item["transport"],
+             sweep_key + " runs in process only (transport = " + entry.transport + ")");
       }
       const YAML::Node sweep = item["sweep"];
       CheckKeys(file, sweep, sweep_key, {"amplitudes_rad", "periods"});

@@ -19,7 +19,7 @@ struct NodeCliOptions {
   std::uint32_t domain_id{0};
   std::string lane;
   std::string topic_suffix;
-  int drop_data_percent{0};  // fault injection (udp test transport)
+  int drop_data_percent{0};    // fault injection (udp test transport)
   double duration_scale{1.0};  // core::ScaleTimes on the loaded scenario (suite --short)
 };
 

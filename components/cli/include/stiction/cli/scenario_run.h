@@ -25,7 +25,7 @@ struct ScenarioRunOptions {
   dds::StallInjection control_stall;  // DDS transports: see DdsRunOptions
   bool allow_overcommit{false};       // dds-realtime: see DdsRunOptions
   bool record_wire{true};             // DDS transports: see DdsRunOptions
-  std::string fit_dir;  // DDS transports: the nodes' --fit-dir (absolute; empty: theirs)
+  std::string fit_dir;         // DDS transports: the nodes' --fit-dir (absolute; empty: theirs)
   double duration_scale{1.0};  // DDS transports: how `scenario` was scaled (see DdsRunOptions)
   /// In process: called before each lane runs (index into scenario.lanes).
   /// Over DDS: called once with index 0, all lanes then run at once.
