@@ -8,14 +8,16 @@
 # the refined fit (all seven parameters from presliding + trajectory, started
 # from the sweep):
 #   out/identification/fitted_lugre_trajectory.yaml, fitted_lugre_refined.yaml
-# Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT]
+# Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT] [OUT_DIR]
 #   TRANSPORT inproc (default; the test fixture) or dds-lockstep (the main job:
 #   the data are what the recorder saw on the wire, byte-identical to inproc).
+#   OUT_DIR the fit directory to write (default out/identification; the tests
+#   use BUILD_DIR/test-fits and pass it to the commands as STICTION_FIT_DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
 transport="${2:-inproc}"
-out=out/identification
+out="${3:-out/identification}"
 # Over DDS: a domain id of our own (pid-based, 0..199) so parallel runs do not meet.
 "$bin" --log-level warn excite --experiment all --transport "$transport" \
   --domain $(( $$ % 200 )) --out "$out"

@@ -3,12 +3,14 @@ include(GoogleTest)
 
 # The model lanes of the shipped scenarios read fitted_*.yaml from the fit
 # directory (`fit:`), made by the identification pipeline itself (excite →
-# fit) in out/identification; every test that loads those scenarios requires
-# this fixture and is told where it is (STICTION_FIT_DIR: the tests do not run
-# in the source tree).
-set(STICTION_TEST_FIT_DIR_ENV "STICTION_FIT_DIR=${PROJECT_SOURCE_DIR}/out/identification")
+# fit) into the build tree (tests write nothing into the source tree); every
+# test that loads those scenarios requires this fixture and is told where it is
+# (STICTION_FIT_DIR).
+set(STICTION_TEST_FIT_DIR "${CMAKE_BINARY_DIR}/test-fits")
+set(STICTION_TEST_FIT_DIR_ENV "STICTION_FIT_DIR=${STICTION_TEST_FIT_DIR}")
 add_test(NAME identify_nominal_joint
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/identify.sh ${CMAKE_BINARY_DIR})
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/identify.sh ${CMAKE_BINARY_DIR} inproc
+                 ${STICTION_TEST_FIT_DIR})
 set_tests_properties(identify_nominal_joint PROPERTIES FIXTURES_SETUP fitted_friction
                                                        LABELS unit TIMEOUT 300)
 

@@ -4,7 +4,12 @@
 add_library(stiction_core
   src/atomic_file.cc
   src/compensator.cc
-  src/compensator_factory.cc
+  src/compensator_registry.cc
+  src/compensators/model_config.cc
+  src/compensators/pd_config.cc
+  src/compensators/pd_coulomb_config.cc
+  src/compensators/srwnn_config.cc
+  src/compensators/torque_profile_config.cc
   src/config.cc
   src/csv_table.cc
   src/friction.cc
@@ -12,8 +17,10 @@ add_library(stiction_core
   src/joint.cc
   src/metrics.cc
   src/model_compensator.cc
+  src/pd_coulomb.cc
   src/scenario.cc
   src/srwnn.cc
+  src/strict_yaml.cc
   src/trajectory.cc
   src/validate.cc
 )

@@ -18,6 +18,8 @@ trajectory:
 lanes:
   - name: pd
     compensator: ../compensators/pd.yaml
+  - name: pd-coulomb
+    compensator: ../compensators/pd_coulomb.yaml
   - name: model
     compensator: ../compensators/model_lugre.yaml
   - name: srwnn

@@ -36,9 +36,7 @@ core::ScenarioParams VelocitySweepScenario(const core::JointParams& joint,
   sweep.type = core::TrajectoryType::kVelocitySweep;
   sweep.sweep = params.profile;
   sweep.Validate("velocity_sweep");
-  core::CompensatorParams pd;
-  pd.type = core::CompensatorType::kPd;
-  pd.feedback = params.feedback;
+  const auto pd = core::CompensatorParams::Of<core::PdCompensator>(params.feedback);
   return BaseScenario(joint, params.servo_period_s, params.profile.Duration(), seed, pd, sweep);
 }
 
@@ -47,9 +45,7 @@ core::ScenarioParams PreslidingScenario(const core::JointParams& joint,
   core::TrajectoryParams rest;  // θd ≡ 0
   rest.type = core::TrajectoryType::kSine;
   rest.amplitude_rad = 0.0;
-  core::CompensatorParams profile;
-  profile.type = core::CompensatorType::kTorqueProfile;
-  profile.torque_profile = params.profile;
+  const auto profile = core::CompensatorParams::Of<core::TorqueProfileCompensator>(params.profile);
   profile.Validate("presliding");
   return BaseScenario(joint, params.servo_period_s, params.profile.Duration(), seed, profile, rest);
 }
@@ -57,16 +53,14 @@ core::ScenarioParams PreslidingScenario(const core::JointParams& joint,
 core::ScenarioParams TrajectoryExperimentScenario(const core::JointParams& joint,
                                                   const TrajectoryExperimentParams& params,
                                                   std::uint64_t seed) {
-  core::CompensatorParams pd;
-  pd.type = core::CompensatorType::kPd;
-  pd.feedback = params.feedback;
+  const auto pd = core::CompensatorParams::Of<core::PdCompensator>(params.feedback);
   return BaseScenario(joint, params.servo_period_s, params.duration_s, seed, pd, params.trajectory);
 }
 
 std::string ExperimentName(const core::ScenarioParams& scenario) {
   if (scenario.trajectory.type == core::TrajectoryType::kVelocitySweep) return "velocity-sweep";
   if (!scenario.lanes.empty() &&
-      scenario.lanes.front().compensator.type == core::CompensatorType::kTorqueProfile) {
+      scenario.lanes.front().compensator.Find<core::TorqueProfileCompensator>() != nullptr) {
     return "presliding";
   }
   return "trajectory";

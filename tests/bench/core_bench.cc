@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "stiction/core/compensator_factory.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/scenario.h"

@@ -5,7 +5,7 @@ target_link_libraries(cli_test PRIVATE stiction_cli nlohmann_json::nlohmann_json
 target_compile_definitions(cli_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-  STICTION_FIXTURE_FIT_DIR="${PROJECT_SOURCE_DIR}/out/identification")
+  STICTION_FIXTURE_FIT_DIR="${STICTION_TEST_FIT_DIR}")
 add_dependencies(cli_test stiction)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit
                                                     FIXTURES_REQUIRED fitted_friction

@@ -251,7 +251,8 @@ std::vector<Case> Catalogue() {
         {"joint.yaml", kJoint}},
        Compare(),
        2,
-       {bad_scenario + "8: lanes[0].compensator.type = 'pid' must be one of: pd, srwnn, model"}},
+       {bad_scenario + "8: lanes[0].compensator.type = 'pid' must be one of: pd, pd-coulomb, "
+                       "model, srwnn, torque-profile"}},
       {"yaml_syntax_error",
        {{"s.yaml", ScenarioWith("period_s: 0.5}", "period_s: 0.5")}, {"joint.yaml", kJoint}},
        Compare(),

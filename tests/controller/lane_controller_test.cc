@@ -11,7 +11,7 @@
 #include <string>
 
 #include "stiction/core/compensator.h"
-#include "stiction/core/compensator_factory.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"

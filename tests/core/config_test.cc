@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/model_compensator.h"
+#include "stiction/core/srwnn.h"
 #include "stiction/core/trajectory.h"
 
 namespace stiction::core {
@@ -139,10 +141,11 @@ TEST_F(Config, InlineBasesLoad) {
   const JointParams joint = LoadJointFile(Write("joint.yaml", kJoint));
   EXPECT_DOUBLE_EQ(joint.friction.static_nm, 1.2);
   const CompensatorParams srwnn = LoadCompensatorFile(Write("srwnn.yaml", kSrwnn));
-  EXPECT_EQ(srwnn.type, CompensatorType::kSrwnn);
-  EXPECT_EQ(srwnn.srwnn.network.inputs,
+  EXPECT_EQ(srwnn.type, "srwnn");
+  EXPECT_EQ(srwnn.Get<SrwnnCompensator>().network.inputs,
             (std::vector<NetworkInput>{NetworkInput::kError, NetworkInput::kErrorRate}));
-  EXPECT_EQ(srwnn.srwnn.network.self_feedback, (std::vector<double>{0.1, 0.1, 0.1, 0.1}));
+  EXPECT_EQ(srwnn.Get<SrwnnCompensator>().network.self_feedback,
+            (std::vector<double>{0.1, 0.1, 0.1, 0.1}));
   const ScenarioParams scenario = LoadScenarioFile(Write("scenario.yaml", ScenarioYaml()));
   EXPECT_DOUBLE_EQ(scenario.duration_s, 7.0);
   EXPECT_DOUBLE_EQ(scenario.SteadyStateFrom(), 6.0);
@@ -368,7 +371,8 @@ TEST_F(Config, RejectsUnknownTrajectoryType) {
 TEST_F(Config, RejectsUnknownCompensatorType) {
   const std::string path = Write("c.yaml", Replace(kSrwnn, "type: srwnn", "type: pid"));
   EXPECT_EQ(CompensatorError(path),
-            path + ":1: type = 'pid' must be one of: pd, srwnn, model, torque-profile");
+            path + ":1: type = 'pid' must be one of: " + CompensatorNames());
+  EXPECT_EQ(CompensatorNames(), "pd, pd-coulomb, model, srwnn, torque-profile");
 }
 
 TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
@@ -377,9 +381,8 @@ TEST_F(Config, RejectsUnknownCompensatorTypeInInlineLane) {
             Replace(ScenarioYaml(), "    compensator: " + kConfigDir + "/compensators/pd.yaml\n",
                     "    compensator:\n      type: pid\n"
                     "      feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"));
-  EXPECT_EQ(ScenarioError(path), path +
-                                     ":12: lanes[0].compensator.type = 'pid' must be one of: pd, "
-                                     "srwnn, model, torque-profile");
+  EXPECT_EQ(ScenarioError(path),
+            path + ":12: lanes[0].compensator.type = 'pid' must be one of: " + CompensatorNames());
 }
 
 TEST_F(Config, RejectsUnknownNetworkInput) {
@@ -536,8 +539,8 @@ TEST_F(Config, ShippedNominalJointIsTheDocumentedJoint) {
 
 TEST_F(Config, ShippedCompensatorsLoad) {
   const CompensatorParams pd = LoadCompensatorFile(kConfigDir + "/compensators/pd.yaml");
-  EXPECT_EQ(pd.type, CompensatorType::kPd);
-  ExpectPaperFeedback(pd.feedback);
+  EXPECT_EQ(pd.type, "pd");
+  ExpectPaperFeedback(pd.Get<PdCompensator>());
 
   // SRWNN files appear as they are written; each must load with the paper's gains.
   for (const char* name : {"srwnn_paper.yaml", "srwnn_tuned.yaml"}) {
@@ -545,16 +548,16 @@ TEST_F(Config, ShippedCompensatorsLoad) {
     if (!fs::exists(path)) continue;
     SCOPED_TRACE(path);
     const CompensatorParams srwnn = LoadCompensatorFile(path);
-    EXPECT_EQ(srwnn.type, CompensatorType::kSrwnn);
-    ExpectPaperFeedback(srwnn.srwnn.feedback);
-    EXPECT_EQ(srwnn.srwnn.network.product_nodes, 2);
-    EXPECT_EQ(srwnn.srwnn.adaptation.initial_weight, 0.0);
+    EXPECT_EQ(srwnn.type, "srwnn");
+    ExpectPaperFeedback(srwnn.Get<SrwnnCompensator>().feedback);
+    EXPECT_EQ(srwnn.Get<SrwnnCompensator>().network.product_nodes, 2);
+    EXPECT_EQ(srwnn.Get<SrwnnCompensator>().adaptation.initial_weight, 0.0);
   }
   const std::string paper = kConfigDir + "/compensators/srwnn_paper.yaml";
   if (fs::exists(paper)) {
     const CompensatorParams srwnn = LoadCompensatorFile(paper);
-    EXPECT_DOUBLE_EQ(srwnn.srwnn.adaptation.learning_rate, 1300.0);
-    EXPECT_EQ(srwnn.srwnn.network.inputs,
+    EXPECT_DOUBLE_EQ(srwnn.Get<SrwnnCompensator>().adaptation.learning_rate, 1300.0);
+    EXPECT_EQ(srwnn.Get<SrwnnCompensator>().network.inputs,
               (std::vector<NetworkInput>{
                   NetworkInput::kError, NetworkInput::kErrorRate, NetworkInput::kDesiredPosition,
                   NetworkInput::kDesiredVelocity, NetworkInput::kDesiredAcceleration}));
@@ -574,8 +577,8 @@ TEST_F(Config, ShippedPaperScenarioIsThePaperExperiment) {
   ExpectNominalJoint(s.joint);
   ASSERT_FALSE(s.lanes.empty());
   EXPECT_EQ(s.lanes[0].name, "pd");
-  EXPECT_EQ(s.lanes[0].compensator.type, CompensatorType::kPd);
-  ExpectPaperFeedback(s.lanes[0].compensator.feedback);
+  EXPECT_EQ(s.lanes[0].compensator.type, "pd");
+  ExpectPaperFeedback(s.lanes[0].compensator.Get<PdCompensator>());
 }
 
 TEST_F(Config, EveryShippedScenarioLoads) {
@@ -636,12 +639,13 @@ TEST_F(Config, ShippedIdentificationScenariosLoad) {
   EXPECT_LT(sweep.duration_s, sweep.trajectory.EndTime() + sweep.servo_period_s);
   const ScenarioParams presliding = LoadScenarioFile(dir + "presliding.yaml");
   ASSERT_EQ(presliding.lanes.size(), 1u);
-  EXPECT_EQ(presliding.lanes[0].compensator.type, CompensatorType::kTorqueProfile);
-  EXPECT_DOUBLE_EQ(presliding.lanes[0].compensator.torque_profile.peak_torque_nm, 0.6);
-  EXPECT_NEAR(presliding.duration_s, presliding.lanes[0].compensator.torque_profile.Duration(),
-              1e-12);
+  EXPECT_EQ(presliding.lanes[0].compensator.type, "torque-profile");
+  EXPECT_DOUBLE_EQ(presliding.lanes[0].compensator.Get<TorqueProfileCompensator>().peak_torque_nm,
+                   0.6);
+  EXPECT_NEAR(presliding.duration_s,
+              presliding.lanes[0].compensator.Get<TorqueProfileCompensator>().Duration(), 1e-12);
   const ScenarioParams trajectory = LoadScenarioFile(dir + "trajectory.yaml");
-  EXPECT_EQ(trajectory.lanes[0].compensator.type, CompensatorType::kPd);
+  EXPECT_EQ(trajectory.lanes[0].compensator.type, "pd");
 }
 
 TEST_F(Config, RejectsSweepScenarioShorterThanTheSweep) {
@@ -691,8 +695,8 @@ TEST_F(Config, RebasedScenarioLoadsFromAnotherDirectoryUnchanged) {
   EXPECT_EQ(b.seed, 7u);
   EXPECT_EQ(b.duration_s, a.duration_s);
   EXPECT_EQ(b.joint.friction.sigma0_nm_rad, a.joint.friction.sigma0_nm_rad);
-  EXPECT_EQ(b.lanes[0].compensator.torque_profile.step_hold_s,
-            a.lanes[0].compensator.torque_profile.step_hold_s);
+  EXPECT_EQ(b.lanes[0].compensator.Get<TorqueProfileCompensator>().step_hold_s,
+            a.lanes[0].compensator.Get<TorqueProfileCompensator>().step_hold_s);
   const std::string joint =
       Write("other_joint.yaml", Replace(kJoint, "sigma0_nm_rad: 2000.0", "sigma0_nm_rad: 1500.0"));
   const ScenarioParams c =
@@ -923,8 +927,8 @@ TEST_F(FitDir, FitNameIsLookedUpInTheFitDirectory) {
   const ConfigOptions options = Fits();
   const CompensatorParams p =
       LoadCompensatorFile(Write("model.yaml", ModelYaml("fit: fitted.yaml")), options);
-  EXPECT_DOUBLE_EQ(p.model.friction.coulomb_nm, 0.7);
-  EXPECT_EQ(p.model.friction_file, options.fit_dir + "/fitted.yaml");
+  EXPECT_DOUBLE_EQ(p.Get<ModelCompensator>().friction.coulomb_nm, 0.7);
+  EXPECT_EQ(p.Get<ModelCompensator>().friction_file, options.fit_dir + "/fitted.yaml");
 }
 
 TEST_F(FitDir, FrictionFileStaysRelativeToTheFileThatNamesIt) {
@@ -933,7 +937,7 @@ TEST_F(FitDir, FrictionFileStaysRelativeToTheFileThatNamesIt) {
   elsewhere.fit_dir = "/nonexistent";
   const CompensatorParams p =
       LoadCompensatorFile(Write("model.yaml", ModelYaml("friction_file: beside.yaml")), elsewhere);
-  EXPECT_DOUBLE_EQ(p.model.friction.coulomb_nm, 0.7);
+  EXPECT_DOUBLE_EQ(p.Get<ModelCompensator>().friction.coulomb_nm, 0.7);
 }
 
 TEST_F(FitDir, MissingFitNamesFileLineKeyAndWhereItWasLookedFor) {
@@ -1027,8 +1031,10 @@ TEST_F(FitDir, RebasedScenarioKeepsInlineFitReferencesWorking) {
   std::ofstream(rebased) << RebasedScenarioYaml(source, "", 1, options);
   const ScenarioParams s = LoadScenarioFile(rebased, options);
   ASSERT_EQ(s.lanes.size(), 3u);
-  EXPECT_EQ(s.lanes[1].compensator.model.friction_file, (dir_ / "beside.yaml").string());
-  EXPECT_EQ(s.lanes[2].compensator.model.friction_file, options.fit_dir + "/fitted.yaml");
+  EXPECT_EQ(s.lanes[1].compensator.Get<ModelCompensator>().friction_file,
+            (dir_ / "beside.yaml").string());
+  EXPECT_EQ(s.lanes[2].compensator.Get<ModelCompensator>().friction_file,
+            options.fit_dir + "/fitted.yaml");
 }
 
 // One table for the SRWNN input names, both ways.

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "stiction/core/compensator_factory.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 
@@ -136,8 +136,8 @@ TEST(SrwnnNetwork, ProjectionKeepsWeightsWithinBound) {
 SrwnnParams PaperParams() {
   const CompensatorParams p =
       LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/srwnn_paper.yaml");
-  EXPECT_EQ(p.type, CompensatorType::kSrwnn);
-  return p.srwnn;
+  EXPECT_EQ(p.type, "srwnn");
+  return p.Get<SrwnnCompensator>();
 }
 
 TEST(SrwnnCompensator, PaperConfigurationIsThePapers) {

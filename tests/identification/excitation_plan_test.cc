@@ -31,7 +31,9 @@ struct Shipped {
 Shipped Load() {
   const std::string dir = kConfig + "/scenarios/identification/";
   return {core::LoadScenarioFile(dir + "velocity_sweep.yaml").trajectory.sweep,
-          core::LoadScenarioFile(dir + "presliding.yaml").lanes.front().compensator.torque_profile};
+          core::LoadScenarioFile(dir + "presliding.yaml")
+              .lanes.front()
+              .compensator.Get<core::TorqueProfileCompensator>()};
 }
 
 core::CsvTable Table(const std::string& text, const std::string& name) {

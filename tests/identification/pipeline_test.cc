@@ -15,6 +15,7 @@
 #include "stiction/cli/subcommand.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
+#include "stiction/core/model_compensator.h"
 #include "stiction/identification/recording.h"
 
 namespace stiction::cli {
@@ -77,11 +78,10 @@ TEST_F(Pipeline, FittedLuGreModelLaneCutsPdPeakErrorFivefold) {
                                      "observer: lugre\n"
                                      "friction_file: fitted_lugre.yaml\n";
   const core::CompensatorParams model = core::LoadCompensatorFile(compensator_file);
-  ASSERT_EQ(model.type, core::CompensatorType::kModel);
-  EXPECT_NEAR(model.model.friction.sigma0_nm_rad, 2000.0, 200.0);
+  ASSERT_EQ(model.type, "model");
+  EXPECT_NEAR(model.Get<core::ModelCompensator>().friction.sigma0_nm_rad, 2000.0, 200.0);
 
-  core::CompensatorParams pd;
-  pd.type = core::CompensatorType::kPd;
+  const auto pd = core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{});
   const core::LaneMetrics pd_metrics = RunPaperLane(pd);
   const core::LaneMetrics model_metrics = RunPaperLane(model);
   EXPECT_GE(pd_metrics.peak_error_rad / model_metrics.peak_error_rad, 5.0)
@@ -96,11 +96,11 @@ TEST_F(Pipeline, FittedStribeckFeedforwardAlsoHelps) {
   fit.model = "stribeck";
   fit.out_file = File("fitted_stribeck.yaml");
   ASSERT_EQ(RunFit(fit, Log()), kExitOk);
-  core::CompensatorParams model;
-  model.type = core::CompensatorType::kModel;
-  model.model.friction = core::LoadFrictionFile(fit.out_file);
-  model.model.observer = core::FrictionObserverType::kStatic;
-  core::CompensatorParams pd;
+  core::ModelCompensatorParams static_model;
+  static_model.friction = core::LoadFrictionFile(fit.out_file);
+  static_model.observer = core::FrictionObserverType::kStatic;
+  const auto model = core::CompensatorParams::Of<core::ModelCompensator>(static_model);
+  const auto pd = core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{});
   const double ratio = RunPaperLane(pd).peak_error_rad / RunPaperLane(model).peak_error_rad;
   EXPECT_GT(ratio, 2.0);
 }

@@ -33,7 +33,7 @@ std::vector<core::LaneResult> RunInProcess(const core::ScenarioParams& scenario,
     const core::LaneSpec& lane = scenario.lanes[i];
     if (options.on_lane_start) options.on_lane_start(i);
     log.debug("scenario {}: lane {}/{} '{}' ({}), {} s simulated", scenario.name, i + 1,
-              scenario.lanes.size(), lane.name, core::CompensatorTypeName(lane.compensator.type),
+              scenario.lanes.size(), lane.name, lane.compensator.type,
               scenario.duration_s);
     LaneCsvWriter csv(out_dir + "/" + lane.name + ".csv");
     core::RunOptions run;
@@ -125,7 +125,7 @@ void RunCompare(const CompareOptions& options, spdlog::logger& log) {
     if (options.transport != "inproc") return;
     const core::LaneSpec& lane = scenario.lanes[i];
     log.info("scenario {}: lane {}/{} '{}' ({}), {} s simulated", scenario.name, i + 1,
-             scenario.lanes.size(), lane.name, core::CompensatorTypeName(lane.compensator.type),
+             scenario.lanes.size(), lane.name, lane.compensator.type,
              scenario.duration_s);
   };
   run.on_lane_done = [&](std::size_t i, double wall_s) {

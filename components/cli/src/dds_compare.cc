@@ -205,7 +205,7 @@ core::LaneResult LaneFromRecording(const core::ScenarioParams& scenario, const c
   csv.Commit();
   core::LaneResult result;
   result.name = lane.name;
-  result.compensator = core::CompensatorTypeName(lane.compensator.type);
+  result.compensator = lane.compensator.type;
   result.metrics = metrics.Result();
   return result;
 }

@@ -12,8 +12,10 @@
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "stiction/cli/process_group.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::cli {
@@ -23,14 +25,33 @@ namespace {
 // gnuplot column numbers (1-based) of the lane CSV.
 int Column(core::LaneColumn column) { return static_cast<int>(column) + 1; }
 
-// One colour per kind of lane, the same in every scenario's figure.
-std::string LaneColour(const std::string& name, std::size_t index) {
-  static const char* const kOthers[] = {"#9467bd", "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
-  if (name.rfind("pd", 0) == 0) return "#d62728";
-  if (name.rfind("model", 0) == 0) return "#1f77b4";
-  if (name.rfind("srwnn-tuned", 0) == 0) return "#ff7f0e";
-  if (name.rfind("srwnn", 0) == 0) return "#2ca02c";
-  return kOthers[index % (sizeof(kOthers) / sizeof(kOthers[0]))];
+// One colour per kind of compensator (its place in the registry), the same in
+// every scenario's figure; a second lane of a kind (srwnn-tuned beside srwnn)
+// takes the next spare colour.
+std::string LaneColour(const Report& report, std::size_t lane_index) {
+  static const char* const kKinds[] = {"#d62728", "#8c564b", "#1f77b4",
+                                       "#2ca02c", "#7f7f7f", "#bcbd22"};
+  static const char* const kSpare[] = {"#ff7f0e", "#9467bd", "#e377c2", "#17becf"};
+  constexpr std::size_t kKindCount = sizeof(kKinds) / sizeof(kKinds[0]);
+  constexpr std::size_t kSpareCount = sizeof(kSpare) / sizeof(kSpare[0]);
+  const std::vector<core::CompensatorKind>& kinds = core::RegisteredCompensators();
+  const std::string& type = report.lanes[lane_index].compensator;
+  std::size_t earlier_of_type = 0;
+  std::size_t earlier_seconds = 0;  // earlier lanes that already took a spare colour
+  for (std::size_t i = 0; i < lane_index; ++i) {
+    const std::string& other = report.lanes[i].compensator;
+    std::size_t before = 0;
+    for (std::size_t j = 0; j < i; ++j) before += report.lanes[j].compensator == other ? 1 : 0;
+    if (before > 0) ++earlier_seconds;
+    if (other == type) ++earlier_of_type;
+  }
+  const auto kind = std::find_if(kinds.begin(), kinds.end(),
+                                 [&](const core::CompensatorKind& k) { return type == k.name; });
+  const std::size_t kind_index = static_cast<std::size_t>(kind - kinds.begin());
+  if (earlier_of_type == 0 && kind != kinds.end() && kind_index < kKindCount) {
+    return kKinds[kind_index];
+  }
+  return kSpare[earlier_seconds % kSpareCount];
 }
 
 std::string Num(double value) {
@@ -66,7 +87,7 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
     plot += std::string(first ? "" : ", \\\n     ") + Quoted(lane.csv_file) + " skip 1" + every +
             " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
             std::to_string(y_column) + " with lines lw 1.5 lc rgb " +
-            Quoted(LaneColour(lane.name, i)) + " title " +
+            Quoted(LaneColour(report, i)) + " title " +
             Quoted((with_desired ? "θ " : "") + lane.name);
     first = false;
   }

@@ -112,7 +112,8 @@ void WritePlan(const ExciteOptions& options, const std::string& dir) {
   limits.max_torque_nm = options.max_torque_nm;
   limits.duration_s = options.duration_s;
   const identification::ExcitationPlan plan = identification::PlanExcitation(
-      sweep.trajectory.sweep, presliding.lanes.front().compensator.torque_profile, limits);
+      sweep.trajectory.sweep,
+      presliding.lanes.front().compensator.Get<core::TorqueProfileCompensator>(), limits);
   CreateDirectory(options.out_dir);
   const std::pair<std::string, std::string> files[] = {
       {"velocity_sweep_reference.csv", identification::SweepReferenceCsv(plan)},

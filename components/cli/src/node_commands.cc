@@ -540,10 +540,21 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--ros-profile", st->ros_profile,
                   "ros2: profile NAME: NAME_reader (joint states), NAME_writer (efforts)")
       ->capture_default_str();
+  std::vector<std::string> feedback_kinds;
+  std::string default_files;
+  for (const core::CompensatorKind& kind : core::RegisteredCompensators()) {
+    if (!kind.feedback_control) continue;
+    feedback_kinds.push_back(kind.name);
+    if (*kind.default_file != '\0') {
+      default_files += (default_files.empty() ? "" : ", ") + std::string(kind.default_file);
+    }
+  }
   cmd->add_option("--compensator", st->compensator,
-                  "pd | srwnn | model: must match the lane's compensator, or picks "
-                  "config/compensators/{pd,srwnn_paper}.yaml for a lane not in the scenario")
-      ->check(CLI::IsMember({"pd", "srwnn", "model"}));
+                  core::CompensatorNames(true) +
+                      ": must match the lane's compensator, or, for a lane not in the scenario, "
+                      "picks its shipped config/compensators/ file (" +
+                      default_files + ")")
+      ->check(CLI::IsMember(feedback_kinds));
   cmd->add_option("--compensator-config", st->compensator_file,
                   "compensator YAML (overrides the lane's)")
       ->check(CLI::ExistingFile);
@@ -601,16 +612,17 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                                                          ConfigOptionsFor(st->node.fit_dir));
            } else if (lane != nullptr) {
              one.compensator = lane->compensator;
-           } else if (st->compensator == "pd" || st->compensator == "srwnn") {
-             one.compensator = core::LoadCompensatorFile(
-                 DefaultConfigDir() + "/compensators/" +
-                 (st->compensator == "pd" ? "pd.yaml" : "srwnn_paper.yaml"));
+           } else if (const core::CompensatorKind* kind =
+                          core::FindCompensatorKind(st->compensator);
+                      kind != nullptr && *kind->default_file != '\0') {
+             one.compensator = core::LoadCompensatorFile(DefaultConfigDir() + "/compensators/" +
+                                                         kind->default_file);
            } else {
              throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
                                      st->node.config_file + " (" + LaneNames(o.scenario) +
                                      "); name one, or give --compensator-config FILE");
            }
-           const std::string type = core::CompensatorTypeName(one.compensator.type);
+           const std::string type = one.compensator.type;
            if (!st->compensator.empty() && st->compensator != type) {
              throw core::ConfigError("--compensator " + st->compensator +
                                      " does not match the lane's compensator (" + type + ")");

@@ -57,6 +57,10 @@ bool Compensator::RejectIfNotFinite(const ControlInput& input, ControlOutput& he
   return true;
 }
 
+void PdCompensator::ValidateParams(const Params& params, const std::string& prefix) {
+  params.Validate(JoinKey(prefix, "feedback"));
+}
+
 PdCompensator::PdCompensator(const FeedbackParams& params) : params_(params), error_(params) {
   params_.Validate();
 }
@@ -105,6 +109,10 @@ double TorqueProfileParams::TorqueAt(double t) const {
     t -= step_hold_s;
   }
   return 0.0;
+}
+
+void TorqueProfileCompensator::ValidateParams(const Params& params, const std::string& prefix) {
+  params.Validate(JoinKey(prefix, "torque_profile"));
 }
 
 TorqueProfileCompensator::TorqueProfileCompensator(const TorqueProfileParams& params)

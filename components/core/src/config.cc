@@ -3,258 +3,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
-#include <sstream>
 #include <vector>
 
+#include "stiction/core/config_readers.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/input_file.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::core {
-
-namespace {
-
-// Where each key of one file was found, so that a ValidationError raised later
-// by Validate() can be turned into "FILE:LINE: ...".
-struct FileContext {
-  std::string file;
-  std::map<std::string, int> line_of_key;
-  std::string fit_dir;  // where `fit:` names are looked up
-
-  [[noreturn]] void Fail(int line, const std::string& message) const {
-    throw ConfigError(file + ":" + std::to_string(line) + ": " + message);
-  }
-
-  [[noreturn]] void Rethrow(const ValidationError& error) const {
-    // Longest known prefix of the failing key gives the best line.
-    std::string key = error.key();
-    while (!key.empty()) {
-      const auto it = line_of_key.find(key);
-      if (it != line_of_key.end()) Fail(it->second, error.what());
-      const std::size_t cut = key.find_last_of(".[");
-      if (cut == std::string::npos) break;
-      key.resize(cut);
-    }
-    throw ConfigError(file + ": " + error.what());
-  }
-};
-
-int LineOf(const YAML::Node& node) { return node.Mark().line + 1; }
-
-std::string Quote(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "null";
-}
-
-// A YAML map read strictly: each key is taken at most once, and Finish()
-// rejects any key nobody took.
-class StrictMap {
- public:
-  StrictMap(const YAML::Node& node, FileContext& context, std::string path, int line)
-      : node_(node), context_(context), path_(std::move(path)) {
-    if (!node_.IsMap()) {
-      context_.Fail(line, (path_.empty() ? std::string("the file") : path_) +
-                              " must be a map of keys, found " + Quote(node_));
-    }
-    std::set<std::string> seen;
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.Scalar();
-      if (!seen.insert(key).second) {
-        context_.Fail(LineOf(entry.first), "duplicate key " + Key(key));
-      }
-    }
-  }
-
-  std::string Key(const std::string& key) const { return JoinKey(path_, key); }
-
-  bool Has(const std::string& key) const {
-    const YAML::Node& node = node_;
-    return static_cast<bool>(node[key]);
-  }
-
-  YAML::Node Take(const std::string& key) {
-    taken_.insert(key);
-    const YAML::Node& node = node_;
-    YAML::Node child = node[key];
-    if (child) context_.line_of_key[Key(key)] = LineOf(child);
-    return child;
-  }
-
-  YAML::Node Required(const std::string& key) {
-    YAML::Node child = Take(key);
-    if (!child || child.IsNull()) {
-      context_.Fail(LineOf(node_), "missing required key " + Key(key));
-    }
-    return child;
-  }
-
-  /// A nested map that must be present / that is present (check Has first).
-  StrictMap Section(const std::string& key) {
-    YAML::Node child = Required(key);
-    return StrictMap(child, context_, Key(key), LineOf(child));
-  }
-  StrictMap PresentSection(const std::string& key) {
-    YAML::Node child = Take(key);
-    return StrictMap(child, context_, Key(key), LineOf(child));
-  }
-
-  double Number(const std::string& key) { return ToNumber(key, Required(key)); }
-  double Number(const std::string& key, double fallback) {
-    YAML::Node child = Take(key);
-    return child ? ToNumber(key, child) : fallback;
-  }
-
-  std::int64_t Integer(const std::string& key, std::int64_t fallback) {
-    YAML::Node child = Take(key);
-    if (!child) return fallback;
-    const double value = ToNumber(key, child);
-    if (std::floor(value) != value || std::abs(value) > 9.0e15) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be an integer");
-    }
-    return static_cast<std::int64_t>(value);
-  }
-
-  bool Bool(const std::string& key, bool fallback) {
-    YAML::Node child = Take(key);
-    if (!child) return fallback;
-    bool value = false;
-    if (!child.IsScalar() || !YAML::convert<bool>::decode(child, value)) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be true or false");
-    }
-    return value;
-  }
-
-  std::string String(const std::string& key) { return ToString(key, Required(key)); }
-  std::string String(const std::string& key, const std::string& fallback) {
-    YAML::Node child = Take(key);
-    return child ? ToString(key, child) : fallback;
-  }
-
-  std::vector<double> Numbers(const std::string& key) {
-    YAML::Node child = Required(key);
-    if (!child.IsSequence()) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be a list of numbers");
-    }
-    std::vector<double> values;
-    for (std::size_t i = 0; i < child.size(); ++i) {
-      values.push_back(ToNumber(key + "[" + std::to_string(i) + "]", child[i]));
-    }
-    return values;
-  }
-
-  /// A list of numbers, or a list of lists flattened row-major (for per-node
-  /// arrays written as one row per input).
-  std::vector<double> Matrix(const std::string& key) {
-    YAML::Node child = Required(key);
-    if (!child.IsSequence()) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be a list of lists");
-    }
-    std::vector<double> values;
-    for (std::size_t i = 0; i < child.size(); ++i) {
-      const YAML::Node row = child[i];
-      const std::string row_key = key + "[" + std::to_string(i) + "]";
-      if (!row.IsSequence()) {
-        context_.Fail(LineOf(row), Key(row_key) + " = " + Quote(row) +
-                                       " must be a list (one value per product node)");
-      }
-      for (std::size_t j = 0; j < row.size(); ++j) {
-        values.push_back(ToNumber(row_key + "[" + std::to_string(j) + "]", row[j]));
-      }
-    }
-    return values;
-  }
-
-  template <typename Enum>
-  Enum Choice(const std::string& key, const std::vector<std::pair<const char*, Enum>>& options,
-              const Enum* fallback = nullptr) {
-    YAML::Node child = fallback ? Take(key) : Required(key);
-    if (!child) return *fallback;
-    const std::string value = ToString(key, child);
-    std::string names;
-    for (const auto& option : options) {
-      if (value == option.first) return option.second;
-      names += names.empty() ? option.first : std::string(", ") + option.first;
-    }
-    context_.Fail(LineOf(child), Key(key) + " = '" + value + "' must be one of: " + names);
-  }
-
-  void Finish() const {
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.Scalar();
-      if (taken_.count(key) == 0) {
-        context_.Fail(LineOf(entry.first), "unknown key " + Key(key));
-      }
-    }
-  }
-
-  FileContext& context() { return context_; }
-  const std::string& path() const { return path_; }
-
- private:
-  double ToNumber(const std::string& key, const YAML::Node& child) const {
-    double value = 0.0;
-    if (!child.IsScalar() || !YAML::convert<double>::decode(child, value)) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be a number");
-    }
-    // A quoted "1.5" (tag "!") or an explicit !!str is a string in YAML:
-    // refuse it rather than guess.
-    const std::string& tag = child.Tag();
-    if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
-      context_.Fail(LineOf(child),
-                    Key(key) + " = " + Quote(child) + " must be a number, not a quoted string");
-    }
-    context_.line_of_key[Key(key)] = LineOf(child);
-    return value;
-  }
-
-  std::string ToString(const std::string& key, const YAML::Node& child) const {
-    if (!child.IsScalar()) {
-      context_.Fail(LineOf(child), Key(key) + " = " + Quote(child) + " must be a string");
-    }
-    return child.Scalar();
-  }
-
-  YAML::Node node_;
-  FileContext& context_;
-  std::string path_;
-  std::set<std::string> taken_;
-};
-
-YAML::Node LoadYaml(const std::string& path) {
-  RequireRegularFileIfExists(path, "config");
-  std::ifstream stream(path);
-  if (!stream) {
-    throw ConfigError("cannot open config file '" + path + "': " + std::strerror(errno));
-  }
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  if (stream.bad()) {
-    throw ConfigError("cannot read config file '" + path + "': " + std::strerror(errno));
-  }
-  try {
-    YAML::Node root = YAML::Load(buffer.str());
-    if (!root || root.IsNull()) throw ConfigError(path + ": the file is empty");
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-}
-
-// ---- sections --------------------------------------------------------------
 
 FrictionParams ReadFriction(StrictMap map) {
   FrictionParams p;
@@ -277,6 +39,8 @@ FrictionParams ReadFriction(StrictMap map) {
   map.Finish();
   return p;
 }
+
+namespace {
 
 EncoderParams ReadEncoder(StrictMap map) {
   EncoderParams p;
@@ -302,68 +66,6 @@ JointParams ReadJoint(StrictMap map) {
   return p;
 }
 
-FeedbackParams ReadFeedback(StrictMap map) {
-  FeedbackParams p;
-  p.lambda_per_s = map.Number("lambda_per_s");
-  p.kv_nm_s_rad = map.Number("kv_nm_s_rad");
-  p.error_rate_filter_hz = map.Number("error_rate_filter_hz", 0.0);
-  map.Finish();
-  return p;
-}
-
-SrwnnNetworkParams ReadNetwork(StrictMap map) {
-  SrwnnNetworkParams p;
-  const YAML::Node inputs = map.Required("inputs");
-  if (!inputs.IsSequence()) {
-    map.context().Fail(LineOf(inputs),
-                       map.Key("inputs") + " = " + Quote(inputs) + " must be a list of signals");
-  }
-  std::string names;
-  for (const NetworkInputNameEntry& entry : kNetworkInputNames) {
-    names += names.empty() ? entry.name : std::string(", ") + entry.name;
-  }
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const std::string value = inputs[i].IsScalar() ? inputs[i].Scalar() : "";
-    const auto* entry =
-        std::find_if(kNetworkInputNames.begin(), kNetworkInputNames.end(),
-                     [&](const NetworkInputNameEntry& e) { return value == e.name; });
-    if (entry == kNetworkInputNames.end()) {
-      map.context().Fail(LineOf(inputs[i]), map.Key("inputs[" + std::to_string(i) + "]") + " = " +
-                                                Quote(inputs[i]) + " must be one of: " + names);
-    }
-    p.inputs.push_back(entry->input);
-  }
-  p.input_scale = map.Numbers("input_scale");
-  p.product_nodes = static_cast<int>(map.Integer("product_nodes", 2));
-  p.translation = map.Matrix("translation");
-  p.dilation = map.Matrix("dilation");
-  p.self_feedback = map.Matrix("self_feedback");
-  p.linear_terms = map.Bool("linear_terms", false);
-  map.Finish();
-  return p;
-}
-
-SrwnnAdaptationParams ReadAdaptation(StrictMap map) {
-  SrwnnAdaptationParams p;
-  p.learning_rate = map.Number("learning_rate");
-  p.initial_weight = map.Number("initial_weight", 0.0);
-  p.projection = map.Bool("projection", true);
-  p.weight_norm_bound = map.Number("weight_norm_bound", p.weight_norm_bound);
-  p.adapt_wavelets = map.Bool("adapt_wavelets", false);
-  p.wavelet_learning_rate = map.Number("wavelet_learning_rate", 0.0);
-  p.min_dilation = map.Number("min_dilation", p.min_dilation);
-  map.Finish();
-  return p;
-}
-
-RobustTermParams ReadRobust(StrictMap map) {
-  RobustTermParams p;
-  p.gain_nm = map.Number("gain_nm", 0.0);
-  p.boundary_layer_rad_s = map.Number("boundary_layer_rad_s", 0.0);
-  map.Finish();
-  return p;
-}
-
 // A friction file as `stiction fit` writes it: the model under `friction:` (the
 // keys of a joint file's friction section) and a `fit:` map of metadata
 // (standard errors, residuals, data files) that is consumed, not interpreted.
@@ -373,109 +75,6 @@ FrictionParams ReadFrictionFileRoot(StrictMap map) {
     const YAML::Node fit = map.Take("fit");
     if (!fit.IsMap()) map.context().Fail(LineOf(fit), "fit = " + Quote(fit) + " must be a map");
   }
-  map.Finish();
-  return p;
-}
-
-FrictionParams LoadFrictionWhole(const std::string& path) {
-  FileContext context{path, {}, {}};
-  const YAML::Node root = LoadYaml(path);
-  FrictionParams p = ReadFrictionFileRoot(StrictMap(root, context, "", 1));
-  try {
-    p.Validate("friction");
-  } catch (const ValidationError& e) {
-    context.Rethrow(e);
-  }
-  return p;
-}
-
-// The fitted friction file `path`, named by `key` at `line`, which must exist.
-[[noreturn]] void FailMissingFit(const FileContext& context, int line, const std::string& key,
-                                 const std::string& value, const std::string& path,
-                                 const std::string& where) {
-  throw MissingFitError(context.file + ":" + std::to_string(line) + ": " + key + " = '" + value +
-                            "': the fitted friction file " + path + " does not exist yet (" +
-                            where + ")",
-                        path);
-}
-
-// type: model. The friction is `fit` (a fitted.yaml in the fit directory),
-// `friction_file` (a fitted.yaml, relative to the file being read) or an
-// inline `friction:` map: exactly one of them.
-ModelCompensatorParams ReadModel(StrictMap& map, const FeedbackParams& feedback) {
-  ModelCompensatorParams p;
-  p.feedback = feedback;
-  p.inertia_kg_m2 = map.Number("inertia_kg_m2");
-  p.observer = map.Choice<FrictionObserverType>(
-      "observer",
-      {{"lugre", FrictionObserverType::kLuGre}, {"static", FrictionObserverType::kStatic}});
-  p.observer_substeps = static_cast<int>(map.Integer("observer_substeps", 10));
-  const std::vector<std::string> sources = {"fit", "friction_file", "friction"};
-  std::vector<std::string> given;
-  for (const std::string& key : sources) {
-    if (map.Has(key)) given.push_back(key);
-  }
-  if (given.size() != 1) {
-    const int line = given.empty() ? map.context().line_of_key[map.Key("inertia_kg_m2")]
-                                   : LineOf(map.Take(given.back()));
-    map.context().Fail(
-        line, map.Key("fit") + ", " + map.Key("friction_file") + " or " + map.Key("friction") +
-                  (given.empty() ? ": one of them is required" : ": give only one of them"));
-  }
-  if (given.front() == "friction") {
-    p.friction = ReadFriction(map.PresentSection("friction"));
-    return p;
-  }
-  const std::string key = given.front();
-  const std::string value = map.String(key);
-  const int line = map.context().line_of_key[map.Key(key)];
-  if (key == "fit") {
-    const std::string& dir = map.context().fit_dir;
-    p.friction_file = (std::filesystem::path(dir) / value).string();
-    if (!std::filesystem::exists(p.friction_file)) {
-      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
-                     "fit directory " + dir);
-    }
-  } else {
-    p.friction_file = ResolveRelativeTo(map.context().file, value);
-    if (!std::filesystem::exists(p.friction_file)) {
-      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
-                     "relative to " + map.context().file);
-    }
-  }
-  p.friction = LoadFrictionWhole(p.friction_file);
-  return p;
-}
-
-CompensatorParams ReadCompensator(StrictMap map) {
-  CompensatorParams p;
-  p.type =
-      map.Choice<CompensatorType>("type", {{"pd", CompensatorType::kPd},
-                                           {"srwnn", CompensatorType::kSrwnn},
-                                           {"model", CompensatorType::kModel},
-                                           {"torque-profile", CompensatorType::kTorqueProfile}});
-  if (p.type == CompensatorType::kTorqueProfile) {  // open loop: no feedback section
-    StrictMap profile = map.Section("torque_profile");
-    p.torque_profile.peak_torque_nm = profile.Number("peak_torque_nm");
-    p.torque_profile.ramp_rate_nm_s = profile.Number("ramp_rate_nm_s");
-    p.torque_profile.step_torque_nm = profile.Number("step_torque_nm");
-    p.torque_profile.step_hold_s = profile.Number("step_hold_s");
-    p.torque_profile.rest_s = profile.Number("rest_s");
-    profile.Finish();
-    map.Finish();
-    return p;
-  }
-  const FeedbackParams feedback = ReadFeedback(map.Section("feedback"));
-  p.feedback = feedback;
-  if (p.type == CompensatorType::kSrwnn) {
-    p.srwnn.feedback = feedback;
-    p.srwnn.network = ReadNetwork(map.Section("network"));
-    p.srwnn.adaptation = ReadAdaptation(map.Section("adaptation"));
-    if (map.Has("robust")) {
-      p.srwnn.robust = ReadRobust(map.PresentSection("robust"));
-    }
-  }
-  if (p.type == CompensatorType::kModel) p.model = ReadModel(map, feedback);
   map.Finish();
   return p;
 }
@@ -605,25 +204,9 @@ DriftEvent ReadDrift(StrictMap map) {
   return d;
 }
 
-template <typename T, typename Reader>
-T LoadWhole(const std::string& path, const ConfigOptions& options, Reader reader,
-            const std::string& prefix_for_validate, bool validate) {
-  FileContext context{path, {}, options.fit_dir};
-  const YAML::Node root = LoadYaml(path);
-  T params = reader(StrictMap(root, context, "", 1));
-  if (validate) {
-    try {
-      params.Validate(prefix_for_validate);
-    } catch (const ValidationError& e) {
-      context.Rethrow(e);
-    }
-  }
-  return params;
-}
-
 // Loads a file a scenario refers to; its errors also name the scenario and key.
 template <typename Load>
-auto LoadReferenced(const FileContext& context, int line, const std::string& key, Load load) {
+auto LoadReferenced(const YamlFileContext& context, int line, const std::string& key, Load load) {
   const std::string where = context.file + ":" + std::to_string(line) + ": " + key + ": ";
   try {
     return load();
@@ -652,16 +235,18 @@ std::string ResolveRelativeTo(const std::string& base_file, const std::string& r
 }
 
 JointParams LoadJointFile(const std::string& path) {
-  return LoadWhole<JointParams>(path, ConfigOptions{}, ReadJoint, "", true);
+  return ReadYamlFile<JointParams>(path, "", ReadJoint);
 }
 
-FrictionParams LoadFrictionFile(const std::string& path) { return LoadFrictionWhole(path); }
+FrictionParams LoadFrictionFile(const std::string& path) {
+  return ReadYamlFile<FrictionParams>(path, "", ReadFrictionFileRoot, "friction");
+}
 
 namespace {
 
 // `joint:` of a scenario or of a lane (`key`): a joint file relative to the
 // scenario `path`, or an inline map.
-JointParams ReadJointReference(FileContext& context, const YAML::Node& joint,
+JointParams ReadJointReference(YamlFileContext& context, const YAML::Node& joint,
                                const std::string& key, const std::string& path) {
   if (joint.IsScalar()) {
     return LoadReferenced(context, LineOf(joint), key,
@@ -673,12 +258,12 @@ JointParams ReadJointReference(FileContext& context, const YAML::Node& joint,
 }  // namespace
 
 CompensatorParams LoadCompensatorFile(const std::string& path, const ConfigOptions& options) {
-  return LoadWhole<CompensatorParams>(path, options, ReadCompensator, "", true);
+  return ReadYamlFile<CompensatorParams>(path, options.fit_dir, ReadCompensator);
 }
 
 ScenarioParams LoadScenarioFile(const std::string& path, const ConfigOptions& options,
                                 std::vector<LeftOutLane>* left_out) {
-  FileContext context{path, {}, options.fit_dir};
+  YamlFileContext context{path, {}, options.fit_dir};
   const YAML::Node root = LoadYaml(path);
   StrictMap map(root, context, "", 1);
   ScenarioParams s;

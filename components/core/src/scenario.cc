@@ -62,12 +62,11 @@ void ScenarioParams::Validate() const {
     if (lanes[i].name.empty()) {
       throw ValidationError(key + ".name", key + ".name must not be empty");
     }
-    if (lanes[i].compensator.type == CompensatorType::kTorqueProfile &&
-        duration_s < lanes[i].compensator.torque_profile.Duration() - 0.5 * servo_period_s) {
-      throw ValidationError("duration_s",
-                            "duration_s = " + FormatValue(duration_s) + " must be >= " + key +
-                                "'s torque profile duration " +
-                                FormatValue(lanes[i].compensator.torque_profile.Duration()) + " s");
+    const TorqueProfileParams* profile = lanes[i].compensator.Find<TorqueProfileCompensator>();
+    if (profile != nullptr && duration_s < profile->Duration() - 0.5 * servo_period_s) {
+      throw ValidationError("duration_s", "duration_s = " + FormatValue(duration_s) +
+                                              " must be >= " + key + "'s torque profile duration " +
+                                              FormatValue(profile->Duration()) + " s");
     }
     // The name becomes <out>/<name>.csv and a DDS partition: keep it a plain file name.
     const std::string& lane_name = lanes[i].name;

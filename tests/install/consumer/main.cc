@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/compensator_factory.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
 #include "stiction/core/friction.h"
 #include "stiction/core/scenario.h"

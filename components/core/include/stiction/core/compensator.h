@@ -90,7 +90,7 @@ class Compensator {
   virtual ~Compensator() = default;
   virtual ControlOutput Update(const ControlInput& input, double servo_period_s) = 0;
   virtual void Reset() = 0;
-  /// "pd", "srwnn", "model".
+  /// The registered name of its kind ("pd", "srwnn", ...; compensator_registry.h).
   virtual const char* type() const = 0;
   std::uint64_t rejected_inputs() const { return rejected_inputs_; }
 
@@ -105,10 +105,15 @@ class Compensator {
 /// PD-type baseline τ = kv·r, r = ė + Λe.
 class PdCompensator final : public Compensator {
  public:
+  static constexpr const char* kType = "pd";
+  using Params = FeedbackParams;
+  /// Validates `params` as the `feedback:` section under `prefix`.
+  static void ValidateParams(const Params& params, const std::string& prefix);
+
   explicit PdCompensator(const FeedbackParams& params);
   ControlOutput Update(const ControlInput& input, double servo_period_s) override;
   void Reset() override;
-  const char* type() const override { return "pd"; }
+  const char* type() const override { return kType; }
 
  private:
   FeedbackParams params_;
@@ -138,10 +143,15 @@ struct TorqueProfileParams {
 /// cycle count is the time): τ(k) = profile(k·Ts). Reports e = θd − θm.
 class TorqueProfileCompensator final : public Compensator {
  public:
+  static constexpr const char* kType = "torque-profile";
+  using Params = TorqueProfileParams;
+  /// Validates `params` as the `torque_profile:` section under `prefix`.
+  static void ValidateParams(const Params& params, const std::string& prefix);
+
   explicit TorqueProfileCompensator(const TorqueProfileParams& params);
   ControlOutput Update(const ControlInput& input, double servo_period_s) override;
   void Reset() override;
-  const char* type() const override { return "torque-profile"; }
+  const char* type() const override { return kType; }
 
  private:
   TorqueProfileParams params_;

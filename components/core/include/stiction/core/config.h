@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/compensator_factory.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/scenario.h"

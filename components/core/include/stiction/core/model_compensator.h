@@ -55,7 +55,12 @@ class ModelCompensator final : public Compensator {
   explicit ModelCompensator(const ModelCompensatorParams& params);
   ControlOutput Update(const ControlInput& input, double servo_period_s) override;
   void Reset() override;
-  const char* type() const override { return "model"; }
+  static constexpr const char* kType = "model";
+  using Params = ModelCompensatorParams;
+  static void ValidateParams(const Params& params, const std::string& prefix) {
+    params.Validate(prefix);
+  }
+  const char* type() const override { return kType; }
   const ModelCompensatorParams& params() const { return params_; }
   /// The observer's bristle estimate ẑ [rad] (0 for the static observer).
   double bristle_estimate_rad() const;

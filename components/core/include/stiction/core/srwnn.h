@@ -141,7 +141,12 @@ class SrwnnCompensator final : public Compensator {
   explicit SrwnnCompensator(const SrwnnParams& params);
   ControlOutput Update(const ControlInput& input, double servo_period_s) override;
   void Reset() override;
-  const char* type() const override { return "srwnn"; }
+  static constexpr const char* kType = "srwnn";
+  using Params = SrwnnParams;
+  static void ValidateParams(const Params& params, const std::string& prefix) {
+    params.Validate(prefix);
+  }
+  const char* type() const override { return kType; }
   const SrwnnNetwork& network() const { return network_; }
 
  private:

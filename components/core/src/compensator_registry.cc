@@ -1,0 +1,64 @@
+#include "stiction/core/compensator_registry.h"
+
+#include <algorithm>
+
+#include "stiction/core/config_readers.h"
+
+namespace stiction::core {
+
+// Each kind's reader, in src/compensators/<kind>_config.cc.
+CompensatorKind PdKind();
+CompensatorKind PdCoulombKind();
+CompensatorKind ModelKind();
+CompensatorKind SrwnnKind();
+CompensatorKind TorqueProfileKind();
+
+const std::vector<CompensatorKind>& RegisteredCompensators() {
+  static const std::vector<CompensatorKind> kinds = {
+      PdKind(), PdCoulombKind(), ModelKind(), SrwnnKind(), TorqueProfileKind(),
+  };
+  return kinds;
+}
+
+const CompensatorKind* FindCompensatorKind(const std::string& name) {
+  const std::vector<CompensatorKind>& kinds = RegisteredCompensators();
+  const auto it = std::find_if(kinds.begin(), kinds.end(),
+                               [&](const CompensatorKind& kind) { return name == kind.name; });
+  return it == kinds.end() ? nullptr : &*it;
+}
+
+std::string CompensatorNames(bool feedback_control_only) {
+  std::string names;
+  for (const CompensatorKind& kind : RegisteredCompensators()) {
+    if (feedback_control_only && !kind.feedback_control) continue;
+    names += (names.empty() ? "" : ", ") + std::string(kind.name);
+  }
+  return names;
+}
+
+void CompensatorParams::Validate(const std::string& prefix) const {
+  if (settings == nullptr) {
+    throw ValidationError(JoinKey(prefix, "type"),
+                          JoinKey(prefix, "type") + ": no compensator is configured");
+  }
+  settings->Validate(prefix);
+}
+
+std::unique_ptr<Compensator> MakeCompensator(const CompensatorParams& params) {
+  params.Validate();
+  return params.settings->Make();
+}
+
+CompensatorParams ReadCompensator(StrictMap map) {
+  const std::string type = map.String("type");
+  const CompensatorKind* kind = FindCompensatorKind(type);
+  if (kind == nullptr) {
+    map.context().Fail(map.context().line_of_key[map.Key("type")],
+                       map.Key("type") + " = '" + type + "' must be one of: " + CompensatorNames());
+  }
+  CompensatorParams params = kind->read(map);
+  map.Finish();
+  return params;
+}
+
+}  // namespace stiction::core

@@ -1,0 +1,81 @@
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stiction/core/config.h"
+#include "stiction/core/config_readers.h"
+#include "stiction/core/model_compensator.h"
+
+namespace stiction::core {
+
+namespace {
+
+// The fitted friction file `path`, named by `key` at `line`, which must exist.
+[[noreturn]] void FailMissingFit(const YamlFileContext& context, int line, const std::string& key,
+                                 const std::string& value, const std::string& path,
+                                 const std::string& where) {
+  throw MissingFitError(context.file + ":" + std::to_string(line) + ": " + key + " = '" + value +
+                            "': the fitted friction file " + path + " does not exist yet (" +
+                            where + ")",
+                        path);
+}
+
+// type: model. The friction is `fit` (a fitted.yaml in the fit directory),
+// `friction_file` (a fitted.yaml, relative to the file being read) or an
+// inline `friction:` map: exactly one of them.
+ModelCompensatorParams ReadModel(StrictMap& map) {
+  ModelCompensatorParams p;
+  p.feedback = ReadFeedback(map.Section("feedback"));
+  p.inertia_kg_m2 = map.Number("inertia_kg_m2");
+  p.observer = map.Choice<FrictionObserverType>(
+      "observer",
+      {{"lugre", FrictionObserverType::kLuGre}, {"static", FrictionObserverType::kStatic}});
+  p.observer_substeps = static_cast<int>(map.Integer("observer_substeps", 10));
+  const std::vector<std::string> sources = {"fit", "friction_file", "friction"};
+  std::vector<std::string> given;
+  for (const std::string& key : sources) {
+    if (map.Has(key)) given.push_back(key);
+  }
+  if (given.size() != 1) {
+    const int line = given.empty() ? map.context().line_of_key[map.Key("inertia_kg_m2")]
+                                   : LineOf(map.Take(given.back()));
+    map.context().Fail(
+        line, map.Key("fit") + ", " + map.Key("friction_file") + " or " + map.Key("friction") +
+                  (given.empty() ? ": one of them is required" : ": give only one of them"));
+  }
+  if (given.front() == "friction") {
+    p.friction = ReadFriction(map.PresentSection("friction"));
+    return p;
+  }
+  const std::string key = given.front();
+  const std::string value = map.String(key);
+  const int line = map.context().line_of_key[map.Key(key)];
+  if (key == "fit") {
+    const std::string& dir = map.context().fit_dir;
+    p.friction_file = (std::filesystem::path(dir) / value).string();
+    if (!std::filesystem::exists(p.friction_file)) {
+      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
+                     "fit directory " + dir);
+    }
+  } else {
+    p.friction_file = ResolveRelativeTo(map.context().file, value);
+    if (!std::filesystem::exists(p.friction_file)) {
+      FailMissingFit(map.context(), line, map.Key(key), value, p.friction_file,
+                     "relative to " + map.context().file);
+    }
+  }
+  p.friction = LoadFrictionFile(p.friction_file);
+  return p;
+}
+
+}  // namespace
+
+CompensatorKind ModelKind() {
+  return {ModelCompensator::kType,
+          "fitted friction model: tau = kv*r + M_hat*theta_d_ddot + F_hat (LuGre or static "
+          "observer on theta_d_dot)",
+          true, "",
+          [](StrictMap& map) { return CompensatorParams::Of<ModelCompensator>(ReadModel(map)); }};
+}
+
+}  // namespace stiction::core

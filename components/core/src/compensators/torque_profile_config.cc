@@ -1,0 +1,22 @@
+#include "stiction/core/compensator.h"
+#include "stiction/core/config_readers.h"
+
+namespace stiction::core {
+
+CompensatorKind TorqueProfileKind() {
+  return {TorqueProfileCompensator::kType,
+          "open-loop presliding torque profile (identification; no feedback)", false, "",
+          [](StrictMap& map) {
+            StrictMap profile = map.Section("torque_profile");
+            TorqueProfileParams p;
+            p.peak_torque_nm = profile.Number("peak_torque_nm");
+            p.ramp_rate_nm_s = profile.Number("ramp_rate_nm_s");
+            p.step_torque_nm = profile.Number("step_torque_nm");
+            p.step_hold_s = profile.Number("step_hold_s");
+            p.rest_s = profile.Number("rest_s");
+            profile.Finish();
+            return CompensatorParams::Of<TorqueProfileCompensator>(p);
+          }};
+}
+
+}  // namespace stiction::core
