@@ -7,6 +7,9 @@ add_library(stiction_cli
   src/fit_dir.cc
   src/fit_plots.cc
   src/suite.cc
+  src/suite_plan.cc
+  src/suite_report.cc
+  src/transport.cc
   src/dds_compare.cc
   src/process_group.cc
   src/node_commands.cc

@@ -171,6 +171,17 @@ TEST_F(Config, RejectsUnknownKeyInScenarioLane) {
   EXPECT_EQ(ScenarioError(path), path + ":11: unknown key lanes[0].colour");
 }
 
+// A misspelt required key is named as the unknown key it is, with the one it
+// was probably meant to be, rather than as the required key that is missing.
+TEST_F(Config, NamesAMisspeltRequiredKeyAndWhatItMeant) {
+  const std::string path =
+      Write("c.yaml", "type: pd\nfeedback:\n  lambda_per_s: 5.0\n  kv_nm_s_rd: 40.0\n");
+  EXPECT_EQ(CompensatorError(path),
+            path + ":4: unknown key feedback.kv_nm_s_rd (did you mean kv_nm_s_rad?)");
+  const std::string far = Write("d.yaml", "type: pd\nfeedback:\n  lambda_per_s: 5.0\n  gain: 40\n");
+  EXPECT_EQ(CompensatorError(far), far + ":3: missing required key feedback.kv_nm_s_rad");
+}
+
 TEST_F(Config, RejectsKeyThatDoesNotApplyToTheType) {
   // A pd compensator has no network: a leftover section is an error, not ignored.
   const std::string path = Write("c.yaml",

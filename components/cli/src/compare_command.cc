@@ -33,8 +33,7 @@ std::vector<core::LaneResult> RunInProcess(const core::ScenarioParams& scenario,
     const core::LaneSpec& lane = scenario.lanes[i];
     if (options.on_lane_start) options.on_lane_start(i);
     log.debug("scenario {}: lane {}/{} '{}' ({}), {} s simulated", scenario.name, i + 1,
-              scenario.lanes.size(), lane.name, lane.compensator.type,
-              scenario.duration_s);
+              scenario.lanes.size(), lane.name, lane.compensator.type, scenario.duration_s);
     LaneCsvWriter csv(out_dir + "/" + lane.name + ".csv");
     core::RunOptions run;
     run.clock = &SteadyClockNs;
@@ -57,11 +56,11 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
                         const std::string& out_dir, spdlog::logger& log) {
   std::vector<core::LaneResult> results;
   DdsRunResult dds_run;
-  if (options.transport == "inproc") {
+  if (options.transport == Transport::kInProcess) {
     results = RunInProcess(scenario, options, out_dir, log);
   } else {
     DdsRunOptions dds;
-    dds.realtime = options.transport == "dds-realtime";
+    dds.realtime = options.transport == Transport::kDdsRealtime;
     dds.domain_id = options.domain_id;
     dds.topic_suffix = options.topic_suffix;
     dds.timeout_s = options.timeout_s;
@@ -78,10 +77,10 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
     dds.lanes_per_process = options.lanes_per_process;
     dds_run = RunLanesOverDds(scenario, dds, out_dir, log);
     results = dds_run.lanes;
-    log.info("{}: {} lanes in {:.2f} s wall", options.transport, results.size(),
+    log.info("{}: {} lanes in {:.2f} s wall", TransportName(options.transport), results.size(),
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  Report report = BuildReport(scenario, options.transport, results);
+  Report report = BuildReport(scenario, TransportName(options.transport), results);
   report.processes = dds_run.processes;
   for (std::size_t i = 0; i < dds_run.transport.size() && i < report.lanes.size(); ++i) {
     report.lanes[i].has_transport = true;
@@ -122,11 +121,10 @@ void RunCompare(const CompareOptions& options, spdlog::logger& log) {
   run.record_wire = options.record_wire;
   run.fit_dir = AbsoluteFitDir(config);
   run.on_lane_start = [&](std::size_t i) {
-    if (options.transport != "inproc") return;
+    if (IsDds(options.transport)) return;
     const core::LaneSpec& lane = scenario.lanes[i];
     log.info("scenario {}: lane {}/{} '{}' ({}), {} s simulated", scenario.name, i + 1,
-             scenario.lanes.size(), lane.name, lane.compensator.type,
-             scenario.duration_s);
+             scenario.lanes.size(), lane.name, lane.compensator.type, scenario.duration_s);
   };
   run.on_lane_done = [&](std::size_t i, double wall_s) {
     log.info("lane '{}' done in {:.3f} s wall ({:.0f}× real time, CSV included)",
@@ -165,9 +163,9 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--transport", options->transport,
                   "inproc (one process) | dds-lockstep | dds-realtime (one process per "
                   "participant); with --suite each entry says its own")
-      ->check(CLI::IsMember({"inproc", "dds-lockstep", "dds-realtime"}))
+      ->transform(TransportOption())
       ->excludes(suite_opt)
-      ->capture_default_str();
+      ->default_str(TransportName(Transport::kInProcess));
   CLI::Option* domain_opt =
       cmd->add_option("--domain", options->domain_id, "DDS domain id for the dds transports")
           ->check(CLI::Range(0, 232))

@@ -146,9 +146,10 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
         "--max-speed-rad-s, --max-torque-nm and --duration-s shape the --plan: give --plan");
   }
   const bool all = options.experiment == "all";
-  if (options.transport != "inproc" && options.transport != "dds-lockstep") {
-    throw core::ConfigError("--transport " + options.transport +
-                            " must be one of: inproc, dds-lockstep");
+  if (options.transport == Transport::kDdsRealtime) {
+    throw core::ConfigError(
+        "--transport dds-realtime: an excitation must record every cycle; "
+        "use inproc or dds-lockstep");
   }
   const std::string dir = options.experiments_dir.empty()
                               ? DefaultConfigDir() + "/scenarios/identification"
@@ -179,13 +180,13 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
                             " must be one of: velocity-sweep, presliding, trajectory, all");
   }
   CreateDirectory(options.out_dir);
-  log.info("excite {} ({}) from {} into {}", options.experiment, options.transport, dir,
-           options.out_dir);
+  log.info("excite {} ({}) from {} into {}", options.experiment, TransportName(options.transport),
+           dir, options.out_dir);
   for (const auto& [experiment, scenario] : runs) {
     const std::string csv_path = options.out_dir + "/" + experiment->file + ".csv";
     log.info("{}: {:.1f} s simulated ({})", experiment->name, scenario.duration_s,
              scenario.source_file);
-    if (options.transport == "inproc") {
+    if (options.transport == Transport::kInProcess) {
       ExciteInProcess(scenario, csv_path);
     } else {
       ExciteOverDds(options, scenario.source_file, experiment->file, csv_path, log);
@@ -363,8 +364,8 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--transport", options->transport,
                   "inproc | dds-lockstep (recorder + joint + controller processes; the CSVs are "
                   "what the recorder saw)")
-      ->check(CLI::IsMember({"inproc", "dds-lockstep"}))
-      ->capture_default_str();
+      ->transform(TransportOption({Transport::kInProcess, Transport::kDdsLockstep}))
+      ->default_str(TransportName(Transport::kInProcess));
   cmd->add_option("--domain", options->domain_id, "DDS domain id for dds-lockstep")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();

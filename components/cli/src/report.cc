@@ -43,6 +43,22 @@ std::string FormatFixed(double value, int digits) {
   return buffer;
 }
 
+std::string FormatGeneral(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+std::string TransportSummary(const LaneReport& lane) {
+  const LaneTransport& t = lane.transport;
+  return lane.name + ": cycles " + std::to_string(t.cycles) + ", applied " +
+         std::to_string(t.applied) + ", late " + std::to_string(t.late) + ", missing " +
+         std::to_string(t.missing) + ", rejected " + std::to_string(t.rejected) +
+         ", late wake-ups " + std::to_string(t.late_wakeups) + " (max " +
+         FormatFixed(t.max_wakeup_lateness_us, 0) + " us), safe-state entries " +
+         std::to_string(t.safe_state_entries);
+}
+
 namespace {
 
 bool SameJointAndTrajectory(const core::LaneSpec& a, const core::LaneSpec& b) {

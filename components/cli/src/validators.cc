@@ -25,4 +25,24 @@ const CLI::Validator& PositiveNumber() {
   return validator;
 }
 
+CLI::Validator TransportOption(const std::vector<Transport>& allowed) {
+  std::string list;
+  for (Transport transport : allowed) {
+    list += (list.empty() ? "{" : ",") + std::string(TransportName(transport));
+  }
+  list += "}";
+  // The option holds the enum: the name becomes its number for CLI11.
+  return CLI::Validator(
+      [allowed, list](std::string& text) -> std::string {
+        for (Transport transport : allowed) {
+          if (text == TransportName(transport)) {
+            text = std::to_string(static_cast<int>(transport));
+            return "";
+          }
+        }
+        return text + " not in " + list;
+      },
+      list);
+}
+
 }  // namespace stiction::cli

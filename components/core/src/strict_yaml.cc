@@ -1,5 +1,6 @@
 #include "stiction/core/strict_yaml.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -86,12 +87,40 @@ YAML::Node StrictMap::Take(const std::string& key) {
   return child;
 }
 
+namespace {
+
+// Edit distance of two short keys (insertions, deletions, substitutions).
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 YAML::Node StrictMap::Required(const std::string& key) {
   YAML::Node child = Take(key);
-  if (!child || child.IsNull()) {
-    context_.Fail(LineOf(node_), "missing required key " + Key(key));
+  if (child && !child.IsNull()) return child;
+  if (!child) {
+    // A misspelt key is the likelier mistake: name it rather than the missing one.
+    for (const auto& entry : node_) {
+      const std::string other = entry.first.Scalar();
+      if (taken_.count(other) == 0 && EditDistance(other, key) <= 2) {
+        context_.Fail(LineOf(entry.first),
+                      "unknown key " + Key(other) + " (did you mean " + key + "?)");
+      }
+    }
   }
-  return child;
+  context_.Fail(LineOf(node_), "missing required key " + Key(key));
 }
 
 StrictMap StrictMap::Section(const std::string& key) {

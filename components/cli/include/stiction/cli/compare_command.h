@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "stiction/cli/transport.h"
 #include "stiction/dds/fault_injection.h"
 
 namespace stiction::cli {
@@ -13,7 +14,7 @@ namespace stiction::cli {
 struct CompareOptions {
   std::string scenario_file;
   std::string out_dir{"out"};
-  std::string transport{"inproc"};  // inproc | dds-lockstep | dds-realtime
+  Transport transport{Transport::kInProcess};
   std::uint32_t domain_id{0};
   double timeout_s{0.0};
   int rt_priority{-1};  // see DdsRunOptions

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "stiction/cli/transport.h"
 #include "stiction/identification/fit.h"
 
 namespace stiction::cli {
@@ -19,7 +20,7 @@ struct ExciteOptions {
   std::string joint_file;  // replaces the scenarios' joint; empty: theirs
   std::string out_dir{"out/identification"};
   std::uint64_t seed{1};
-  std::string transport{"inproc"};  // inproc | dds-lockstep
+  Transport transport{Transport::kInProcess};  // not dds-realtime
   std::uint32_t domain_id{0};
   double timeout_s{0.0};  // bound per DDS run [s wall]; 0: derived from the duration
   std::string fit_dir;    // --fit-dir, for experiment scenarios whose lanes name fits

@@ -55,6 +55,12 @@ Report BuildReport(const core::ScenarioParams& scenario, const std::string& tran
 /// as 4 significant digits in scientific notation, torques fixed; "—" for NaN.
 std::string FormatScientific(double value);
 std::string FormatFixed(double value, int digits);
+/// Shortest general form, 6 significant digits ("%g"): 0.05, 2, 1e-06. For
+/// values named in text (file names, descriptions, gnuplot scripts).
+std::string FormatGeneral(double value);
+/// One lane's trip over the wire in one line: "LANE: cycles N, applied A, late
+/// L, missing M, rejected R, late wake-ups W (max U us), safe-state entries S".
+std::string TransportSummary(const LaneReport& lane);
 
 std::string ReportJson(const Report& report);
 /// The Markdown table printed by `stiction compare` (and the body of report.md).

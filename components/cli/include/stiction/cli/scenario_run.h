@@ -8,6 +8,7 @@
 #include <string>
 
 #include "stiction/cli/report.h"
+#include "stiction/cli/transport.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/fault_injection.h"
 
@@ -15,11 +16,11 @@ namespace stiction::cli {
 
 /// How one scenario is run by `stiction compare` (and each entry of the suite).
 struct ScenarioRunOptions {
-  std::string transport{"inproc"};  // inproc | dds-lockstep | dds-realtime
-  std::uint32_t domain_id{0};       // DDS transports only
-  std::string topic_suffix;         // DDS transports only
-  double timeout_s{0.0};            // DDS transports only; 0: derived from the duration
-  int drop_data_percent{0};         // DDS transports: injected DATA loss on UDP, see DdsRunOptions
+  Transport transport{Transport::kInProcess};
+  std::uint32_t domain_id{0};  // DDS transports only
+  std::string topic_suffix;    // DDS transports only
+  double timeout_s{0.0};       // DDS transports only; 0: derived from the duration
+  int drop_data_percent{0};    // DDS transports: injected DATA loss on UDP, see DdsRunOptions
   int rt_priority{-1};  // SCHED_FIFO priority of the nodes; -1: automatic (see DdsRunOptions)
   dds::StallInjection joint_stall;    // DDS transports: see DdsRunOptions
   dds::StallInjection control_stall;  // DDS transports: see DdsRunOptions

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "stiction/cli/transport.h"
+
 namespace stiction::cli {
 
 /// Exit codes of `stiction` (documented in the README):
@@ -19,6 +21,12 @@ constexpr int kExitUsage = 2;    // bad command line, configuration or data
 /// number" / "-20 must be > 0" (CLI11's own PositiveNumber reports a range up
 /// to DBL_MAX, printed in full).
 const CLI::Validator& PositiveNumber();
+
+/// CLI11 transform of a --transport option into its enum: one of `allowed`
+/// by name (the help lists them), anything else refused with the list.
+CLI::Validator TransportOption(const std::vector<Transport>& allowed = {Transport::kInProcess,
+                                                                        Transport::kDdsLockstep,
+                                                                        Transport::kDdsRealtime});
 
 /// One `stiction <name>` subcommand: its CLI11 app (options bound to state the
 /// run function owns) and what runs when it is selected. `run` returns an exit
