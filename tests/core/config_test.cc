@@ -457,6 +457,86 @@ TEST_F(Config, RejectsZeroDilation) {
   EXPECT_EQ(CompensatorError(path), path + ":10: network.dilation[1][1] = 0 must be > 0");
 }
 
+// ---- SRWNN input scaling ----------------------------------------------------
+
+// kSrwnn with self-scaling inputs: lines 7–9 are the scaling keys.
+std::string RunningPeakSrwnn() {
+  return Replace(kSrwnn, "  input_scale: [0.005, 0.05]\n",
+                 "  input_scaling: running-peak\n"          // 7
+                 "  input_scale_floor: [1.0e-6, 1.0e-4]\n"  // 8
+                 "  input_scale_memory_s: 20.0\n");         // 9
+}
+
+TEST_F(Config, ReadsRunningPeakInputScaling) {
+  const CompensatorParams p = LoadCompensatorFile(Write("c.yaml", RunningPeakSrwnn()));
+  EXPECT_EQ(p.srwnn.network.input_scaling, InputScaling::kRunningPeak);
+  EXPECT_EQ(p.srwnn.network.input_scale_floor, (std::vector<double>{1e-6, 1e-4}));
+  EXPECT_DOUBLE_EQ(p.srwnn.network.input_scale_memory_s, 20.0);
+  EXPECT_TRUE(p.srwnn.network.input_scale.empty());
+  // Without the key the scaling is the fixed one (the files written before it).
+  const CompensatorParams fixed = LoadCompensatorFile(Write("f.yaml", kSrwnn));
+  EXPECT_EQ(fixed.srwnn.network.input_scaling, InputScaling::kFixed);
+  EXPECT_EQ(fixed.srwnn.network.input_scale, (std::vector<double>{0.005, 0.05}));
+}
+
+TEST_F(Config, RejectsUnknownInputScaling) {
+  const std::string path =
+      Write("c.yaml", Replace(RunningPeakSrwnn(), "running-peak", "running-max"));
+  EXPECT_EQ(CompensatorError(path), path +
+                                        ":7: network.input_scaling = 'running-max' must be one "
+                                        "of: fixed, running-peak");
+}
+
+TEST_F(Config, RejectsFixedScaleUnderRunningPeak) {
+  const std::string path = Write(
+      "c.yaml", Replace(RunningPeakSrwnn(), "  input_scale_memory_s: 20.0\n",
+                        "  input_scale_memory_s: 20.0\n  input_scale: [0.005, 0.05]\n"));  // 10
+  EXPECT_EQ(CompensatorError(path),
+            path +
+                ":10: network.input_scale is for network.input_scaling = fixed only (here "
+                "it is running-peak)");
+}
+
+TEST_F(Config, RejectsRunningPeakKeysUnderFixedScale) {
+  const std::string path = Write("c.yaml", Replace(kSrwnn, "  product_nodes: 2\n",
+                                                   "  input_scale_memory_s: 20.0\n"  // 8
+                                                   "  product_nodes: 2\n"));
+  EXPECT_EQ(CompensatorError(path),
+            path +
+                ":8: network.input_scale_memory_s is for network.input_scaling = "
+                "running-peak only (here it is fixed)");
+}
+
+TEST_F(Config, RejectsRunningPeakWithoutItsKeys) {
+  const std::string no_memory =
+      Write("m.yaml", Replace(RunningPeakSrwnn(), "  input_scale_memory_s: 20.0\n", ""));
+  EXPECT_EQ(CompensatorError(no_memory),
+            no_memory + ":6: missing required key network.input_scale_memory_s");
+  const std::string no_floor =
+      Write("f.yaml", Replace(RunningPeakSrwnn(), "  input_scale_floor: [1.0e-6, 1.0e-4]\n", ""));
+  EXPECT_EQ(CompensatorError(no_floor),
+            no_floor + ":6: missing required key network.input_scale_floor");
+}
+
+TEST_F(Config, RejectsBadInputScaleFloorAndMemory) {
+  const std::string size =
+      Write("s.yaml", Replace(RunningPeakSrwnn(), "[1.0e-6, 1.0e-4]", "[1.0e-6]"));
+  EXPECT_EQ(CompensatorError(size),
+            size + ":8: network.input_scale_floor has 1 values, must have 2 (one per input)");
+  const std::string zero =
+      Write("z.yaml", Replace(RunningPeakSrwnn(), "[1.0e-6, 1.0e-4]", "[1.0e-6, 0]"));
+  EXPECT_EQ(CompensatorError(zero), zero + ":8: network.input_scale_floor[1] = 0 must be > 0");
+  const std::string memory =
+      Write("t.yaml",
+            Replace(RunningPeakSrwnn(), "input_scale_memory_s: 20.0", "input_scale_memory_s: -1"));
+  EXPECT_EQ(CompensatorError(memory), memory + ":9: network.input_scale_memory_s = -1 must be > 0");
+  const std::string text = Write("q.yaml", Replace(RunningPeakSrwnn(), "input_scale_memory_s: 20.0",
+                                                   "input_scale_memory_s: \"20\""));
+  EXPECT_EQ(CompensatorError(text), text +
+                                        ":9: network.input_scale_memory_s = '20' must be a "
+                                        "number, not a quoted string");
+}
+
 // ---- files ----------------------------------------------------------------
 
 TEST_F(Config, RejectsMissingFileNamingThePath) {
@@ -540,7 +620,7 @@ TEST_F(Config, ShippedCompensatorsLoad) {
   ExpectPaperFeedback(pd.feedback);
 
   // SRWNN files appear as they are written; each must load with the paper's gains.
-  for (const char* name : {"srwnn_paper.yaml", "srwnn_tuned.yaml"}) {
+  for (const char* name : {"srwnn.yaml", "srwnn_paper.yaml", "srwnn_tuned.yaml"}) {
     const std::string path = kConfigDir + "/compensators/" + name;
     if (!fs::exists(path)) continue;
     SCOPED_TRACE(path);

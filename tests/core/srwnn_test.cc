@@ -278,5 +278,156 @@ TEST(SrwnnParams, ValidateNamesArraySizeMismatch) {
   }
 }
 
+// ---- input scaling ----------------------------------------------------------
+
+SrwnnNetworkParams RunningPeakNetwork(double memory_s) {
+  SrwnnNetworkParams p = HandNetwork();
+  p.input_scaling = InputScaling::kRunningPeak;
+  p.input_scale.clear();
+  p.input_scale_floor = {1e-3, 1e-2};
+  p.input_scale_memory_s = memory_s;
+  return p;
+}
+
+TEST(SrwnnInputScale, FixedScaleIsInputScale) {
+  SrwnnNetworkParams p = HandNetwork();
+  p.input_scale = {0.5, 4.0};
+  SrwnnInputScale scale(p);
+  const double v[] = {100.0, -2.0};
+  double x[2] = {};
+  scale.Apply(v, x, 1e-3);
+  EXPECT_DOUBLE_EQ(x[0], 200.0);  // the fixed scale lets x leave [−1, 1]
+  EXPECT_DOUBLE_EQ(x[1], -0.5);
+  EXPECT_EQ(scale.scales(), (std::vector<double>{0.5, 4.0}));
+}
+
+// Bounded: floor ≤ s ≤ max(floor, largest |v| so far) and |x| ≤ 1 on every
+// cycle; a larger motion is followed at once, a smaller one at the rate
+// exp(−Ts/T_mem); Reset() returns to the floors.
+TEST(SrwnnInputScale, RunningPeakStaysBetweenFloorAndLargestSignalAndResets) {
+  const double ts = 1e-3;
+  const double memory_s = 1.0;
+  SrwnnInputScale scale(RunningPeakNetwork(memory_s));
+  EXPECT_EQ(scale.scales(), (std::vector<double>{1e-3, 1e-2}));
+  double largest = 0.0;
+  double x[2] = {};
+  const auto check = [&](const double* v) {
+    scale.Apply(v, x, ts);
+    largest = std::max(largest, std::abs(v[0]));
+    ASSERT_GE(scale.scales()[0], 1e-3);
+    ASSERT_LE(scale.scales()[0], std::max(1e-3, largest));
+    ASSERT_LE(std::abs(x[0]), 1.0);
+    ASSERT_EQ(scale.scales()[1], 1e-2);  // a signal that stays below its floor
+  };
+  for (int k = 0; k < 3000; ++k) {  // 3 s of 0.5 sin(2πt), then a jump to 2
+    const double v[] = {0.5 * std::sin(2.0 * M_PI * k * ts), 0.0};
+    check(v);
+  }
+  EXPECT_GT(scale.scales()[0], 0.5 * std::exp(-1.0 / memory_s));  // held over a period
+  const double jump[] = {2.0, 1e-3};
+  check(jump);
+  EXPECT_EQ(scale.scales()[0], 2.0);  // the same cycle
+  EXPECT_EQ(x[0], 1.0);
+  EXPECT_DOUBLE_EQ(x[1], 0.1);
+  const double still[] = {0.0, 0.0};
+  for (int k = 0; k < 5000; ++k) check(still);  // 5 T_mem later
+  EXPECT_NEAR(scale.scales()[0], 2.0 * std::exp(-5.0), 1e-9);
+  for (int k = 0; k < 20000; ++k) check(still);
+  EXPECT_EQ(scale.scales()[0], 1e-3);  // decays to the floor, never below
+  const double huge[] = {-1e300, 0.0};
+  check(huge);
+  EXPECT_EQ(x[0], -1.0);
+  scale.Reset();
+  EXPECT_EQ(scale.scales(), (std::vector<double>{1e-3, 1e-2}));
+}
+
+TEST(SrwnnParams, RunningPeakNeedsItsOwnKeysOnly) {
+  const auto message = [](const SrwnnNetworkParams& p) {
+    try {
+      p.Validate();
+    } catch (const ValidationError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(RunningPeakNetwork(20.0)), "no error");
+  SrwnnNetworkParams p = RunningPeakNetwork(0.0);
+  EXPECT_EQ(message(p), "network.input_scale_memory_s = 0 must be > 0");
+  p = RunningPeakNetwork(20.0);
+  p.input_scale_floor = {1e-3};
+  EXPECT_EQ(message(p), "network.input_scale_floor has 1 values, must have 2 (one per input)");
+  p = RunningPeakNetwork(20.0);
+  p.input_scale = {1.0, 1.0};
+  EXPECT_EQ(message(p), "network.input_scale is for network.input_scaling = fixed only");
+  p = HandNetwork();
+  p.input_scale_floor = {1e-3, 1e-2};
+  EXPECT_EQ(message(p),
+            "network.input_scale_floor is for network.input_scaling = running-peak only");
+}
+
+SrwnnParams SelfScalingParams() {
+  const CompensatorParams p =
+      LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/srwnn.yaml");
+  EXPECT_EQ(p.type, CompensatorType::kSrwnn);
+  EXPECT_EQ(p.srwnn.network.input_scaling, InputScaling::kRunningPeak);
+  return p.srwnn;
+}
+
+// Open loop on θd = 0.5 sin(πt) (T = 2 s, ten times the paper's amplitude) with
+// the joint lagging 1e-3 rad behind: the fixed scale of srwnn_paper.yaml puts
+// the inputs outside the wavelets' support and the regressor Φ vanishes; the
+// running peak keeps every Φ_j ≥ ψ(1/5)^5 ≈ 0.738 (|x| ≤ 1, d = 5), so the
+// weight law keeps its gain.
+TEST(SrwnnCompensator, SelfScalingKeepsTheRegressorOnTheWaveletsSupport) {
+  const double ts = 1e-3;
+  SrwnnCompensator paper(PaperParams());
+  SrwnnCompensator scaled(SelfScalingParams());
+  double smallest_paper = 1.0;
+  double smallest_scaled = 1.0;
+  for (int k = 0; k < 4000; ++k) {
+    const double t = k * ts;
+    ControlInput in;
+    in.desired.position_rad = 0.5 * std::sin(M_PI * t);
+    in.desired.velocity_rad_s = 0.5 * M_PI * std::cos(M_PI * t);
+    in.desired.acceleration_rad_s2 = -0.5 * M_PI * M_PI * std::sin(M_PI * t);
+    in.measured_position_rad = in.desired.position_rad - 1e-3;
+    paper.Update(in, ts);
+    scaled.Update(in, ts);
+    if (t < 2.0) continue;  // after one period
+    for (double phi : paper.network().product_outputs())
+      smallest_paper = std::min(smallest_paper, std::abs(phi));
+    for (double phi : scaled.network().product_outputs())
+      smallest_scaled = std::min(smallest_scaled, phi);
+  }
+  EXPECT_LT(smallest_paper, 0.05);
+  EXPECT_GE(smallest_scaled, std::pow(MexicanHat(0.2), 5) - 1e-12);
+}
+
+// The scales are compensator state: a run after Reset() is bit-identical to
+// the first, which is what lets a lane compute the same in process and on a
+// DDS node that was reset.
+TEST(SrwnnCompensator, ResetRestoresTheInputScales) {
+  const double ts = 1e-3;
+  SrwnnCompensator compensator(SelfScalingParams());
+  const std::vector<double> floors = compensator.input_scale().scales();
+  EXPECT_EQ(floors, SelfScalingParams().network.input_scale_floor);
+  const auto run = [&] {
+    std::vector<double> torques;
+    for (int k = 0; k < 3000; ++k) {
+      ControlInput in;
+      in.desired.position_rad = 0.5 * std::sin(M_PI * k * ts);
+      in.desired.velocity_rad_s = 0.5 * M_PI * std::cos(M_PI * k * ts);
+      in.measured_position_rad = 0.99 * in.desired.position_rad;
+      torques.push_back(compensator.Update(in, ts).torque_nm);
+    }
+    return torques;
+  };
+  const std::vector<double> first = run();
+  ASSERT_NE(compensator.input_scale().scales(), floors);  // the scales did move
+  compensator.Reset();
+  EXPECT_EQ(compensator.input_scale().scales(), floors);
+  EXPECT_EQ(run(), first);
+}
+
 }  // namespace
 }  // namespace stiction::core

@@ -311,6 +311,34 @@ FeedbackParams ReadFeedback(StrictMap map) {
   return p;
 }
 
+// network.input_scaling and the scales of that kind: `input_scale` (fixed), or
+// `input_scale_floor` and `input_scale_memory_s` (running-peak). A scale key of
+// the other kind is an error at its line.
+void ReadInputScaling(StrictMap& map, SrwnnNetworkParams& p) {
+  std::vector<std::pair<const char*, InputScaling>> options;
+  for (const InputScalingNameEntry& entry : kInputScalingNames) {
+    options.emplace_back(entry.name, entry.scaling);
+  }
+  const InputScaling fixed = InputScaling::kFixed;
+  p.input_scaling = map.Choice<InputScaling>("input_scaling", options, &fixed);
+  const bool running_peak = p.input_scaling == InputScaling::kRunningPeak;
+  for (const char* key : {"input_scale", "input_scale_floor", "input_scale_memory_s"}) {
+    const bool belongs = (std::string(key) == "input_scale") != running_peak;
+    if (!belongs && map.Has(key)) {
+      map.context().Fail(LineOf(map.Take(key)),
+                         map.Key(key) + " is for " + map.Key("input_scaling") + " = " +
+                             (running_peak ? "fixed" : "running-peak") + " only (here it is " +
+                             (running_peak ? "running-peak" : "fixed") + ")");
+    }
+  }
+  if (running_peak) {
+    p.input_scale_floor = map.Numbers("input_scale_floor");
+    p.input_scale_memory_s = map.Number("input_scale_memory_s");
+  } else {
+    p.input_scale = map.Numbers("input_scale");
+  }
+}
+
 SrwnnNetworkParams ReadNetwork(StrictMap map) {
   SrwnnNetworkParams p;
   const YAML::Node inputs = map.Required("inputs");
@@ -333,7 +361,7 @@ SrwnnNetworkParams ReadNetwork(StrictMap map) {
     }
     p.inputs.push_back(entry->input);
   }
-  p.input_scale = map.Numbers("input_scale");
+  ReadInputScaling(map, p);
   p.product_nodes = static_cast<int>(map.Integer("product_nodes", 2));
   p.translation = map.Matrix("translation");
   p.dilation = map.Matrix("dilation");
@@ -361,6 +389,16 @@ RobustTermParams ReadRobust(StrictMap map) {
   p.gain_nm = map.Number("gain_nm", 0.0);
   p.boundary_layer_rad_s = map.Number("boundary_layer_rad_s", 0.0);
   map.Finish();
+  return p;
+}
+
+// type: srwnn: the sections after `feedback:` (network, adaptation, robust).
+SrwnnParams ReadSrwnn(StrictMap& map, const FeedbackParams& feedback) {
+  SrwnnParams p;
+  p.feedback = feedback;
+  p.network = ReadNetwork(map.Section("network"));
+  p.adaptation = ReadAdaptation(map.Section("adaptation"));
+  if (map.Has("robust")) p.robust = ReadRobust(map.PresentSection("robust"));
   return p;
 }
 
@@ -467,14 +505,7 @@ CompensatorParams ReadCompensator(StrictMap map) {
   }
   const FeedbackParams feedback = ReadFeedback(map.Section("feedback"));
   p.feedback = feedback;
-  if (p.type == CompensatorType::kSrwnn) {
-    p.srwnn.feedback = feedback;
-    p.srwnn.network = ReadNetwork(map.Section("network"));
-    p.srwnn.adaptation = ReadAdaptation(map.Section("adaptation"));
-    if (map.Has("robust")) {
-      p.srwnn.robust = ReadRobust(map.PresentSection("robust"));
-    }
-  }
+  if (p.type == CompensatorType::kSrwnn) p.srwnn = ReadSrwnn(map, feedback);
   if (p.type == CompensatorType::kModel) p.model = ReadModel(map, feedback);
   map.Finish();
   return p;

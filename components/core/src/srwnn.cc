@@ -34,6 +34,38 @@ void RequireSize(const std::string& key, std::size_t size, std::size_t expected,
                                    std::to_string(expected) + " (" + why + ")");
   }
 }
+
+// input_scaling and the scales it needs.
+void ValidateInputScaling(const SrwnnNetworkParams& p, const std::string& prefix) {
+  const std::size_t ni = p.inputs.size();
+  // The scale of the other kind must be absent: a file that gives both would
+  // leave its reader guessing which one the network uses.
+  const auto require_absent = [&](const std::string& key, bool given, const char* scaling) {
+    if (given) {
+      throw ValidationError(JoinKey(prefix, key), JoinKey(prefix, key) + " is for " +
+                                                      JoinKey(prefix, "input_scaling") + " = " +
+                                                      scaling + " only");
+    }
+  };
+  const auto require_scales = [&](const std::string& key, const std::vector<double>& scales) {
+    RequireSize(JoinKey(prefix, key), scales.size(), ni, "one per input");
+    for (std::size_t i = 0; i < ni; ++i) {
+      RequirePositive(JoinKey(prefix, key + "[" + std::to_string(i) + "]"), scales[i]);
+    }
+  };
+  switch (p.input_scaling) {
+    case InputScaling::kFixed:
+      require_scales("input_scale", p.input_scale);
+      require_absent("input_scale_floor", !p.input_scale_floor.empty(), "running-peak");
+      require_absent("input_scale_memory_s", p.input_scale_memory_s != 0.0, "running-peak");
+      break;
+    case InputScaling::kRunningPeak:
+      require_scales("input_scale_floor", p.input_scale_floor);
+      RequirePositive(JoinKey(prefix, "input_scale_memory_s"), p.input_scale_memory_s);
+      require_absent("input_scale", !p.input_scale.empty(), "fixed");
+      break;
+  }
+}
 }  // namespace
 
 void SrwnnNetworkParams::Validate(const std::string& prefix) const {
@@ -48,15 +80,12 @@ void SrwnnNetworkParams::Validate(const std::string& prefix) const {
   }
   const std::size_t ni = inputs.size();
   const std::size_t nodes = ni * static_cast<std::size_t>(product_nodes);
-  RequireSize(JoinKey(prefix, "input_scale"), input_scale.size(), ni, "one per input");
+  ValidateInputScaling(*this, prefix);
   const std::string per_node =
       "inputs × product_nodes = " + std::to_string(ni) + " × " + std::to_string(product_nodes);
   RequireSize(JoinKey(prefix, "translation"), translation.size(), nodes, per_node);
   RequireSize(JoinKey(prefix, "dilation"), dilation.size(), nodes, per_node);
   RequireSize(JoinKey(prefix, "self_feedback"), self_feedback.size(), nodes, per_node);
-  for (std::size_t i = 0; i < ni; ++i) {
-    RequirePositive(JoinKey(prefix, "input_scale[" + std::to_string(i) + "]"), input_scale[i]);
-  }
   for (std::size_t k = 0; k < nodes; ++k) {
     const std::string at =
         "[" + std::to_string(k / product_nodes) + "][" + std::to_string(k % product_nodes) + "]";
@@ -85,6 +114,27 @@ void SrwnnParams::Validate(const std::string& prefix) const {
   adaptation.Validate(JoinKey(prefix, "adaptation"));
   robust.Validate(JoinKey(prefix, "robust"));
 }
+
+SrwnnInputScale::SrwnnInputScale(const SrwnnNetworkParams& network)
+    : scaling_(network.input_scaling),
+      initial_(network.input_scaling == InputScaling::kFixed ? network.input_scale
+                                                             : network.input_scale_floor),
+      memory_s_(network.input_scale_memory_s),
+      scales_(initial_) {
+  network.Validate();
+}
+
+void SrwnnInputScale::Apply(const double* signals, double* scaled, double servo_period_s) {
+  if (scaling_ == InputScaling::kRunningPeak) {
+    const double decay = std::exp(-servo_period_s / memory_s_);
+    for (std::size_t i = 0; i < scales_.size(); ++i) {
+      scales_[i] = std::max({initial_[i], std::abs(signals[i]), decay * scales_[i]});
+    }
+  }
+  for (std::size_t i = 0; i < scales_.size(); ++i) scaled[i] = signals[i] / scales_[i];
+}
+
+void SrwnnInputScale::Reset() { scales_ = initial_; }
 
 SrwnnNetwork::SrwnnNetwork(const SrwnnNetworkParams& network,
                            const SrwnnAdaptationParams& adaptation)
@@ -191,6 +241,8 @@ SrwnnCompensator::SrwnnCompensator(const SrwnnParams& params)
     : params_(params),
       error_(params.feedback),
       network_(params.network, params.adaptation),
+      input_scale_(params.network),
+      signals_(params.network.inputs.size(), 0.0),
       x_(params.network.inputs.size(), 0.0) {
   params_.Validate();
 }
@@ -232,8 +284,9 @@ ControlOutput SrwnnCompensator::Update(const ControlInput& input, double servo_p
         signal = input.desired.acceleration_rad_s2;
         break;
     }
-    x_[i] = signal / net.input_scale[i];
+    signals_[i] = signal;
   }
+  input_scale_.Apply(signals_.data(), x_.data(), servo_period_s);
   const double friction_estimate = network_.Forward(x_.data());
 
   double robust = 0.0;
@@ -258,6 +311,7 @@ ControlOutput SrwnnCompensator::Update(const ControlInput& input, double servo_p
 void SrwnnCompensator::Reset() {
   error_.Reset();
   network_.Reset();
+  input_scale_.Reset();
   has_previous_ = false;
   previous_filtered_error_ = 0.0;
   last_output_ = ControlOutput{};

@@ -37,15 +37,36 @@ const char* NetworkInputName(NetworkInput input);
 /// Mexican-hat mother wavelet ψ(x) = (1 − x²)·exp(−x²/2).
 double MexicanHat(double x);
 
+/// How the raw signals v_i are brought onto the wavelets' support: x_i = v_i / s_i.
+enum class InputScaling {
+  kFixed,        // s_i = input_scale[i], constant (the paper's reproduction)
+  kRunningPeak,  // s_i(k) = the signal's own running peak (SrwnnInputScale)
+};
+/// The name of each scaling in config files (`network.input_scaling`).
+struct InputScalingNameEntry {
+  const char* name{""};
+  InputScaling scaling{InputScaling::kFixed};
+};
+inline constexpr std::array<InputScalingNameEntry, 2> kInputScalingNames = {{
+    {"fixed", InputScaling::kFixed},
+    {"running-peak", InputScaling::kRunningPeak},
+}};
+
 /// The canonical self-recurrent wavelet network (Yoo, Park, Choi): for input i
 /// and product node j, wavelet node ij computes
 ///   u = x_i + θ_ij·φ_ij(k−1),  z = (u − m_ij)/d_ij,  φ_ij(k) = ψ(z);
 /// product node j: Φ_j = Π_i φ_ij; output y = Σ_j w_j Φ_j (+ Σ_i a_i x_i).
-/// The inputs x_i are the raw signals divided by input_scale[i]. Per-node
-/// arrays are row-major: index i·product_nodes + j.
+/// The inputs x_i are the raw signals divided by a scale s_i (input_scaling:
+/// the fixed input_scale[i], or the signal's running peak, see
+/// SrwnnInputScale). Per-node arrays are row-major: index i·product_nodes + j.
 struct SrwnnNetworkParams {
   std::vector<NetworkInput> inputs;
-  std::vector<double> input_scale;  // one per input, > 0, in the signal's unit
+  InputScaling input_scaling{InputScaling::kFixed};
+  std::vector<double> input_scale;  // kFixed: one per input, > 0, in the signal's unit
+  // kRunningPeak: the smallest scale of each input, > 0, in the signal's unit
+  // (the scale a signal that stays below it is divided by, and the scale at start).
+  std::vector<double> input_scale_floor;
+  double input_scale_memory_s{0.0};  // kRunningPeak: > 0, decay time of the held peak [s]
   int product_nodes{2};
   std::vector<double> translation;    // m_ij
   std::vector<double> dilation;       // d_ij > 0
@@ -85,6 +106,34 @@ struct SrwnnParams {
   SrwnnAdaptationParams adaptation;
   RobustTermParams robust;
   void Validate(const std::string& prefix = "") const;
+};
+
+/// The scale s_i of each network input, x_i = v_i / s_i.
+///
+/// kFixed: s_i = input_scale[i]. kRunningPeak: a peak detector with slow decay,
+///   s_i(k) = max(floor_i, |v_i(k)|, s_i(k−1)·exp(−Ts/T_mem)),  s_i(−1) = floor_i,
+/// T_mem = input_scale_memory_s. By construction |x_i(k)| ≤ 1 on every cycle
+/// and every trajectory (s_i ≥ |v_i(k)|), and
+///   floor_i ≤ s_i(k) ≤ max(floor_i, max_{l≤k} |v_i(l)|),
+/// so the scale stays bounded by the largest signal seen and never reaches
+/// zero. It follows a larger motion at once and a smaller one within a few
+/// T_mem. It is state (reset with the compensator) and a pure function of the
+/// inputs seen, so a lane computes the same in process and over DDS.
+class SrwnnInputScale {
+ public:
+  explicit SrwnnInputScale(const SrwnnNetworkParams& network);
+  /// Updates the scales with this cycle's raw signals v (input_count()
+  /// values, finite) and writes x_i = v_i / s_i into `scaled`.
+  void Apply(const double* signals, double* scaled, double servo_period_s);
+  /// s_i after the last Apply() (floor_i, or input_scale[i], after Reset()).
+  const std::vector<double>& scales() const { return scales_; }
+  void Reset();
+
+ private:
+  InputScaling scaling_{InputScaling::kFixed};
+  std::vector<double> initial_;  // input_scale (kFixed) or input_scale_floor
+  double memory_s_{0.0};
+  std::vector<double> scales_;
 };
 
 /// The network alone: forward pass with self-recurrent memory, and the
@@ -143,12 +192,15 @@ class SrwnnCompensator final : public Compensator {
   void Reset() override;
   const char* type() const override { return "srwnn"; }
   const SrwnnNetwork& network() const { return network_; }
+  const SrwnnInputScale& input_scale() const { return input_scale_; }
 
  private:
   SrwnnParams params_;
   FilteredError error_;
   SrwnnNetwork network_;
-  std::vector<double> x_;
+  SrwnnInputScale input_scale_;
+  std::vector<double> signals_;  // v_i, raw
+  std::vector<double> x_;        // x_i = v_i / s_i
   bool has_previous_{false};
   double previous_filtered_error_{0.0};
 };
