@@ -24,4 +24,4 @@ lanes:
   - name: model
     compensator: ../compensators/model_lugre.yaml
   - name: srwnn
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml

@@ -29,6 +29,6 @@ lanes:
   - name: model
     compensator: ../compensators/model_lugre.yaml
   - name: srwnn
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: srwnn-tuned
     compensator: ../compensators/srwnn_tuned.yaml

@@ -27,6 +27,8 @@ lanes:
   - name: model
     compensator: ../compensators/model_lugre.yaml
   - name: srwnn
+    compensator: ../compensators/srwnn.yaml
+  - name: srwnn-paper
     compensator: ../compensators/srwnn_paper.yaml
   - name: srwnn-tuned
     compensator: ../compensators/srwnn_tuned.yaml

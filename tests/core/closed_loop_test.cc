@@ -62,17 +62,65 @@ TEST(ClosedLoop, PdPeakErrorIsNearThePapers) {
 TEST(ClosedLoop, SrwnnCutsPeakErrorWithoutMoreTorque) {
   const ScenarioParams s = Paper();
   const LaneMetrics pd = RunLane(s, Lane(s, "pd")).metrics;
-  const LaneMetrics paper = RunLane(s, Lane(s, "srwnn")).metrics;
+  const LaneMetrics paper = RunLane(s, Lane(s, "srwnn-paper")).metrics;
   const LaneMetrics tuned = RunLane(s, Lane(s, "srwnn-tuned")).metrics;
+  const LaneMetrics scaled = RunLane(s, Lane(s, "srwnn")).metrics;
   // The paper's own configuration (λ = 1300) is bounded here near 11× by its
   // adaptation gain (see config/compensators/srwnn_paper.yaml); it measures
-  // 9.1×. Guard it at 8×.
-  EXPECT_GT(pd.peak_error_rad / paper.peak_error_rad, 8.0);
-  // λ = 3000 reaches the paper's 12.6× with margin (measured 20×).
+  // 9.1×. The reproduction stays within 15 % of that.
+  EXPECT_NEAR(pd.peak_error_rad / paper.peak_error_rad, 9.1, 0.15 * 9.1);
+  // λ = 3000 reaches the paper's 12.6× with margin (measured 20×), with the
+  // fixed scale and with the self-scaling inputs (measured 19×).
   EXPECT_GE(pd.peak_error_rad / tuned.peak_error_rad, 12.6);
+  EXPECT_GE(pd.peak_error_rad / scaled.peak_error_rad, 12.6);
   EXPECT_LE(paper.peak_torque_nm, 1.5 * pd.peak_torque_nm);
   EXPECT_LE(tuned.peak_torque_nm, 1.5 * pd.peak_torque_nm);
+  EXPECT_LE(scaled.peak_torque_nm, 1.5 * pd.peak_torque_nm);
   EXPECT_LT(paper.rms_error_rad, pd.rms_error_rad / 8.0);
+}
+
+// The suite's speed sweep (config/scenarios/suite.yaml, entry speed_sweep.yaml;
+// components/cli/src/suite.cc): θd = A sin(2πt/T) on the nominal joint for
+// every T × A, each period with its own duration, scored from one period on.
+// One srwnn configuration, unchanged (config/compensators/srwnn.yaml, the
+// default srwnn lane), must beat PD at least tenfold in every cell without
+// more than 1.5× PD's peak torque. The fixed-scale paper configuration does
+// not (it falls to 0.8–1.2× at A = 0.5 rad and at T = 2 s, A = 0.05 rad).
+TEST(ClosedLoop, SelfScalingSrwnnBeatsPdTenfoldAcrossSpeedSweep) {
+  std::vector<LeftOutLane> left_out;  // the model lane, if its fit is not made yet
+  const ScenarioParams base =
+      LoadScenarioFile(kConfig + "/scenarios/speed_sweep.yaml", {}, &left_out);
+  struct Period {
+    double period_s;
+    double duration_s;
+  };
+  const Period periods[] = {{2.0, 12.0}, {6.0, 30.0}, {20.0, 60.0}};
+  const double amplitudes_rad[] = {0.005, 0.05, 0.5};
+  int fixed_scale_below_tenfold = 0;
+  for (const Period& period : periods) {
+    for (const double amplitude : amplitudes_rad) {
+      ScenarioParams s = base;
+      s.trajectory.amplitude_rad = amplitude;
+      s.trajectory.period_s = period.period_s;
+      s.duration_s = period.duration_s;
+      s.steady_state_from_s = std::nan("");  // one period
+      s.lanes = {Lane(base, "pd"), Lane(base, "srwnn"), Lane(base, "srwnn-paper")};
+      InheritScenarioJointAndTrajectory(s);
+      s.Validate();
+      SCOPED_TRACE("T = " + std::to_string(period.period_s) +
+                   " s, A = " + std::to_string(amplitude) + " rad");
+      const LaneMetrics pd = RunLane(s, s.lanes[0]).metrics;
+      const LaneMetrics srwnn = RunLane(s, s.lanes[1]).metrics;
+      const LaneMetrics paper = RunLane(s, s.lanes[2]).metrics;
+      EXPECT_EQ(pd.window_cycles, static_cast<std::uint64_t>(
+                                      std::llround((period.duration_s - period.period_s) / 1e-3)));
+      EXPECT_GE(pd.peak_error_rad / srwnn.peak_error_rad, 10.0);
+      EXPECT_LE(srwnn.peak_torque_nm, 1.5 * pd.peak_torque_nm);
+      if (pd.peak_error_rad / paper.peak_error_rad < 10.0) ++fixed_scale_below_tenfold;
+    }
+  }
+  // What the self-scaling fixes: the fixed scale misses tenfold in most cells.
+  EXPECT_GE(fixed_scale_below_tenfold, 5);
 }
 
 TEST(ClosedLoop, FittedModelLaneCutsPdPeakErrorFiveTimes) {
