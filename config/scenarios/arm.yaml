@@ -46,8 +46,10 @@
 # Trajectory: the paper's θd = 0.05 sin(2πt/6 + φk) rad on every joint, with
 # joint k's phase φk = (k−1)·60° and offset −0.05·sin φk, so that θd(0) = 0
 # where every joint starts (the lanes override only phase_rad and offset_rad;
-# see "per-lane trajectory" below). One amplitude for all: the SRWNN's input
-# scaling (srwnn_paper.yaml) is written for A = 0.05 rad.
+# see "per-lane trajectory" below). The srwnn lanes use srwnn.yaml, whose
+# inputs scale themselves (any amplitude); measured in process, 18–20× better
+# peak error than pd on every joint, where the fixed scale of srwnn_paper.yaml
+# (written for A = 0.05 rad, T = 6 s and the nominal joint) gave 6.5–9.0×.
 #
 # Model lanes (jk-model) read fitted_arm_jk.yaml from the fit directory
 # (config/compensators/model_arm_jk.yaml). NOTHING MAKES THOSE FITS YET: the
@@ -94,7 +96,7 @@ lanes:
   - name: j1-srwnn
     joint: ../joints/arm_j1.yaml
     trajectory: {phase_rad: 0.000000, offset_rad: 0.000000}   # 0°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: j2-pd
     joint: ../joints/arm_j2.yaml
     trajectory: {phase_rad: 1.047198, offset_rad: -0.043301}   # 60°
@@ -106,7 +108,7 @@ lanes:
   - name: j2-srwnn
     joint: ../joints/arm_j2.yaml
     trajectory: {phase_rad: 1.047198, offset_rad: -0.043301}   # 60°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: j3-pd
     joint: ../joints/arm_j3.yaml
     trajectory: {phase_rad: 2.094395, offset_rad: -0.043301}   # 120°
@@ -118,7 +120,7 @@ lanes:
   - name: j3-srwnn
     joint: ../joints/arm_j3.yaml
     trajectory: {phase_rad: 2.094395, offset_rad: -0.043301}   # 120°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: j4-pd
     joint: ../joints/arm_j4.yaml
     trajectory: {phase_rad: 3.141593, offset_rad: 0.000000}   # 180°
@@ -130,7 +132,7 @@ lanes:
   - name: j4-srwnn
     joint: ../joints/arm_j4.yaml
     trajectory: {phase_rad: 3.141593, offset_rad: 0.000000}   # 180°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: j5-pd
     joint: ../joints/arm_j5.yaml
     trajectory: {phase_rad: 4.188790, offset_rad: 0.043301}   # 240°
@@ -142,7 +144,7 @@ lanes:
   - name: j5-srwnn
     joint: ../joints/arm_j5.yaml
     trajectory: {phase_rad: 4.188790, offset_rad: 0.043301}   # 240°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: j6-pd
     joint: ../joints/arm_j6.yaml
     trajectory: {phase_rad: 5.235988, offset_rad: 0.043301}   # 300°
@@ -154,4 +156,4 @@ lanes:
   - name: j6-srwnn
     joint: ../joints/arm_j6.yaml
     trajectory: {phase_rad: 5.235988, offset_rad: 0.043301}   # 300°
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml

@@ -3,7 +3,9 @@
 # fitted by Ceres (fitted_lugre.yaml in the fit directory: scripts/identify.sh
 # writes out/identification/fitted_lugre.yaml first, `bash scripts/run-main.sh`
 # does both; elsewhere, pass --fit-dir DIR), and the SRWNN compensator
-# (paper: peak error 4.8e-3 rad with PD, 3.8e-4 rad with SRWNN).
+# (paper: peak error 4.8e-3 rad with PD, 3.8e-4 rad with SRWNN): srwnn-paper
+# is the paper's configuration (the reproduction), srwnn the default one whose
+# inputs scale themselves (srwnn.yaml), srwnn-tuned the paper's with λ = 3000.
 name: paper
 description: "The paper's sine θd = 0.05 sin(2πt/6) rad on the nominal LuGre joint."
 servo_period_s: 0.001
