@@ -542,7 +542,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--compensator", st->compensator,
                   "pd | srwnn | model: must match the lane's compensator, or picks "
-                  "config/compensators/{pd,srwnn_paper}.yaml for a lane not in the scenario")
+                  "config/compensators/{pd,srwnn}.yaml for a lane not in the scenario")
       ->check(CLI::IsMember({"pd", "srwnn", "model"}));
   cmd->add_option("--compensator-config", st->compensator_file,
                   "compensator YAML (overrides the lane's)")
@@ -604,7 +604,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
            } else if (st->compensator == "pd" || st->compensator == "srwnn") {
              one.compensator = core::LoadCompensatorFile(
                  DefaultConfigDir() + "/compensators/" +
-                 (st->compensator == "pd" ? "pd.yaml" : "srwnn_paper.yaml"));
+                 (st->compensator == "pd" ? "pd.yaml" : "srwnn.yaml"));
            } else {
              throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
                                      st->node.config_file + " (" + LaneNames(o.scenario) +
