@@ -107,7 +107,8 @@ const std::vector<std::string> kRuns = {"paper", "load", "speed-sweep-T2s-A0.005
 TEST_F(SuiteTest, SucceedsAndPrintsTheTable) {
   ASSERT_EQ(run_->exit_code, 0) << run_->err;
   EXPECT_THAT(run_->out, StartsWith("| scenario | transport | pd |"));
-  EXPECT_THAT(run_->err, HasSubstr("suite 1/4 paper: lane 1/3 'pd' — about"));
+  // paper's lanes without the model lane: pd, srwnn, srwnn-paper, srwnn-tuned.
+  EXPECT_THAT(run_->err, HasSubstr("suite 1/4 paper: lane 1/4 'pd' — about"));
   EXPECT_THAT(run_->err, HasSubstr("suite 4/4 speed-sweep-T2s-A0.5"));
 }
 
@@ -222,7 +223,9 @@ TEST_F(SuiteTest, MarkdownNumbersAgreeWithJson) {
       ++suite_rows;
     }
   }
-  EXPECT_EQ(suite_rows, 12u);  // 4 runs × pd, srwnn, srwnn-tuned
+  // paper and the two sweep runs: pd, srwnn, srwnn-paper, srwnn-tuned; load:
+  // pd, srwnn, srwnn-tuned.
+  EXPECT_EQ(suite_rows, 3u * 4u + 3u);
 
   const nlohmann::json suite = Json(Out() / "suite.json");
   ASSERT_EQ(suite.at("runs").size(), kRuns.size());
