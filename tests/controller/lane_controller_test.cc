@@ -228,7 +228,8 @@ std::unique_ptr<core::Compensator> ShippedCompensator(const std::string& file) {
 // re-arm, 4.7–6.3× its in-process peak error). Every lane of the paper: no
 // command beyond its normal range, the same tracking afterwards.
 TEST(LaneController, AShortOutageCommandsNoSpikeAndTracksAsBefore) {
-  for (const char* file : {"pd.yaml", "srwnn_paper.yaml", "srwnn_tuned.yaml", "pd_robust.yaml"}) {
+  for (const char* file :
+       {"pd.yaml", "srwnn.yaml", "srwnn_paper.yaml", "srwnn_tuned.yaml", "pd_robust.yaml"}) {
     SCOPED_TRACE(file);
     const Outage none = RunOutage(ShippedCompensator(file), 8.0, 0.0, 18.0);
     const Outage o = RunOutage(ShippedCompensator(file), 8.0, 0.015, 18.0);
