@@ -185,6 +185,17 @@ class SrwnnNetwork {
 /// only on cycles whose previous output the joint applied unclipped
 /// (ControlInput::previous.adaptation_valid()); otherwise the weights are
 /// frozen while the forward pass and the feedback go on.
+///
+/// Input scaling (SrwnnInputScale). The raw signals v = [e, ė, θd, …] reach
+/// the wavelets as x_i = v_i / s_i. A fixed s_i (the paper's reproduction,
+/// srwnn_paper.yaml) fits one trajectory: on a larger or faster one x_i leaves
+/// the wavelets' support, Φ_j → 0 and the weight law stops learning. With
+/// `running-peak` (srwnn.yaml, the default) s_i is the signal's own running
+/// peak, so |x_i| ≤ 1 on any trajectory and, with m = 0, θ = 0, d = 5, every
+/// Φ_j stays in [0.74, 1]: the adaptation gain λ·ΣΦ_j² is bounded above and
+/// below whatever the amplitude or speed. The scales update on every cycle
+/// (also when the weights are frozen: a larger scale only moves x toward the
+/// wavelets' centre) and reset with the compensator.
 class SrwnnCompensator final : public Compensator {
  public:
   explicit SrwnnCompensator(const SrwnnParams& params);
