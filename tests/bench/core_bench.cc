@@ -16,8 +16,8 @@ using namespace stiction::core;  // NOLINT: benchmark file, not a header
 
 const std::string kConfig = STICTION_CONFIG_DIR;
 
-void BM_SrwnnStep(benchmark::State& state) {
-  const CompensatorParams p = LoadCompensatorFile(kConfig + "/compensators/srwnn_paper.yaml");
+void BM_SrwnnStep(benchmark::State& state, const char* file) {
+  const CompensatorParams p = LoadCompensatorFile(kConfig + "/compensators/" + file);
   std::unique_ptr<Compensator> srwnn = MakeCompensator(p);
   const Trajectory trajectory(LoadScenarioFile(kConfig + "/scenarios/paper.yaml").trajectory);
   std::uint64_t k = 0;
@@ -30,7 +30,9 @@ void BM_SrwnnStep(benchmark::State& state) {
     ++k;
   }
 }
-BENCHMARK(BM_SrwnnStep);
+BENCHMARK_CAPTURE(BM_SrwnnStep, paper, "srwnn_paper.yaml");
+// The default srwnn: the same network and the running-peak input scales.
+BENCHMARK_CAPTURE(BM_SrwnnStep, self_scaling, "srwnn.yaml");
 
 void BM_PlantStepLuGre(benchmark::State& state) {
   const JointParams joint = LoadJointFile(kConfig + "/joints/nominal.yaml");
