@@ -602,9 +602,9 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
            } else if (lane != nullptr) {
              one.compensator = lane->compensator;
            } else if (st->compensator == "pd" || st->compensator == "srwnn") {
-             one.compensator = core::LoadCompensatorFile(
-                 DefaultConfigDir() + "/compensators/" +
-                 (st->compensator == "pd" ? "pd.yaml" : "srwnn.yaml"));
+             one.compensator =
+                 core::LoadCompensatorFile(DefaultConfigDir() + "/compensators/" +
+                                           (st->compensator == "pd" ? "pd.yaml" : "srwnn.yaml"));
            } else {
              throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
                                      st->node.config_file + " (" + LaneNames(o.scenario) +
