@@ -37,7 +37,7 @@
 # The values. floor: far below the signals of any motion worth compensating
 # (e: 1e-6 rad, 100× below the errors this lane reaches); they matter only
 # before the signals rise above them, and for a signal that stays at zero. T_mem = 20 s, the slowest period of the speed sweep:
-# measured, 2 s / 20 s / 60 s give the same table within 10 % (the worst cell
+# measured, 2 s / 20 s / 60 s give the same table within 11 % (the worst cell
 # 13.3× / 14.3× / 14.3×), and λ = 1300 with this scaling gives 6.7–34×: the
 # adaptation gain bound of srwnn_paper.yaml's comment holds here too, so λ is
 # raised as in srwnn_tuned.yaml. Flatter wavelets measure better still
