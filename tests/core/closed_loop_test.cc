@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "stiction/core/config.h"
 #include "stiction/core/scenario.h"
@@ -96,6 +97,11 @@ TEST(ClosedLoop, SelfScalingSrwnnBeatsPdTenfoldAcrossSpeedSweep) {
   };
   const Period periods[] = {{2.0, 12.0}, {6.0, 30.0}, {20.0, 60.0}};
   const double amplitudes_rad[] = {0.005, 0.05, 0.5};
+  // The default srwnn lane is the shipped self-scaling file, as it is.
+  const std::string file = Lane(base, "srwnn").compensator_file;
+  ASSERT_EQ(std::filesystem::path(file).filename(), "srwnn.yaml") << file;
+  EXPECT_EQ(Lane(base, "srwnn").compensator.srwnn.network.input_scaling,
+            InputScaling::kRunningPeak);
   int fixed_scale_below_tenfold = 0;
   for (const Period& period : periods) {
     for (const double amplitude : amplitudes_rad) {
