@@ -9,7 +9,7 @@
 # a trajectory 10× larger or 3× faster puts x_i near 10 and z = x_i/d near 2,
 # where ψ(z) ≈ −0.4 or less; the product Φ_j of five such values is ≈ 0, the
 # regressor of the weight law vanishes (‖Ŵ‖ stayed near 1e-6 at A = 0.5 rad)
-# and the lane falls back to PD (0.8–1.2× in the speed sweep).
+# and the lane falls back to PD (0.8–1.2× in four of the nine speed-sweep cells).
 #
 # Which inputs: all five of the paper, v = [e, ė, θd, θ̇d, θ̈d], each with its own
 # scale. How the scales adapt: a peak detector with slow decay, per input,

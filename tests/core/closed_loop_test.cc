@@ -86,7 +86,7 @@ TEST(ClosedLoop, SrwnnCutsPeakErrorWithoutMoreTorque) {
 // One srwnn configuration, unchanged (config/compensators/srwnn.yaml, the
 // default srwnn lane), must beat PD at least tenfold in every cell without
 // more than 1.5× PD's peak torque. The fixed-scale paper configuration does
-// not (it falls to 0.8–1.2× at A = 0.5 rad and at T = 2 s, A = 0.05 rad).
+// not (it falls to 0.8–1.0× at A = 0.5 rad and at T = 2 s, A = 0.05 rad).
 TEST(ClosedLoop, SelfScalingSrwnnBeatsPdTenfoldAcrossSpeedSweep) {
   std::vector<LeftOutLane> left_out;  // the model lane, if its fit is not made yet
   const ScenarioParams base =
@@ -125,7 +125,8 @@ TEST(ClosedLoop, SelfScalingSrwnnBeatsPdTenfoldAcrossSpeedSweep) {
       if (pd.peak_error_rad / paper.peak_error_rad < 10.0) ++fixed_scale_below_tenfold;
     }
   }
-  // What the self-scaling fixes: the fixed scale misses tenfold in most cells.
+  // What the self-scaling fixes: the fixed scale misses tenfold in most cells
+  // (measured: 6 of 9).
   EXPECT_GE(fixed_scale_below_tenfold, 5);
 }
 
