@@ -26,6 +26,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(stiction_idl STATIC ${stiction_idl_outputs})
+add_library(stiction::idl ALIAS stiction_idl)
 set_target_properties(stiction_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(stiction_idl PUBLIC cxx_std_17)
 # SYSTEM: the generated headers are not ours to fix; consumers compile with
@@ -72,6 +73,7 @@ foreach(type IN LISTS stiction_ros2_idl_types)
 endforeach()
 
 add_library(stiction_ros2_idl STATIC ${stiction_ros2_outputs})
+add_library(stiction::ros2_idl ALIAS stiction_ros2_idl)
 set_target_properties(stiction_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(stiction_ros2_idl PUBLIC cxx_std_17)
 target_include_directories(stiction_ros2_idl SYSTEM

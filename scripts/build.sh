@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Configures and builds stiction into build/ (Release). Extra arguments go to
-# the CMake configure step.
+# Configures and builds stiction into build/ (Release, the `default` preset of
+# CMakePresets.json: `cmake --preset default && cmake --build --preset default`
+# is the same by hand). Extra arguments go to the CMake configure step.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
-cmake --build build --parallel "$(nproc)"
+cmake --preset default "$@"
+cmake --build --preset default --parallel "$(nproc)"

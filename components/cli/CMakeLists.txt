@@ -1,5 +1,14 @@
 # stiction::cli — the `stiction` command: report writing and the subcommands
 # that wire core, identification, dds and the nodes together.
+# Child processes started, watched and stopped as a group (compare over DDS,
+# gnuplot, and the tests that start nodes): its own small target, so that a
+# test needs no CLI to start a node.
+add_library(stiction_process_group src/process_group.cc)
+add_library(stiction::process_group ALIAS stiction_process_group)
+target_include_directories(stiction_process_group PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(stiction_process_group PUBLIC cxx_std_17)
+target_link_libraries(stiction_process_group PRIVATE stiction_warnings)
+
 add_library(stiction_cli
   src/bench_command.cc
   src/compare_command.cc
@@ -11,12 +20,12 @@ add_library(stiction_cli
   src/suite_report.cc
   src/transport.cc
   src/dds_compare.cc
-  src/process_group.cc
   src/node_commands.cc
   src/identify_commands.cc
   src/report.cc
   src/validators.cc
 )
+add_library(stiction::cli ALIAS stiction_cli)
 target_include_directories(stiction_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_cli PUBLIC cxx_std_17)
 target_compile_definitions(stiction_cli PRIVATE
@@ -24,7 +33,7 @@ target_compile_definitions(stiction_cli PRIVATE
   STICTION_INSTALL_CONFIG_DIR="${STICTION_INSTALL_CONFIG_DIR}")
 target_link_libraries(stiction_cli
   PUBLIC stiction_core stiction_identification stiction_joint stiction_controller
-         stiction_recorder spdlog::spdlog CLI11::CLI11
+         stiction_recorder stiction_process_group spdlog::spdlog CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp stiction_warnings)
 
 add_executable(stiction src/main.cc)

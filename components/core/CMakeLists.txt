@@ -29,5 +29,6 @@ target_include_directories(stiction_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(stiction_core PUBLIC cxx_std_17)
-target_link_libraries(stiction_core PRIVATE yaml-cpp $<BUILD_INTERFACE:stiction_warnings>)
+# yaml-cpp is public: strict_yaml.h, the config readers' header, includes it.
+target_link_libraries(stiction_core PUBLIC yaml-cpp PRIVATE $<BUILD_INTERFACE:stiction_warnings>)
 set_target_properties(stiction_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -9,6 +9,7 @@ add_library(stiction_dds
   src/test_ids.cc
   src/waiter.cc
   src/wire_csv.cc)
+add_library(stiction::dds ALIAS stiction_dds)
 target_include_directories(stiction_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(stiction_dds PUBLIC cxx_std_17)
 target_link_libraries(stiction_dds
