@@ -14,6 +14,12 @@ add_test(NAME identify_nominal_joint
 set_tests_properties(identify_nominal_joint PROPERTIES FIXTURES_SETUP fitted_friction
                                                        LABELS unit TIMEOUT 300)
 
+# Helpers every test may use (tests/support): the temporary-directory fixture,
+# the real-time host check.
+add_library(stiction_test_support INTERFACE)
+target_include_directories(stiction_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(stiction_test_support INTERFACE GTest::gtest)
+
 add_subdirectory(core)
 add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/identification/CMakeLists.txt)

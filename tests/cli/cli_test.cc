@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_test_support.h"
+#include "temp_dir.h"
 
 namespace stiction::cli {
 namespace {
@@ -49,26 +50,8 @@ std::string ShortPaperScenario() {
   return out + "lanes:\n  - name: pd\n    compensator: " + kConfigDir + "/compensators/pd.yaml\n";
 }
 
-class Cli : public ::testing::Test {
+class Cli : public ::stiction::test_support::TempDirTest {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("stiction_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
-  std::string Write(const std::string& name, const std::string& content) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << content;
-    return path;
-  }
-
   // Runs `stiction ARGS...` (at most 60 s) and collects its exit code and output.
   RunResult Run(const std::vector<std::string>& args) const {
     return RunProgram(kBinary, dir_, args, 60);
@@ -91,8 +74,6 @@ class Cli : public ::testing::Test {
       ADD_FAILURE() << "unexpected output " << entry.path();
     }
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, CompareWithBadScenarioFailsBeforeWritingAnything) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli_test_support.h"
+#include "temp_dir.h"
 
 namespace stiction::cli {
 namespace {
@@ -53,21 +54,7 @@ core::ScenarioParams PaperScenario() {
   return s;
 }
 
-class ReportFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("stiction_report_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  fs::path dir_;
-};
+class ReportFiles : public ::stiction::test_support::TempDirTest {};
 
 TEST(Report, ImprovementIsPdPeakErrorOverLanePeakError) {
   const Report report = BuildReport(

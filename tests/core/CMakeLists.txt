@@ -4,7 +4,8 @@
 function(stiction_core_test name)
   cmake_parse_arguments(ARG "NEEDS_FIT" "" "" ${ARGN})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE stiction_core GTest::gtest_main stiction_warnings)
+  target_link_libraries(${name} PRIVATE stiction_core stiction_test_support GTest::gtest_main
+                                        stiction_warnings)
   target_compile_definitions(${name} PRIVATE
     STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     STICTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -19,6 +19,7 @@
 #include "stiction/core/model_compensator.h"
 #include "stiction/core/srwnn.h"
 #include "stiction/core/trajectory.h"
+#include "temp_dir.h"
 
 namespace stiction::core {
 namespace {
@@ -90,28 +91,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 }
 
 // Each test writes its YAML into a fresh directory, removed afterwards.
-class Config : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("stiction_config_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
-  std::string Write(const std::string& name, const std::string& content) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << content;
-    return path;
-  }
-
-  fs::path dir_;
-};
+class Config : public ::stiction::test_support::TempDirTest {};
 
 // The ConfigError message of `load(path)`, or a failure if nothing is thrown.
 template <typename Loader>
