@@ -1,8 +1,6 @@
 #include "stiction/cli/figures.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -186,46 +184,19 @@ GnuplotRunner::GnuplotRunner(std::string gnuplot, std::size_t max_parallel,
       max_parallel_(max_parallel == 0 ? 1 : max_parallel),
       timeout_(timeout) {}
 
-GnuplotRunner::~GnuplotRunner() {
-  for (const Job& job : running_) {
-    ::kill(job.pid, SIGKILL);
-    int status = 0;
-    ::waitpid(job.pid, &status, 0);
-  }
-}
+GnuplotRunner::~GnuplotRunner() { processes_.StopAll(std::chrono::milliseconds(0)); }
 
 void GnuplotRunner::Start(const std::string& key, const std::string& dir, const std::string& script,
                           const std::string& output) {
   while (running_.size() >= max_parallel_) Reap(true);
-  // Everything the child needs is prepared before fork (only async-signal-safe
-  // calls between fork and exec).
-  const std::string log_path = dir + "/gnuplot.log";
-  std::vector<std::string> args = {gnuplot_, script};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   std::error_code ec;
   std::filesystem::remove(dir + "/" + output, ec);
-
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot start gnuplot: fork failed");
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  running_.push_back({key, dir, output, pid, std::chrono::steady_clock::now()});
+  processes_.Start(key, {gnuplot_, script}, dir + "/gnuplot.log", dir);
+  running_.push_back({key, dir, output, std::chrono::steady_clock::now()});
 }
 
-GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job, int status, bool timed_out) const {
+GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job,
+                                             const ProcessGroup::Exit& exit) const {
   Outcome outcome;
   outcome.key = job.key;
   outcome.output = job.output;
@@ -233,15 +204,13 @@ GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job, int status, bool ti
   const std::string png = job.dir + "/" + job.output;
   std::error_code ec;
   const bool made = std::filesystem::file_size(png, ec) > 0 && !ec;
-  if (timed_out) {
+  if (job.timed_out) {
     outcome.problem =
         "gnuplot did not finish within " + std::to_string(timeout_.count() / 1000) + " s (killed)";
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    outcome.problem = "cannot run " + gnuplot_;
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  } else if (exit.status != 0) {
     outcome.problem = "gnuplot failed (" +
-                      (WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                                         : "signal " + std::to_string(WTERMSIG(status))) +
+                      (exit.exited ? "exit " + std::to_string(exit.status)
+                                   : "signal " + std::to_string(exit.status - 128)) +
                       "): " + LastLogLine(log_path) + " (see " + log_path + ")";
   } else if (!made) {
     outcome.problem = "gnuplot wrote no " + png + ": " + LastLogLine(log_path);
@@ -255,24 +224,20 @@ GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job, int status, bool ti
 
 void GnuplotRunner::Reap(bool block) {
   while (true) {
-    bool reaped = false;
-    for (std::size_t i = 0; i < running_.size();) {
-      int status = 0;
-      const pid_t r = ::waitpid(running_[i].pid, &status, WNOHANG);
-      bool timed_out = false;
-      if (r == 0 && std::chrono::steady_clock::now() - running_[i].started > timeout_) {
-        ::kill(running_[i].pid, SIGKILL);
-        ::waitpid(running_[i].pid, &status, 0);
-        timed_out = true;
-      } else if (r == 0) {
-        ++i;
-        continue;
+    for (Job& job : running_) {
+      if (!job.timed_out && std::chrono::steady_clock::now() - job.started > timeout_) {
+        job.timed_out = processes_.Signal(job.key, SIGKILL);
       }
-      done_.push_back(Finish(running_[i], status, timed_out));
-      running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(i));
-      reaped = true;
     }
-    if (!block || reaped || running_.empty()) return;
+    const std::vector<ProcessGroup::Exit> exits = processes_.Poll();
+    for (const ProcessGroup::Exit& exit : exits) {
+      const auto job = std::find_if(running_.begin(), running_.end(),
+                                    [&](const Job& j) { return j.key == exit.name; });
+      if (job == running_.end()) continue;
+      done_.push_back(Finish(*job, exit));
+      running_.erase(job);
+    }
+    if (!block || !exits.empty() || running_.empty()) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }

@@ -21,11 +21,15 @@ namespace stiction::cli {
 ProcessGroup::~ProcessGroup() { StopAll(); }
 
 void ProcessGroup::Start(const std::string& name, const std::vector<std::string>& argv,
-                         const std::string& log_path) {
+                         const std::string& log_path, const std::string& working_dir) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  // The log is opened before the chdir: its path is the caller's.
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!working_dir.empty()) {
+    posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
+  }
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addclose(&actions, STDIN_FILENO);
   std::vector<char*> args;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "stiction/cli/process_group.h"
+
 #include "stiction/cli/report.h"
 
 namespace stiction::cli {
@@ -22,9 +24,9 @@ std::string Figure4Script(const Report& report, const std::string& png_file);
 /// there is none.
 std::string FindGnuplot();
 
-/// Runs gnuplot scripts as child processes, at most `max_parallel` at once,
-/// each killed after `timeout`. Children still running when the runner is
-/// destroyed are killed.
+/// Runs gnuplot scripts as child processes (a ProcessGroup), at most
+/// `max_parallel` at once, each killed after `timeout`. Children still running
+/// when the runner is destroyed are stopped.
 class GnuplotRunner {
  public:
   GnuplotRunner(std::string gnuplot, std::size_t max_parallel, std::chrono::milliseconds timeout);
@@ -52,17 +54,18 @@ class GnuplotRunner {
     std::string key;
     std::string dir;
     std::string output;
-    pid_t pid{-1};
     std::chrono::steady_clock::time_point started;
+    bool timed_out{false};
   };
   /// Reaps finished jobs (kills timed-out ones); blocks until one finished if
   /// `block`.
   void Reap(bool block);
-  Outcome Finish(const Job& job, int status, bool timed_out) const;
+  Outcome Finish(const Job& job, const ProcessGroup::Exit& exit) const;
 
   std::string gnuplot_;
   std::size_t max_parallel_;
   std::chrono::milliseconds timeout_;
+  ProcessGroup processes_;       // one child per running job, named by its key
   std::vector<Job> running_;
   std::vector<Outcome> done_;
 };

@@ -26,10 +26,11 @@ class ProcessGroup {
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
-  /// Starts `argv[0]` with `argv`, stdout and stderr to `log_path`. Throws
+  /// Starts `argv[0]` with `argv`, stdout and stderr to `log_path` (relative
+  /// paths are the caller's), in `working_dir` if given. Throws
   /// std::runtime_error naming the program if it cannot start.
   void Start(const std::string& name, const std::vector<std::string>& argv,
-             const std::string& log_path);
+             const std::string& log_path, const std::string& working_dir = "");
 
   struct Exit {
     std::string name;
