@@ -1,13 +1,13 @@
 #include "stiction/cli/transport.h"
 
-#include <utility>
+#include "stiction/core/enum_names.h"
 
 namespace stiction::cli {
 
 namespace {
 
 // The one table of names, both ways.
-constexpr std::pair<Transport, const char*> kNames[] = {
+constexpr core::EnumName<Transport> kNames[] = {
     {Transport::kInProcess, "inproc"},
     {Transport::kDdsLockstep, "dds-lockstep"},
     {Transport::kDdsRealtime, "dds-realtime"},
@@ -15,30 +15,18 @@ constexpr std::pair<Transport, const char*> kNames[] = {
 
 }  // namespace
 
-const char* TransportName(Transport transport) {
-  for (const auto& [value, name] : kNames) {
-    if (value == transport) return name;
-  }
-  return "unknown";
-}
+const char* TransportName(Transport transport) { return core::NameOf(kNames, transport); }
 
 std::optional<Transport> ParseTransport(const std::string& name) {
-  for (const auto& [value, text] : kNames) {
-    if (name == text) return value;
-  }
-  return std::nullopt;
+  return core::ParseName(kNames, name);
 }
 
 std::vector<std::string> TransportNames() {
   std::vector<std::string> names;
-  for (const auto& entry : kNames) names.emplace_back(entry.second);
+  for (const auto& row : kNames) names.emplace_back(row.name);
   return names;
 }
 
-std::string TransportList() {
-  std::string list;
-  for (const auto& entry : kNames) list += (list.empty() ? "" : ", ") + std::string(entry.second);
-  return list;
-}
+std::string TransportList() { return core::NameList(kNames); }
 
 }  // namespace stiction::cli

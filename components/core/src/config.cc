@@ -20,10 +20,7 @@ namespace stiction::core {
 
 FrictionParams ReadFriction(StrictMap map) {
   FrictionParams p;
-  p.model = map.Choice<FrictionModelType>(
-      "model", {{"lugre", FrictionModelType::kLuGre},
-                {"stribeck", FrictionModelType::kStribeck},
-                {"coulomb-viscous", FrictionModelType::kCoulombViscous}});
+  p.model = map.Choice("model", kFrictionModelNames);
   p.coulomb_nm = map.Number("coulomb_nm");
   p.sigma2_nm_s_rad = map.Number("sigma2_nm_s_rad");
   if (p.model == FrictionModelType::kCoulombViscous) {
@@ -86,12 +83,7 @@ TrajectoryParams ReadTrajectory(StrictMap map, const TrajectoryParams* base = nu
   const bool partial = base != nullptr && !map.Has("type");
   TrajectoryParams p = partial ? *base : TrajectoryParams{};
   if (!partial) {
-    p.type =
-        map.Choice<TrajectoryType>("type", {{"sine", TrajectoryType::kSine},
-                                            {"smooth-step", TrajectoryType::kSmoothStep},
-                                            {"ramp", TrajectoryType::kRamp},
-                                            {"multi-sine", TrajectoryType::kMultiSine},
-                                            {"velocity-sweep", TrajectoryType::kVelocitySweep}});
+    p.type = map.Choice("type", kTrajectoryNames);
   }
   // A key that is required in a full map, optional (base's value) in a partial one.
   const auto required = [&](const std::string& key, double& field) {

@@ -6,17 +6,7 @@
 
 namespace stiction::core {
 
-const char* FrictionModelName(FrictionModelType type) {
-  switch (type) {
-    case FrictionModelType::kLuGre:
-      return "lugre";
-    case FrictionModelType::kStribeck:
-      return "stribeck";
-    case FrictionModelType::kCoulombViscous:
-      return "coulomb-viscous";
-  }
-  return "unknown";
-}
+const char* FrictionModelName(FrictionModelType type) { return NameOf(kFrictionModelNames, type); }
 
 void FrictionParams::Validate(const std::string& prefix) const {
   RequireNonNegative(JoinKey(prefix, "coulomb_nm"), coulomb_nm);

@@ -7,13 +7,7 @@
 namespace stiction::core {
 
 const char* FrictionObserverName(FrictionObserverType type) {
-  switch (type) {
-    case FrictionObserverType::kLuGre:
-      return "lugre";
-    case FrictionObserverType::kStatic:
-      return "static";
-  }
-  return "unknown";
+  return NameOf(kFrictionObserverNames, type);
 }
 
 void ModelCompensatorParams::Validate(const std::string& prefix) const {

@@ -20,21 +20,7 @@ void AddSine(double amplitude, double period, double phase, double t, Setpoint& 
 }
 }  // namespace
 
-const char* TrajectoryName(TrajectoryType type) {
-  switch (type) {
-    case TrajectoryType::kSine:
-      return "sine";
-    case TrajectoryType::kSmoothStep:
-      return "smooth-step";
-    case TrajectoryType::kRamp:
-      return "ramp";
-    case TrajectoryType::kMultiSine:
-      return "multi-sine";
-    case TrajectoryType::kVelocitySweep:
-      return "velocity-sweep";
-  }
-  return "unknown";
-}
+const char* TrajectoryName(TrajectoryType type) { return NameOf(kTrajectoryNames, type); }
 
 void TrajectoryParams::Validate(const std::string& prefix) const {
   RequireFinite(JoinKey(prefix, "offset_rad"), offset_rad);

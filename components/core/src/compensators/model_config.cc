@@ -27,9 +27,7 @@ ModelCompensatorParams ReadModel(StrictMap& map) {
   ModelCompensatorParams p;
   p.feedback = ReadFeedback(map.Section("feedback"));
   p.inertia_kg_m2 = map.Number("inertia_kg_m2");
-  p.observer = map.Choice<FrictionObserverType>(
-      "observer",
-      {{"lugre", FrictionObserverType::kLuGre}, {"static", FrictionObserverType::kStatic}});
+  p.observer = map.Choice("observer", kFrictionObserverNames);
   p.observer_substeps = static_cast<int>(map.Integer("observer_substeps", 10));
   const std::vector<std::string> sources = {"fit", "friction_file", "friction"};
   std::vector<std::string> given;

@@ -3,11 +3,18 @@
 #include <memory>
 #include <string>
 
+#include "stiction/core/enum_names.h"
 #include "stiction/core/friction_equations.h"
 
 namespace stiction::core {
 
 enum class FrictionModelType { kLuGre, kStribeck, kCoulombViscous };
+/// `model:` of a friction map (and `stiction fit --model`).
+inline constexpr EnumName<FrictionModelType> kFrictionModelNames[] = {
+    {FrictionModelType::kLuGre, "lugre"},
+    {FrictionModelType::kStribeck, "stribeck"},
+    {FrictionModelType::kCoulombViscous, "coulomb-viscous"},
+};
 
 /// "lugre", "stribeck", "coulomb-viscous".
 const char* FrictionModelName(FrictionModelType type);

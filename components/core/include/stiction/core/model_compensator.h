@@ -4,6 +4,7 @@
 #include <string>
 
 #include "stiction/core/compensator.h"
+#include "stiction/core/enum_names.h"
 #include "stiction/core/friction.h"
 
 namespace stiction::core {
@@ -18,6 +19,11 @@ enum class FrictionObserverType {
   /// Static feedforward F̂ = g(θ̇d)·sgn(θ̇d) + σ2·θ̇d (the model's steady-state
   /// curve; for a lugre model, the Stribeck curve it settles on).
   kStatic,
+};
+/// `observer:` of a model compensator.
+inline constexpr EnumName<FrictionObserverType> kFrictionObserverNames[] = {
+    {FrictionObserverType::kLuGre, "lugre"},
+    {FrictionObserverType::kStatic, "static"},
 };
 /// "lugre", "static".
 const char* FrictionObserverName(FrictionObserverType type);

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "stiction/core/enum_names.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/validate.h"
 
@@ -85,6 +86,15 @@ class StrictMap {
       names += names.empty() ? option.first : std::string(", ") + option.first;
     }
     context_.Fail(LineOf(child), Key(key) + " = '" + value + "' must be one of: " + names);
+  }
+
+  /// The same from an enum's name table (enum_names.h).
+  template <typename Enum, std::size_t N>
+  Enum Choice(const std::string& key, const EnumName<Enum> (&table)[N],
+              const Enum* fallback = nullptr) {
+    std::vector<std::pair<const char*, Enum>> options;
+    for (const EnumName<Enum>& row : table) options.emplace_back(row.name, row.value);
+    return Choice(key, options, fallback);
   }
 
   /// Every key was taken: else "unknown key".

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "stiction/core/enum_names.h"
+
 namespace stiction::core {
 
 /// Desired motion at one instant.
@@ -14,6 +16,14 @@ struct Setpoint {
 };
 
 enum class TrajectoryType { kSine, kSmoothStep, kRamp, kMultiSine, kVelocitySweep };
+/// `type:` of a trajectory map.
+inline constexpr EnumName<TrajectoryType> kTrajectoryNames[] = {
+    {TrajectoryType::kSine, "sine"},
+    {TrajectoryType::kSmoothStep, "smooth-step"},
+    {TrajectoryType::kRamp, "ramp"},
+    {TrajectoryType::kMultiSine, "multi-sine"},
+    {TrajectoryType::kVelocitySweep, "velocity-sweep"},
+};
 const char* TrajectoryName(TrajectoryType type);
 
 struct SineComponent {
