@@ -18,6 +18,15 @@ namespace {
 
 using core::FrictionModelType;
 
+constexpr const char* kSigma2IncludesViscous =
+    "sigma2_nm_s_rad is the total viscous damping sigma2 + C: C was held at 0 (C and sigma2 "
+    "both multiply the velocity, no experiment separates them; give the joint's C, e.g. "
+    "--viscous-nm-s-rad, to get sigma2 alone)";
+
+// The joint block's entries (cost_functors.h), as the joint file names them.
+const std::vector<std::string> kJointTermNames = {"viscous_nm_s_rad", "stiffness_nm_rad",
+                                                  "gravity_nm", "load_nm"};
+
 class ProgressCallback final : public ceres::IterationCallback {
  public:
   ProgressCallback(std::string stage, const std::function<bool(const FitProgress&)>& callback)
@@ -64,8 +73,12 @@ struct Block {
 std::optional<Eigen::MatrixXd> Covariance(ceres::Problem& problem, const std::vector<Block>& blocks,
                                           double rss, std::size_t residuals) {
   int k = 0;
-  for (const Block& b : blocks) k += b.size;
-  if (residuals <= static_cast<std::size_t>(k)) return std::nullopt;
+  int free = 0;  // held entries (a SubsetManifold) have no degree of freedom
+  for (const Block& b : blocks) {
+    k += b.size;
+    free += problem.ParameterBlockTangentSize(b.values);
+  }
+  if (residuals <= static_cast<std::size_t>(free)) return std::nullopt;
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::DENSE_SVD;
   options.null_space_rank = 0;  // rank-deficient: fail, never truncate
@@ -93,7 +106,7 @@ std::optional<Eigen::MatrixXd> Covariance(ceres::Problem& problem, const std::ve
     }
     row += blocks[i].size;
   }
-  const double variance = rss / static_cast<double>(residuals - static_cast<std::size_t>(k));
+  const double variance = rss / static_cast<double>(residuals - static_cast<std::size_t>(free));
   if (!c.allFinite()) return std::nullopt;
   return c * variance;
 }
@@ -296,6 +309,10 @@ std::vector<SweepPoint> ExtractSweepPoints(const Recording& r, double settled_fr
         const double d = r.measured_position_rad[k] - r.measured_position_rad[k - 1] - mean_step;
         step_sq += d * d;
       }
+      double sin_sum = 0.0;
+      for (std::size_t k = first; k < j; ++k) sin_sum += std::sin(r.measured_position_rad[k]);
+      p.mean_position_rad = x_mean;
+      p.mean_sin_position = sin_sum / static_cast<double>(settled);
       p.line_deviation_rad = std::sqrt(deviation_sq / static_cast<double>(settled));
       p.reading_noise_rad = std::sqrt(step_sq / static_cast<double>(settled - 1) / 2.0);
       p.steady = p.line_deviation_rad <= 3.0 * p.reading_noise_rad + 1e-9;
@@ -331,11 +348,12 @@ void FitOptions::Validate() const {
         "settled_fraction",
         "settled_fraction = " + core::FormatValue(settled_fraction) + " must be in (0, 1]");
   }
-  if (simulation_substeps < 1 || simulation_substeps > 1000) {
-    throw core::ValidationError(
-        "simulation_substeps",
-        "simulation_substeps = " + std::to_string(simulation_substeps) + " must be in [1, 1000]");
+  if (simulation_substeps < 0 || simulation_substeps > 1000) {
+    throw core::ValidationError("simulation_substeps",
+                                "simulation_substeps = " + std::to_string(simulation_substeps) +
+                                    " must be in [1, 1000], or 0 (from max_substep_s)");
   }
+  core::RequirePositive("max_substep_s", max_substep_s);
   core::RequirePositive("position_scale_rad", position_scale_rad);
   if (trajectory_observer_hz.empty()) {
     throw core::ValidationError("trajectory_observer_hz",
@@ -345,6 +363,12 @@ void FitOptions::Validate() const {
     core::RequireNonNegative("trajectory_observer_hz", hz);
   }
   if (known_inertia_kg_m2) core::RequirePositive("known_inertia_kg_m2", *known_inertia_kg_m2);
+  core::RequireNonNegative("viscous_nm_s_rad", viscous_nm_s_rad);
+  if (known_stiffness_nm_rad) {
+    core::RequireNonNegative("known_stiffness_nm_rad", *known_stiffness_nm_rad);
+  }
+  if (known_gravity_nm) core::RequireFinite("known_gravity_nm", *known_gravity_nm);
+  if (known_load_nm) core::RequireFinite("known_load_nm", *known_load_nm);
   core::RequirePositive("initial_inertia_kg_m2", initial_inertia_kg_m2);
 }
 
@@ -353,6 +377,20 @@ const ParameterEstimate* FitResult::Find(const std::string& name) const {
     if (p.name == name) return &p;
   }
   return nullptr;
+}
+
+FittedJointTerms JointTermsOf(const FitResult& result) {
+  const auto value = [&result](const char* name) {
+    const ParameterEstimate* p = result.Find(name);
+    return p ? p->estimate : 0.0;
+  };
+  FittedJointTerms terms;
+  terms.joint.inertia = value("inertia_kg_m2");
+  terms.joint.viscous = value("viscous_nm_s_rad");
+  terms.joint.stiffness = value("stiffness_nm_rad");
+  terms.joint.gravity = value("gravity_nm");
+  terms.load.constant = value("load_nm");
+  return terms;
 }
 
 FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions& options) {
@@ -383,6 +421,21 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   // not flagged as stick-slip by the line test.
   const std::size_t plateaus = points.size();
   {
+    // The friction's share of a plateau's torque: the odd part of the map,
+    // (τ̄(v) − τ̄(−v))/2 over the pair of plateaus at ±v, which run over the
+    // same positions, so a load, spring or gravity torque (the even part)
+    // drops out of it. |τ̄| where a plateau has no partner.
+    std::vector<double> friction_share(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      friction_share[i] = std::abs(points[i].mean_torque_nm);
+      for (const SweepPoint& q : points) {
+        if (q.velocity_rad_s == -points[i].velocity_rad_s) {
+          friction_share[i] = std::abs(points[i].mean_torque_nm - q.mean_torque_nm) / 2.0;
+          break;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) points[i].friction_share_nm = friction_share[i];
     std::vector<SweepPoint> kept;
     for (const double direction : {1.0, -1.0}) {
       std::vector<SweepPoint> side;
@@ -396,7 +449,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       // neighbour of which has a lower |τ̄| (none: a monotone map, keep all).
       std::size_t peak = 0;
       for (std::size_t i = 0; i + 1 < side.size(); ++i) {
-        if (std::abs(side[i + 1].mean_torque_nm) < std::abs(side[i].mean_torque_nm)) {
+        if (side[i + 1].friction_share_nm < side[i].friction_share_nm) {
           peak = i;
           break;
         }
@@ -435,18 +488,20 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   std::sort(points.begin(), points.end(), [](const SweepPoint& a, const SweepPoint& b) {
     return std::abs(a.velocity_rad_s) < std::abs(b.velocity_rad_s);
   });
+  // Start values from the friction's share of the map (a load or spring
+  // torque would swamp the raw plateau torques).
   double min_torque = 1e300;
-  for (const SweepPoint& p : points) min_torque = std::min(min_torque, std::abs(p.mean_torque_nm));
+  for (const SweepPoint& p : points) min_torque = std::min(min_torque, p.friction_share_nm);
   const SweepPoint& slowest = points.front();
   const SweepPoint& fastest = points.back();
   const double fc0 = std::max(min_torque, 1e-3);
   const double sigma2_0 =
-      std::max((std::abs(fastest.mean_torque_nm) - fc0) / std::abs(fastest.velocity_rad_s), 1e-3);
-  const double fs0 = std::max(std::abs(slowest.mean_torque_nm), 1.05 * fc0);
+      std::max((fastest.friction_share_nm - fc0) / std::abs(fastest.velocity_rad_s), 1e-3);
+  const double fs0 = std::max(slowest.friction_share_nm, 1.05 * fc0);
   double vs0 = 0.0;
   for (const SweepPoint& p : points) {
     if (vs0 == 0.0 &&
-        std::abs(p.mean_torque_nm) - sigma2_0 * std::abs(p.velocity_rad_s) < 0.5 * (fs0 + fc0)) {
+        p.friction_share_nm - sigma2_0 * std::abs(p.velocity_rad_s) < 0.5 * (fs0 + fc0)) {
       vs0 = std::abs(p.velocity_rad_s);
     }
   }
@@ -454,16 +509,31 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
 
   double log_static[4] = {std::log(fc0), std::log(fs0 - fc0), std::log(vs0), std::log(sigma2_0)};
   if (static_size == 2) log_static[1] = std::log(sigma2_0);
+  // The joint block [C, K, G, L]: given entries held, the others fitted from 0.
+  double joint_terms[4] = {options.viscous_nm_s_rad, options.known_stiffness_nm_rad.value_or(0.0),
+                           options.known_gravity_nm.value_or(0.0),
+                           options.known_load_nm.value_or(0.0)};
+  std::vector<int> held_joint_terms = {0};
+  if (options.known_stiffness_nm_rad) held_joint_terms.push_back(1);
+  if (options.known_gravity_nm) held_joint_terms.push_back(2);
+  if (options.known_load_nm) held_joint_terms.push_back(3);
+  const std::size_t free_joint_terms = 4 - held_joint_terms.size();
 
   ceres::Problem::Options problem_options;
   ceres::Problem static_problem(problem_options);
   for (const SweepPoint& p : points) {
+    const PlateauLoad plateau{p.velocity_rad_s, p.mean_position_rad, p.mean_sin_position};
     ceres::CostFunction* cost =
-        static_size == 2 ? CoulombViscousSweepResidual::Create(p.velocity_rad_s, p.mean_torque_nm)
-                         : StribeckSweepResidual::Create(p.velocity_rad_s, p.mean_torque_nm);
+        static_size == 2 ? CoulombViscousSweepResidual::Create(plateau, p.mean_torque_nm)
+                         : StribeckSweepResidual::Create(plateau, p.mean_torque_nm);
     ceres::LossFunction* loss =
         options.huber_scale_nm > 0.0 ? new ceres::HuberLoss(options.huber_scale_nm) : nullptr;
-    static_problem.AddResidualBlock(cost, loss, log_static);
+    static_problem.AddResidualBlock(cost, loss, log_static, joint_terms);
+  }
+  if (free_joint_terms == 0) {
+    static_problem.SetParameterBlockConstant(joint_terms);
+  } else {
+    static_problem.SetManifold(joint_terms, new ceres::SubsetManifold(4, held_joint_terms));
   }
   ProgressCallback static_callback("static", options.on_progress);
   ceres::Solver::Summary static_summary;
@@ -479,9 +549,12 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   static_stage.residual_unit = "N·m";
   std::size_t n_static = 0;
   const double rss_static = ResidualSumOfSquares(static_problem, &n_static);
-  FillStage(static_stage, static_summary, rss_static, n_static, static_size, 1.0);
-  const std::optional<Eigen::MatrixXd> static_cov = Covariance(
-      static_problem, {{log_static, static_cast<int>(static_size)}}, rss_static, n_static);
+  FillStage(static_stage, static_summary, rss_static, n_static, static_size + free_joint_terms,
+            1.0);
+  std::vector<Block> static_blocks = {{log_static, static_cast<int>(static_size)}};
+  if (free_joint_terms > 0) static_blocks.push_back({joint_terms, 4});
+  const std::optional<Eigen::MatrixXd> static_cov =
+      Covariance(static_problem, static_blocks, rss_static, n_static);
   static_stage.covariance_ok = static_cov.has_value();
   result.stages.push_back(static_stage);
   {
@@ -489,7 +562,21 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     Eigen::MatrixXd jacobian;
     std::vector<std::string> names;
     StaticNatural(options.model, log_static, values, jacobian, names);
-    AddEstimates(result.parameters, "static", names, values, jacobian, static_cov);
+    std::optional<Eigen::MatrixXd> friction_cov;
+    if (static_cov) friction_cov = static_cov->topLeftCorner(static_size, static_size);
+    AddEstimates(result.parameters, "static", names, values, jacobian, friction_cov);
+    // The joint terms, natural already; the held ones are "given".
+    std::optional<Eigen::MatrixXd> joint_cov;
+    if (static_cov && free_joint_terms > 0) joint_cov = static_cov->bottomRightCorner(4, 4);
+    std::vector<ParameterEstimate> terms;
+    AddEstimates(terms, "static", kJointTermNames, Eigen::Map<Eigen::Vector4d>(joint_terms),
+                 Eigen::Matrix4d::Identity(), joint_cov);
+    for (const int i : held_joint_terms) {
+      terms[static_cast<std::size_t>(i)].stage = "given";
+      terms[static_cast<std::size_t>(i)].standard_error = 0.0;
+      terms[static_cast<std::size_t>(i)].identifiable = true;
+    }
+    result.parameters.insert(result.parameters.end(), terms.begin(), terms.end());
   }
 
   // ---- dynamic stage: simulation error of presliding/trajectory runs ---------
@@ -532,6 +619,21 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       periods.back() = periods.size() > 1 ? periods[periods.size() - 2] : 0.0;
       run_periods.push_back(std::move(periods));
     }
+    // The integration for the data's rate: sub-steps no longer than
+    // max_substep_s at the median sample period (unless a count is given).
+    int substeps = options.simulation_substeps;
+    if (substeps == 0) {
+      std::vector<double> all;
+      for (const std::vector<double>& periods : run_periods) {
+        all.insert(all.end(), periods.begin(), periods.end());
+      }
+      std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(all.size() / 2),
+                       all.end());
+      const double median_s = all[all.size() / 2];
+      substeps = std::clamp(static_cast<int>(std::ceil(median_s / options.max_substep_s - 1e-9)), 1,
+                            1000);
+    }
+    result.simulation_substeps = substeps;
     const std::vector<double> schedule =
         trajectories > 0 ? options.trajectory_observer_hz : std::vector<double>{0.0};
     std::size_t free_parameters = 3;
@@ -555,10 +657,11 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
         problem.AddResidualBlock(
             LuGreSimulationResidual::Create(dynamic[i]->applied_torque_nm,
                                             dynamic[i]->measured_position_rad, run_periods[i],
-                                            options.simulation_substeps, options.position_scale_rad,
+                                            substeps, options.position_scale_rad,
                                             is_trajectory[i] ? observer_hz : 0.0),
-            nullptr, log_static, log_dynamic);
+            nullptr, log_static, log_dynamic, joint_terms);
       }
+      problem.SetParameterBlockConstant(joint_terms);  // the sweep's estimate
       if (options.refine_static_in_dynamic_stage) {
         // all four static parameters move
       } else if (options.static_level_from_dynamic_data) {
@@ -624,7 +727,8 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     stage.name = "dynamic";
     stage.data =
         "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
-        std::to_string(samples) + " samples" +
+        std::to_string(samples) + " samples, " + std::to_string(substeps) +
+        " sub-steps per sample" +
         (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + ")"
                           : std::string()) +
         (options.refine_static_in_dynamic_stage   ? ", all static parameters refined"
@@ -738,6 +842,10 @@ std::string FittedYaml(const FitResult& result) {
     y += "  static_nm: " + number(f.static_nm) + "\n";
     y += "  stribeck_velocity_rad_s: " + number(f.stribeck_velocity_rad_s) + "\n";
   }
+  const ParameterEstimate* viscous = result.Find("viscous_nm_s_rad");
+  if (viscous != nullptr && viscous->estimate == 0.0) {
+    y += "  # " + std::string(kSigma2IncludesViscous) + "\n";
+  }
   y += "fit:\n  data:\n";
   for (const std::string& file : result.data_files) y += "    - " + Quoted(file) + "\n";
   y += "  sweep_points: " + std::to_string(result.sweep_points) + "\n";
@@ -782,6 +890,10 @@ std::string FitSummaryTable(const FitResult& result) {
            Sci(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %)";
     }
     out += "| " + p.name + " | " + Sci(p.estimate, 6) + " | " + se + " | " + p.stage + " |\n";
+  }
+  const ParameterEstimate* viscous = result.Find("viscous_nm_s_rad");
+  if (viscous != nullptr && viscous->estimate == 0.0 && result.Find("sigma2_nm_s_rad")) {
+    out += "\n" + std::string(kSigma2IncludesViscous) + "\n";
   }
   out +=
       "\n| stage | data | residual RMS | iterations | time [s] | termination | AIC | BIC |\n"

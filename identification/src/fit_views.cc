@@ -19,6 +19,15 @@ StaticMapView StaticMap(const std::vector<Recording>& recordings, const FitResul
         ExtractSweepPoints(r, options.settled_fraction, options.min_plateau_samples);
     view.points.insert(view.points.end(), p.begin(), p.end());
   }
+  if (result.usable) {
+    // The plateaus' friction: the mean torque less the fitted joint terms.
+    const FittedJointTerms terms = JointTermsOf(result);
+    for (SweepPoint& p : view.points) {
+      p.mean_torque_nm -= terms.joint.viscous * p.velocity_rad_s +
+                          terms.joint.stiffness * p.mean_position_rad +
+                          terms.joint.gravity * p.mean_sin_position + terms.load.constant;
+    }
+  }
   double low = 1e-4;
   double high = 1.0;
   if (!view.points.empty()) {
@@ -53,7 +62,9 @@ RunView ReplayRun(const Recording& recording, const FitResult& result, const Fit
   view.observer_hz =
       view.kind == RecordingKind::kTrajectory ? options.trajectory_observer_hz.back() : 0.0;
   const core::FrictionCoefficients<double> c = result.friction.Coefficients();
-  const double m = inertia->estimate;
+  const FittedJointTerms terms = JointTermsOf(result);
+  const int substeps =
+      result.simulation_substeps > 0 ? result.simulation_substeps : options.simulation_substeps;
   const std::size_t n = recording.size();
   double theta = recording.measured_position_rad.front();
   double velocity = 0.0;
@@ -75,12 +86,10 @@ RunView ReplayRun(const Recording& recording, const FitResult& result, const Fit
       theta += (2.0 - 2.0 * p - ts * l2) * innovation;
       velocity += l2 * innovation;
     }
-    const double h = ts / options.simulation_substeps;
-    for (int i = 0; i < options.simulation_substeps; ++i) {
-      const double b = m / h * velocity + recording.applied_torque_nm[k];
-      velocity = core::LuGreImplicitSubstep(c, m / h, b, velocity, h, bristle, friction);
-      theta += h * velocity;
-    }
+    core::JointServoPeriod(terms.joint, terms.load, recording.applied_torque_nm[k], ts, substeps,
+                           theta, velocity, [&](double a, double b, double v, double h) {
+                             return core::LuGreImplicitSubstep(c, a, b, v, h, bristle, friction);
+                           });
   }
   return view;
 }

@@ -35,10 +35,40 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
       "# Digital twin written by `stiction fit --joint-out` (identification/twin.h), usable as\n"
       "# any scenario's joint:. Fitted from:\n";
   for (const std::string& file : result.data_files) y += "#   " + file + "\n";
-  y += "# Not identified by this fit, written as 0: viscous C (it shows up in sigma2),\n"
-       "# stiffness K and gravity. The torque limit is the one given.\n";
+  // The joint terms the fit estimated (or was given). A stiffness below zero
+  // within its error is a zero stiffness seen through noise; a clearly
+  // negative one is no joint a joint file can hold.
+  std::string terms;
+  for (const char* name : {"viscous_nm_s_rad", "stiffness_nm_rad", "gravity_nm"}) {
+    const ParameterEstimate* p = result.Find(name);
+    double value = p ? p->estimate : 0.0;
+    std::string note = p == nullptr            ? "  # not in this fit"
+                       : p->stage == "given"   ? "  # given"
+                       : p->identifiable       ? "  # fitted, ± " + number(p->standard_error)
+                                               : "  # fitted, not identifiable";
+    if (value < 0.0 && std::string(name) != "gravity_nm") {
+      if (!(p->identifiable && -value <= 3.0 * p->standard_error)) {
+        throw core::ConfigError("--joint-out: the fitted " + std::string(name) + " = " +
+                                number(value) + " is negative beyond its error: not a joint");
+      }
+      note = "  # fitted " + number(value) + " ± " + number(p->standard_error) +
+             ": zero within 3 standard errors";
+      value = 0.0;
+    }
+    terms += std::string(name) + ": " + number(value) + note + "\n";
+  }
+  if (result.Find("viscous_nm_s_rad") && result.Find("viscous_nm_s_rad")->estimate == 0.0) {
+    y += "# viscous C was held at 0: the joint's whole viscous damping is in sigma2.\n";
+  }
+  const ParameterEstimate* load = result.Find("load_nm");
+  if (load != nullptr && load->estimate != 0.0) {
+    y += "# The logs show a constant load torque of " + number(load->estimate) +
+         (load->identifiable ? " ± " + number(load->standard_error) : std::string()) +
+         " N·m: a scenario's load (load: {constant_nm: ...}), not the joint's.\n";
+  }
+  y += "# The torque limit is the one given.\n";
   y += "inertia_kg_m2: " + number(inertia) + (fitted ? "" : "  # given") + "\n";
-  y += "viscous_nm_s_rad: 0.0\nstiffness_nm_rad: 0.0\ngravity_nm: 0.0\n";
+  y += terms;
   y += "torque_limit_nm: " + number(options.torque_limit_nm) + "\n";
   y += "integration_substeps: " + std::to_string(options.integration_substeps) + "\n";
   y += friction;

@@ -97,7 +97,7 @@ TEST(FitFriction, StaticModelsFromTheSweepAndAicPrefersStribeck) {
   coulomb.model = core::FrictionModelType::kCoulombViscous;
   const FitResult c = FitFriction({data.sweep}, coulomb);
   ASSERT_TRUE(c.usable) << c.failure;
-  EXPECT_EQ(c.parameters.size(), 2u);
+  EXPECT_EQ(c.parameters.size(), 6u);  // Fc, σ2, and C (given), K, G, L
   // Same sweep points, so AIC/BIC compare: the Stribeck curve is the truth.
   EXPECT_LT(s.stages[0].aic, c.stages[0].aic);
   EXPECT_LT(s.stages[0].bic, c.stages[0].bic);
@@ -275,11 +275,13 @@ TEST(CostFunctors, AutodiffMatchesNumericDifferences) {
   // (1 % of |x|) is 0.044 on ln vs and the extrapolation then misses by 1 %.
   numeric.ridders_relative_initial_step_size = 1e-4;
   {
-    std::unique_ptr<ceres::CostFunction> cost(StribeckSweepResidual::Create(0.007, 1.02));
+    std::unique_ptr<ceres::CostFunction> cost(
+        StribeckSweepResidual::Create(PlateauLoad{0.007, 0.4, 0.38}, 1.02));
     const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
     ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
     double log_static[4] = {std::log(0.8), std::log(0.3), std::log(0.012), std::log(0.25)};
-    const double* parameters[] = {log_static};
+    double joint[4] = {0.1, 5.0, 0.5, 0.2};
+    const double* parameters[] = {log_static, joint};
     ceres::GradientChecker::ProbeResults results;
     EXPECT_TRUE(checker.Probe(parameters, 1e-6, &results)) << results.error_log;
   }
@@ -301,7 +303,11 @@ TEST(CostFunctors, AutodiffMatchesNumericDifferences) {
       ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
       double log_static[4] = {std::log(0.85), std::log(0.35), std::log(0.01), std::log(0.3)};
       double log_dynamic[3] = {std::log(1500.0), std::log(1.5), std::log(0.02)};
-      const double* parameters[] = {log_static, log_dynamic};
+      // C, K and G present: the plant's whole sub-step is differentiated (L
+      // is differentiated at 0: a nonzero L is a torque step at t = 0, whose
+      // bristle ringing reverses the velocity, a kink for the differences).
+      double joint[4] = {0.1, 5.0, 0.5, 0.0};
+      const double* parameters[] = {log_static, log_dynamic, joint};
       ceres::GradientChecker::ProbeResults results;
       // Entries span ~12 decades (∂θ/∂M is 1e-12 rad at the first samples), so
       // the relative tolerance is looser here (worst seen: 5.6e-3 on a 1e-12 entry).

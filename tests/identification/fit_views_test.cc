@@ -53,19 +53,21 @@ const Fitted& Fit() {
 // θ̂_k = θm_k − r_k·scale from the fit's own residual at the estimate.
 std::vector<double> FunctorPositions(const Recording& r, const FitResult& result,
                                      double observer_hz) {
-  const FitOptions options;
   std::vector<double> periods(r.size());
   for (std::size_t k = 0; k + 1 < r.size(); ++k) periods[k] = r.time_s[k + 1] - r.time_s[k];
   periods.back() = periods[periods.size() - 2];
   const LuGreSimulationResidual residual(r.applied_torque_nm, r.measured_position_rad, periods,
-                                         options.simulation_substeps, 1.0, observer_hz);
+                                         result.simulation_substeps, 1.0, observer_hz);
   const core::FrictionParams& f = result.friction;
   const double log_static[4] = {std::log(f.coulomb_nm), std::log(f.static_nm - f.coulomb_nm),
                                 std::log(f.stribeck_velocity_rad_s), std::log(f.sigma2_nm_s_rad)};
   const double log_dynamic[3] = {std::log(f.sigma0_nm_rad), std::log(f.sigma1_nm_s_rad),
                                  std::log(result.Find("inertia_kg_m2")->estimate)};
+  const FittedJointTerms terms = JointTermsOf(result);
+  const double joint[4] = {terms.joint.viscous, terms.joint.stiffness, terms.joint.gravity,
+                           terms.load.constant};
   std::vector<double> r_k(r.size());
-  residual(log_static, log_dynamic, r_k.data());
+  residual(log_static, log_dynamic, joint, r_k.data());
   std::vector<double> theta(r.size());
   for (std::size_t k = 0; k < r.size(); ++k) theta[k] = r.measured_position_rad[k] - r_k[k];
   return theta;

@@ -210,6 +210,10 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.model = models.front();
   fit.huber_scale_nm = options.huber_scale_nm;
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
+  fit.viscous_nm_s_rad = options.viscous_nm_s_rad;
+  fit.known_stiffness_nm_rad = options.stiffness_nm_rad;
+  fit.known_gravity_nm = options.gravity_nm;
+  fit.known_load_nm = options.load_nm;
   fit.max_iterations = options.max_iterations;
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.refine_static_in_dynamic_stage = options.refine_static;
@@ -427,6 +431,20 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   CLI::Option* inertia_option = cmd->add_option(
       "--inertia-kg-m2", *inertia, "known inertia, held fixed in the lugre fit (default: fitted)");
+  cmd->add_option("--viscous-nm-s-rad", options->viscous_nm_s_rad,
+                  "the joint's viscous C outside friction, held (it and sigma2 both multiply\n"
+                  "the velocity: no data separates them; with 0, sigma2 is sigma2 + C)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  auto joint_terms = std::make_shared<std::array<double, 3>>();
+  CLI::Option* stiffness_option =
+      cmd->add_option("--stiffness-nm-rad", (*joint_terms)[0],
+                      "known stiffness K, held (default: fitted from the sweep)")
+          ->check(CLI::NonNegativeNumber);
+  CLI::Option* gravity_option = cmd->add_option(
+      "--gravity-nm", (*joint_terms)[1], "known gravity G (G·sin θ), held (default: fitted)");
+  CLI::Option* load_option = cmd->add_option(
+      "--load-nm", (*joint_terms)[2], "known constant load torque L, held (default: fitted)");
   cmd->add_option("--max-iterations", options->max_iterations, "Ceres iterations per stage")
       ->capture_default_str();
   cmd->add_option("--trajectory-observer-hz", options->trajectory_observer_hz,
@@ -464,9 +482,13 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");
-  list.push_back({cmd, [options, inertia, inertia_option, torque_limit,
-                        torque_limit_option](spdlog::logger& log) {
+  list.push_back({cmd, [options, inertia, inertia_option, torque_limit, torque_limit_option,
+                        joint_terms, stiffness_option, gravity_option,
+                        load_option](spdlog::logger& log) {
                     if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
+                    if (stiffness_option->count() > 0) options->stiffness_nm_rad = (*joint_terms)[0];
+                    if (gravity_option->count() > 0) options->gravity_nm = (*joint_terms)[1];
+                    if (load_option->count() > 0) options->load_nm = (*joint_terms)[2];
                     if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
                     return RunFit(*options, log);
                   }});

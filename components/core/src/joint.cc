@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "stiction/core/joint_dynamics.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::core {
@@ -107,17 +108,6 @@ double JointPlant::MeasurePosition() {
   return reading;
 }
 
-double JointPlant::LoadTorque(double velocity_rad_s) const {
-  if (brake_nm_ == 0.0) return constant_load_nm_;
-  return constant_load_nm_ + brake_nm_ * std::tanh(velocity_rad_s / load_.brake_smoothing_rad_s);
-}
-
-double JointPlant::BrakeSlope(double velocity_rad_s) const {
-  if (brake_nm_ == 0.0) return 0.0;
-  const double t = std::tanh(velocity_rad_s / load_.brake_smoothing_rad_s);
-  return brake_nm_ * (1.0 - t * t) / load_.brake_smoothing_rad_s;
-}
-
 void JointPlant::ApplyDrift(double time_s) {
   // Scales are piecewise linear in time; the newest started event wins.
   const DriftEvent* active = nullptr;
@@ -160,23 +150,17 @@ void JointPlant::Step(double commanded_torque_nm, double servo_period_s) {
   }
   if (!drift_.empty()) ApplyDrift(state_.time_s);
 
-  const double h_s = servo_period_s / joint_.integration_substeps;
-  const double m_over_h = joint_.inertia_kg_m2 / h_s;
-  const double a = m_over_h + joint_.viscous_nm_s_rad;
+  const JointCoefficients<double> coefficients{joint_.inertia_kg_m2, joint_.viscous_nm_s_rad,
+                                                joint_.stiffness_nm_rad, joint_.gravity_nm};
+  const LoadCoefficients<double> load_now{constant_load_nm_, brake_nm_,
+                                          load_.brake_smoothing_rad_s};
   double theta = state_.position_rad;
   double v = state_.velocity_rad_s;
-  double load = 0.0;
-  for (int i = 0; i < joint_.integration_substeps; ++i) {
-    // The brake is stiff near v = 0 (slope brake/smoothing), so it enters
-    // linearly implicit: L(v⁺) ≈ L(v) + L'(v)(v⁺ − v).
-    const double brake_slope = BrakeSlope(v);
-    double spring = joint_.stiffness_nm_rad * theta;
-    if (joint_.gravity_nm != 0.0) spring += joint_.gravity_nm * std::sin(theta);
-    const double b = m_over_h * v + applied - spring - LoadTorque(v) + brake_slope * v;
-    v = friction_->SolveSubstep(a + brake_slope, b, v, h_s);
-    theta += h_s * v;
-  }
-  load = LoadTorque(v);
+  JointServoPeriod(coefficients, load_now, applied, servo_period_s, joint_.integration_substeps,
+                   theta, v, [this](double a, double b, double velocity, double h_s) {
+                     return friction_->SolveSubstep(a, b, velocity, h_s);
+                   });
+  const double load = LoadTorque(load_now, v);
 
   // t = k·Ts from an integer count: a sum of periods drifts by rounding and
   // would fire load steps and drift events a cycle late.

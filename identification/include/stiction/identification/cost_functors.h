@@ -9,6 +9,13 @@
 //   static block (4): [ln Fc, ln(Fs − Fc), ln vs, ln σ2]   (stribeck, lugre)
 //   static block (2): [ln Fc, ln σ2]                      (coulomb-viscous)
 //   dynamic block (3): [ln σ0, ln σ1, ln M]               (lugre)
+//   joint block (4):   [C, K, G, L]  (natural: viscous C [N·m·s/rad],
+//                      stiffness K [N·m/rad], gravity G [N·m], constant
+//                      load L [N·m]; any may be held, see FitOptions)
+//
+// The joint block enters the sweep's steady-state balance and, through
+// core::JointServoPeriod (joint_dynamics.h), the simulated runs: the fit
+// integrates the plant's own sub-step.
 
 #include <ceres/ceres.h>
 
@@ -17,6 +24,7 @@
 #include <vector>
 
 #include "stiction/core/friction_equations.h"
+#include "stiction/core/joint_dynamics.h"
 
 namespace stiction::identification {
 
@@ -32,66 +40,88 @@ core::FrictionCoefficients<T> StribeckFromLog(const T* log_static) {
   return c;
 }
 
+/// The plateau's mean torque outside friction, from the joint block:
+///   C·v + K·mean(θm) + G·mean(sin θm) + L                        [N·m]
+/// (the steady state of core::JointServoPeriod's balance: θ̈ = 0 on a
+/// plateau, and the spring and gravity terms are linear in θ and sin θ, so
+/// their plateau means are exact).
+struct PlateauLoad {
+  double velocity_rad_s{0.0};
+  double mean_position_rad{0.0};  // mean θm over the settled part
+  double mean_sin_position{0.0};  // mean sin θm over the settled part
+  template <typename T>
+  T Torque(const T* joint) const {
+    return joint[0] * T(velocity_rad_s) + joint[1] * T(mean_position_rad) +
+           joint[2] * T(mean_sin_position) + joint[3];
+  }
+};
+
 /// One velocity-sweep plateau against the Coulomb + viscous curve:
-///   r = τ̄ − (Fc·sgn(v) + σ2·v)                                  [N·m]
+///   r = τ̄ − (Fc·sgn(v) + σ2·v) − (C·v + K·θ̄ + G·mean sin θ + L)     [N·m]
 /// τ̄ the mean applied torque over the plateau's settled part, v its speed.
 class CoulombViscousSweepResidual {
  public:
-  CoulombViscousSweepResidual(double velocity_rad_s, double mean_torque_nm)
-      : velocity_rad_s_(velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
+  CoulombViscousSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
+      : plateau_(plateau), velocity_rad_s_(plateau.velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
-  bool operator()(const T* log_static, T* residual) const {
+  bool operator()(const T* log_static, const T* joint, T* residual) const {
     using std::exp;
     core::FrictionCoefficients<T> c;
     c.coulomb = exp(log_static[0]);
     c.static_level = c.coulomb;
     c.stribeck_velocity = T(1);
     c.sigma2 = exp(log_static[1]);
-    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_));
+    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_)) -
+                  plateau_.Torque(joint);
     return true;
   }
 
-  static ceres::CostFunction* Create(double velocity_rad_s, double mean_torque_nm) {
-    return new ceres::AutoDiffCostFunction<CoulombViscousSweepResidual, 1, 2>(
-        new CoulombViscousSweepResidual(velocity_rad_s, mean_torque_nm));
+  static ceres::CostFunction* Create(const PlateauLoad& plateau, double mean_torque_nm) {
+    return new ceres::AutoDiffCostFunction<CoulombViscousSweepResidual, 1, 2, 4>(
+        new CoulombViscousSweepResidual(plateau, mean_torque_nm));
   }
 
  private:
+  const PlateauLoad plateau_;
   const double velocity_rad_s_;
   const double mean_torque_nm_;
 };
 
 /// One velocity-sweep plateau against the Stribeck curve (the steady state of
 /// LuGre):
-///   r = τ̄ − (g(v)·sgn(v) + σ2·v),  g(v) = Fc + (Fs − Fc)·exp(−(v/vs)²)   [N·m]
+///   r = τ̄ − (g(v)·sgn(v) + σ2·v) − (C·v + K·θ̄ + G·mean sin θ + L)   [N·m]
+///   g(v) = Fc + (Fs − Fc)·exp(−(v/vs)²)
 class StribeckSweepResidual {
  public:
-  StribeckSweepResidual(double velocity_rad_s, double mean_torque_nm)
-      : velocity_rad_s_(velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
+  StribeckSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
+      : plateau_(plateau), velocity_rad_s_(plateau.velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
-  bool operator()(const T* log_static, T* residual) const {
+  bool operator()(const T* log_static, const T* joint, T* residual) const {
     const core::FrictionCoefficients<T> c = StribeckFromLog(log_static);
-    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_));
+    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_)) -
+                  plateau_.Torque(joint);
     return true;
   }
 
-  static ceres::CostFunction* Create(double velocity_rad_s, double mean_torque_nm) {
-    return new ceres::AutoDiffCostFunction<StribeckSweepResidual, 1, 4>(
-        new StribeckSweepResidual(velocity_rad_s, mean_torque_nm));
+  static ceres::CostFunction* Create(const PlateauLoad& plateau, double mean_torque_nm) {
+    return new ceres::AutoDiffCostFunction<StribeckSweepResidual, 1, 4, 4>(
+        new StribeckSweepResidual(plateau, mean_torque_nm));
   }
 
  private:
+  const PlateauLoad plateau_;
   const double velocity_rad_s_;
   const double mean_torque_nm_;
 };
 
 /// Simulation error of a recorded run under LuGre friction: the joint
-/// M·θ̈ = τ − F(θ̇, z) is driven from rest (θ(0) = θm(0), θ̇ = z = 0) by the
-/// recorded applied torque τ_k, held over [t_k, t_k+1] and integrated in
-/// `substeps` implicit sub-steps per sample exactly as the plant does
-/// (core::LuGreImplicitSubstep), and
+/// M·θ̈ + C·θ̇ + K·θ + G·sin θ + L = τ − F(θ̇, z) is driven from rest
+/// (θ(0) = θm(0), θ̇ = z = 0) by the recorded applied torque τ_k, held over
+/// [t_k, t_k+1] and integrated in `substeps` implicit sub-steps per sample by
+/// the plant's own code (core::JointServoPeriod with
+/// core::LuGreImplicitSubstep), and
 ///   r_k = (θm(t_k) − θ̂(t_k)) / position_scale_rad       k = 0..N−1  [-]
 /// with θm the encoder reading.
 ///
@@ -110,8 +140,8 @@ class StribeckSweepResidual {
 /// which leaves the output error non-smooth and full of wrong minima. With
 /// the true parameters and noise-free data the innovation is still zero.
 ///
-/// Parameter blocks: the static block (4) and the dynamic block (3); either
-/// may be held constant (the two-stage fit holds the static block, fitted to
+/// Parameter blocks: the static block (4), the dynamic block (3) and the
+/// joint block (4); any may be held constant (the two-stage fit holds the static block, fitted to
 /// the sweep). Presliding runs expose σ0 (quasi-static stiffness of the
 /// hysteresis) and σ1, M (the damped bristle mode after the torque steps);
 /// trajectories σ0, σ1 and M through the reversals and the accelerations.
@@ -129,13 +159,20 @@ class LuGreSimulationResidual {
         observer_bandwidth_hz_(observer_bandwidth_hz) {}
 
   template <typename T>
-  bool operator()(const T* log_static, const T* log_dynamic, T* residual) const {
+  bool operator()(const T* log_static, const T* log_dynamic, const T* joint_terms,
+                  T* residual) const {
     using std::exp;
     using std::isfinite;
     core::FrictionCoefficients<T> c = StribeckFromLog(log_static);
     c.sigma0 = exp(log_dynamic[0]);
     c.sigma1 = exp(log_dynamic[1]);
-    const T inertia = exp(log_dynamic[2]);
+    core::JointCoefficients<T> joint;
+    joint.inertia = exp(log_dynamic[2]);
+    joint.viscous = joint_terms[0];
+    joint.stiffness = joint_terms[1];
+    joint.gravity = joint_terms[2];
+    core::LoadCoefficients<T> load;
+    load.constant = joint_terms[3];
     T theta = T(measured_position_rad_.front());
     T velocity = T(0);
     T bristle = T(0);
@@ -156,13 +193,10 @@ class LuGreSimulationResidual {
         theta += T(2.0 - 2.0 * p - ts * l2) * innovation;
         velocity += T(l2) * innovation;
       }
-      const T h = T(sample_period_s_[k] / substeps_);
-      const T m_over_h = inertia / h;
-      for (int i = 0; i < substeps_; ++i) {
-        const T b = m_over_h * velocity + T(applied_torque_nm_[k]);
-        velocity = core::LuGreImplicitSubstep(c, m_over_h, b, velocity, h, bristle, friction);
-        theta += h * velocity;
-      }
+      core::JointServoPeriod(joint, load, T(applied_torque_nm_[k]), sample_period_s_[k], substeps_,
+                             theta, velocity, [&](const T& a, const T& b, const T& v, const T& h) {
+                               return core::LuGreImplicitSubstep(c, a, b, v, h, bristle, friction);
+                             });
     }
     return isfinite(residual[n - 1]);
   }
@@ -173,7 +207,7 @@ class LuGreSimulationResidual {
                                      std::vector<double> sample_period_s, int substeps,
                                      double position_scale_rad, double observer_bandwidth_hz) {
     const int n = static_cast<int>(measured_position_rad.size());
-    return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC, 4, 3>(
+    return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC, 4, 3, 4>(
         new LuGreSimulationResidual(std::move(applied_torque_nm), std::move(measured_position_rad),
                                     std::move(sample_period_s), substeps, position_scale_rad,
                                     observer_bandwidth_hz),

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "stiction/core/friction.h"
+#include "stiction/core/joint_dynamics.h"
 #include "stiction/identification/recording.h"
 
 namespace stiction::identification {
@@ -41,6 +42,13 @@ struct SweepPoint {
   /// the joint stick-slips on this plateau (the mean torque is then not the
   /// steady-state friction at θ̇d) and the fits leave the point out.
   bool steady{true};
+  /// Means of θm and sin θm over the settled part (the spring and gravity
+  /// torques of the plateau's balance) [rad], [-].
+  double mean_position_rad{0.0};
+  double mean_sin_position{0.0};
+  /// The friction's share of the mean torque, |τ̄(v) − τ̄(−v)|/2 with the
+  /// plateau at −v (|τ̄| without one); set by FitFriction [N·m].
+  double friction_share_nm{0.0};
 };
 
 /// Plateaus of constant nonzero θ̇d with θ̈d = 0, at least min_samples long;
@@ -67,14 +75,33 @@ struct FitOptions {
   int max_iterations{200};
   double settled_fraction{0.5};
   std::size_t min_plateau_samples{200};
-  /// Implicit sub-steps per sample in the simulation-error fit.
+  /// Implicit sub-steps per sample in the simulation-error fit; 0: chosen
+  /// for the data's rate, the fewest that keep a sub-step no longer than
+  /// max_substep_s at the median sample period.
   int simulation_substeps{10};
+  double max_substep_s{1e-5};
   /// The simulation residual's unit [rad] (conditions the cost).
   double position_scale_rad{1e-6};
   /// Known inertia M [kg·m²]: held fixed in the dynamic stage. Unset: M is
   /// fitted, starting from initial_inertia_kg_m2.
   std::optional<double> known_inertia_kg_m2;
   double initial_inertia_kg_m2{0.01};
+  /// The joint's terms outside friction (core::JointParams), fitted in the
+  /// static stage from the plateaus' balance
+  ///   τ̄ = F(v) + C·v + K·mean θ + G·mean sin θ + L
+  /// and held in the dynamic stage's simulation. Given: held at that value;
+  /// unset: fitted. K and G separate because the sweep's fast plateaus travel
+  /// up to 1.5 rad (sin θ departs from θ), L because each plateau is run in
+  /// both directions over the same positions (the even part of the map).
+  std::optional<double> known_stiffness_nm_rad;
+  std::optional<double> known_gravity_nm;
+  std::optional<double> known_load_nm;
+  /// Viscous C is always given (default 0), never fitted: C·θ̇ and σ2·θ̇
+  /// are the same torque in every experiment (core::JointServoPeriod solves
+  /// for θ̇ with both in it), so no data separates them. With C = 0 the
+  /// estimate of σ2 is the joint's total viscous damping σ2 + C, and the
+  /// report says so; with the true C given, σ2 is the friction's own.
+  double viscous_nm_s_rad{0.0};
   /// Sweep plateaus slower than this factor × the speed where the measured
   /// map peaks are left out (stick-slip/dither bias fades above the peak).
   double sweep_speed_margin{2.0};
@@ -109,8 +136,8 @@ struct FitOptions {
 
 /// One estimated parameter.
 struct ParameterEstimate {
-  std::string name;   // the friction key, e.g. "coulomb_nm", or "inertia_kg_m2"
-  std::string stage;  // "static" or "dynamic"
+  std::string name;   // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
+  std::string stage;  // "static", "dynamic" or "given" (held at a given value)
   double estimate{0.0};
   /// From ceres::Covariance, scaled by the residual variance; NaN when the
   /// covariance is rank-deficient ("not identifiable from this data").
@@ -148,8 +175,19 @@ struct FitResult {
   /// `failure` says why and nothing may be written.
   bool usable{false};
   std::string failure;
+  /// Implicit sub-steps per sample the dynamic stage integrated with (0: no
+  /// dynamic stage).
+  int simulation_substeps{0};
   const ParameterEstimate* Find(const std::string& name) const;
 };
+
+/// The fitted joint outside friction: M (0 when the fit has none), C, K, G
+/// and the constant load L, as core::JointServoPeriod takes them.
+struct FittedJointTerms {
+  core::JointCoefficients<double> joint;
+  core::LoadCoefficients<double> load;
+};
+FittedJointTerms JointTermsOf(const FitResult& result);
 
 /// Fits options.model to the recordings (see RecordingKind): the static
 /// models and LuGre's static part to the velocity-sweep points, LuGre's σ0,

@@ -13,7 +13,10 @@
 namespace stiction::identification {
 
 struct StaticMapView {
-  std::vector<SweepPoint> points;  // of every sweep recording, as the fit extracts them
+  /// Of every sweep recording, as the fit extracts them; with a usable fit,
+  /// mean_torque_nm is the plateau's friction: the mean torque less the
+  /// fitted joint terms C·v + K·mean θ + G·mean sin θ + L.
+  std::vector<SweepPoint> points;
   /// The fitted steady-state curve F(v) = g(v)·sgn(v) + σ2·v over the points'
   /// speed range, both directions: (v [rad/s], F [N·m]).
   std::vector<std::pair<double, double>> curve;
@@ -26,7 +29,9 @@ StaticMapView StaticMap(const std::vector<Recording>& recordings, const FitResul
 /// One presliding or trajectory recording replayed through the fitted LuGre
 /// joint, as the fit's residual (LuGreSimulationResidual) replays it: from
 /// rest at θm(0), the applied torque held over each sample in
-/// options.simulation_substeps implicit sub-steps (core::LuGreImplicitSubstep),
+/// the fit's sub-steps (FitResult::simulation_substeps) of the plant's own
+/// code (core::JointServoPeriod, core::LuGreImplicitSubstep) with the fitted
+/// joint terms,
 /// trajectories through the output-injection observer at observer_hz.
 struct RunView {
   std::string source;

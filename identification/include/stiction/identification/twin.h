@@ -18,13 +18,16 @@ struct TwinOptions {
   int integration_substeps{10};
 };
 
-/// The joint YAML: inertia (the fit's, or options.inertia_kg_m2), the fitted
-/// friction (the `friction:` section of FittedYaml, verbatim), the given
-/// torque limit and encoder resolution. C, K and gravity are written as 0:
-/// this fit does not identify them (a viscous C shows up in sigma2). The
-/// text loads with core::LoadJointFile. Throws core::ConfigError when the
-/// result is not usable, there is no inertia, or the torque limit is not
-/// positive.
+/// The joint YAML: inertia (the fit's, or options.inertia_kg_m2), the joint
+/// terms the fit estimated or was given (viscous C, stiffness K, gravity G,
+/// with their standard errors as comments; a fitted K or C below zero but
+/// within 3 standard errors is written as 0 and says so), the fitted friction
+/// (the `friction:` section of FittedYaml, verbatim), the given torque limit
+/// and encoder resolution. A fitted constant load is a scenario's, not the
+/// joint's: it is named in a comment. The text loads with
+/// core::LoadJointFile. Throws core::ConfigError when the result is not
+/// usable, there is no inertia, the torque limit is not positive, or K or C
+/// came out negative beyond their error.
 std::string TwinJointYaml(const FitResult& result, const TwinOptions& options);
 
 }  // namespace stiction::identification

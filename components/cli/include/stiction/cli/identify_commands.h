@@ -50,6 +50,13 @@ struct FitCommandOptions {
   std::string out_file{"fitted.yaml"};
   double huber_scale_nm{0.0};
   std::optional<double> inertia_kg_m2;
+  /// The joint's terms outside friction: given ones are held, the others
+  /// fitted (identification::FitOptions::known_stiffness_nm_rad, ...). C is
+  /// always given (default 0; it and sigma2 are not separable).
+  double viscous_nm_s_rad{0.0};
+  std::optional<double> stiffness_nm_rad;
+  std::optional<double> gravity_nm;
+  std::optional<double> load_nm;
   int max_iterations{200};
   /// Output-injection observer schedule of the trajectory runs [Hz]; 0 = pure
   /// simulation error (identification::FitOptions::trajectory_observer_hz).

@@ -82,8 +82,10 @@ struct JointState {
 };
 
 /// The simulated joint. Step() integrates one servo period with the command
-/// held (zero-order hold), in `integration_substeps` implicit sub-steps (see
-/// FrictionModel). Deterministic for a seed.
+/// held (zero-order hold), in `integration_substeps` implicit sub-steps: the
+/// sub-step of joint_dynamics.h (JointServoPeriod, the code the fits
+/// differentiate) with the friction model's SolveSubstep. Deterministic for a
+/// seed.
 class JointPlant {
  public:
   /// Validates everything; throws ValidationError.
@@ -108,8 +110,6 @@ class JointPlant {
   void Reset();
 
  private:
-  double LoadTorque(double velocity_rad_s) const;
-  double BrakeSlope(double velocity_rad_s) const;  // dτ_load/dv [N·m·s/rad]
   void ApplyDrift(double time_s);
   /// Nominal friction moved `progress` ∈ [0, 1] of the way to event's scales.
   FrictionParams DriftedFriction(const DriftEvent& event, double progress) const;
