@@ -354,6 +354,7 @@ void FitOptions::Validate() const {
                                     " must be in [1, 1000], or 0 (from max_substep_s)");
   }
   core::RequirePositive("max_substep_s", max_substep_s);
+  core::RequireNonNegative("negligible_joint_torque_fraction", negligible_joint_torque_fraction);
   core::RequirePositive("position_scale_rad", position_scale_rad);
   if (trajectory_observer_hz.empty()) {
     throw core::ValidationError("trajectory_observer_hz",
@@ -517,45 +518,92 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   if (options.known_stiffness_nm_rad) held_joint_terms.push_back(1);
   if (options.known_gravity_nm) held_joint_terms.push_back(2);
   if (options.known_load_nm) held_joint_terms.push_back(3);
-  const std::size_t free_joint_terms = 4 - held_joint_terms.size();
 
   ceres::Problem::Options problem_options;
-  ceres::Problem static_problem(problem_options);
-  for (const SweepPoint& p : points) {
-    const PlateauLoad plateau{p.velocity_rad_s, p.mean_position_rad, p.mean_sin_position};
-    ceres::CostFunction* cost =
-        static_size == 2 ? CoulombViscousSweepResidual::Create(plateau, p.mean_torque_nm)
-                         : StribeckSweepResidual::Create(plateau, p.mean_torque_nm);
-    ceres::LossFunction* loss =
-        options.huber_scale_nm > 0.0 ? new ceres::HuberLoss(options.huber_scale_nm) : nullptr;
-    static_problem.AddResidualBlock(cost, loss, log_static, joint_terms);
-  }
-  if (free_joint_terms == 0) {
-    static_problem.SetParameterBlockConstant(joint_terms);
-  } else {
-    static_problem.SetManifold(joint_terms, new ceres::SubsetManifold(4, held_joint_terms));
-  }
-  ProgressCallback static_callback("static", options.on_progress);
+  // Up to two solves: a fitted joint term that turns out negligible (its
+  // torque over the sweep below negligible_joint_torque_fraction of Fc, or
+  // within 3 standard errors of 0) is held at 0 and the map solved again.
+  // Such a term changes nothing the data can show, but left at its tiny
+  // value it perturbs a trajectory's prediction-error fit (an open-loop
+  // reversal is unstable: 1e-7 N·m of load there moves M by 10 %).
+  std::unique_ptr<ceres::Problem> static_problem;
   ceres::Solver::Summary static_summary;
-  ceres::Solve(SolverOptions(options, &static_callback), &static_problem, &static_summary);
   StageReport static_stage;
-  static_stage.name = "static";
-  static_stage.data = "velocity-sweep map, " + std::to_string(points.size()) + " of " +
-                      std::to_string(plateaus) + " plateaus (slower ones stick-slip)" +
-                      (options.huber_scale_nm > 0.0
-                           ? ", Huber loss " + core::FormatValue(options.huber_scale_nm) + " N·m"
-                           : std::string());
-  static_stage.files = sweep_files;
-  static_stage.residual_unit = "N·m";
-  std::size_t n_static = 0;
-  const double rss_static = ResidualSumOfSquares(static_problem, &n_static);
-  FillStage(static_stage, static_summary, rss_static, n_static, static_size + free_joint_terms,
-            1.0);
-  std::vector<Block> static_blocks = {{log_static, static_cast<int>(static_size)}};
-  if (free_joint_terms > 0) static_blocks.push_back({joint_terms, 4});
-  const std::optional<Eigen::MatrixXd> static_cov =
-      Covariance(static_problem, static_blocks, rss_static, n_static);
-  static_stage.covariance_ok = static_cov.has_value();
+  std::optional<Eigen::MatrixXd> static_cov;
+  std::vector<int> negligible;
+  const double initial_log_static[4] = {log_static[0], log_static[1], log_static[2],
+                                        log_static[3]};
+  for (int pass = 0; pass < 2; ++pass) {
+    std::copy(initial_log_static, initial_log_static + 4, log_static);
+    static_problem = std::make_unique<ceres::Problem>(problem_options);
+    for (const SweepPoint& p : points) {
+      const PlateauLoad plateau{p.velocity_rad_s, p.mean_position_rad, p.mean_sin_position};
+      ceres::CostFunction* cost =
+          static_size == 2 ? CoulombViscousSweepResidual::Create(plateau, p.mean_torque_nm)
+                           : StribeckSweepResidual::Create(plateau, p.mean_torque_nm);
+      ceres::LossFunction* loss =
+          options.huber_scale_nm > 0.0 ? new ceres::HuberLoss(options.huber_scale_nm) : nullptr;
+      static_problem->AddResidualBlock(cost, loss, log_static, joint_terms);
+    }
+    std::vector<int> held = held_joint_terms;
+    held.insert(held.end(), negligible.begin(), negligible.end());
+    std::sort(held.begin(), held.end());
+    const std::size_t free_terms = 4 - held.size();
+    if (free_terms == 0) {
+      static_problem->SetParameterBlockConstant(joint_terms);
+    } else {
+      static_problem->SetManifold(joint_terms, new ceres::SubsetManifold(4, held));
+    }
+    ProgressCallback static_callback("static", options.on_progress);
+    ceres::Solve(SolverOptions(options, &static_callback), static_problem.get(), &static_summary);
+    static_stage = StageReport{};
+    static_stage.name = "static";
+    static_stage.data = "velocity-sweep map, " + std::to_string(points.size()) + " of " +
+                        std::to_string(plateaus) + " plateaus (slower ones stick-slip)" +
+                        (options.huber_scale_nm > 0.0
+                             ? ", Huber loss " + core::FormatValue(options.huber_scale_nm) + " N·m"
+                             : std::string());
+    static_stage.files = sweep_files;
+    static_stage.residual_unit = "N·m";
+    std::size_t n_static = 0;
+    const double rss_static = ResidualSumOfSquares(*static_problem, &n_static);
+    FillStage(static_stage, static_summary, rss_static, n_static, static_size + free_terms, 1.0);
+    std::vector<Block> static_blocks = {{log_static, static_cast<int>(static_size)}};
+    if (free_terms > 0) static_blocks.push_back({joint_terms, 4});
+    static_cov = Covariance(*static_problem, static_blocks, rss_static, n_static);
+    static_stage.covariance_ok = static_cov.has_value();
+    if (pass == 1 || !static_summary.IsSolutionUsable()) break;
+    // Which fitted terms are negligible.
+    double max_position = 0.0;
+    double max_sin = 0.0;
+    for (const SweepPoint& p : points) {
+      max_position = std::max(max_position, std::abs(p.mean_position_rad));
+      max_sin = std::max(max_sin, std::abs(p.mean_sin_position));
+    }
+    const double reach[4] = {0.0, max_position, max_sin, 1.0};
+    const double coulomb = std::exp(log_static[0]);
+    for (int i = 1; i < 4; ++i) {
+      if (std::find(held.begin(), held.end(), i) != held.end()) continue;
+      const bool small = std::abs(joint_terms[i]) * reach[i] <
+                         options.negligible_joint_torque_fraction * coulomb;
+      bool insignificant = false;
+      if (static_cov) {
+        const Eigen::Index row = static_cast<Eigen::Index>(static_size) + i;
+        insignificant = std::abs(joint_terms[i]) < 3.0 * std::sqrt((*static_cov)(row, row));
+      }
+      if (small || insignificant) negligible.push_back(i);
+    }
+    if (negligible.empty()) break;
+    for (const int i : negligible) joint_terms[i] = 0.0;
+  }
+  const std::size_t free_joint_terms = 4 - held_joint_terms.size() - negligible.size();
+  if (!negligible.empty()) {
+    std::string names;
+    for (const int i : negligible) {
+      names += (names.empty() ? "" : ", ") + kJointTermNames[static_cast<std::size_t>(i)];
+    }
+    static_stage.data += "; " + names + " negligible, held at 0";
+  }
   result.stages.push_back(static_stage);
   {
     Eigen::VectorXd values;
@@ -573,6 +621,11 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
                  Eigen::Matrix4d::Identity(), joint_cov);
     for (const int i : held_joint_terms) {
       terms[static_cast<std::size_t>(i)].stage = "given";
+      terms[static_cast<std::size_t>(i)].standard_error = 0.0;
+      terms[static_cast<std::size_t>(i)].identifiable = true;
+    }
+    for (const int i : negligible) {
+      terms[static_cast<std::size_t>(i)].stage = "negligible";
       terms[static_cast<std::size_t>(i)].standard_error = 0.0;
       terms[static_cast<std::size_t>(i)].identifiable = true;
     }
@@ -883,6 +936,8 @@ std::string FitSummaryTable(const FitResult& result) {
     std::string se;
     if (p.stage == "given") {
       se = "(given, held fixed)";
+    } else if (p.stage == "negligible") {
+      se = "(negligible in the sweep, held at 0)";
     } else if (!p.identifiable) {
       se = "not identifiable from this data";
     } else {

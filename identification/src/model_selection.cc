@@ -83,14 +83,14 @@ std::string ModelSelectionTable(const std::vector<Candidate>& candidates) {
     const StageReport* s = Stage(r, "static");
     const StageReport* d = Stage(r, "dynamic");
     std::size_t k = 0;
-    for (const ParameterEstimate& p : r.parameters) k += p.stage == "given" ? 0 : 1;
+    for (const ParameterEstimate& p : r.parameters) k += p.held() ? 0 : 1;
     std::string parameters;
     for (const ParameterEstimate& p : r.parameters) {
       parameters += (parameters.empty() ? "" : ", ") + p.name + " " + Sci(p.estimate, 4) +
-                    (p.identifiable && p.stage != "given"
+                    (p.identifiable && !p.held()
                          ? " ± " + Sci(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %"
-                     : p.stage == "given" ? " (given)"
-                                          : " (not identifiable)");
+                     : p.held() ? " (" + p.stage + ")"
+                                : " (not identifiable)");
     }
     if (!r.usable) parameters = "not usable: " + r.failure;
     out += "| " + name + " | " + std::to_string(k) + " | " +

@@ -43,7 +43,7 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
     const ParameterEstimate* p = result.Find(name);
     double value = p ? p->estimate : 0.0;
     std::string note = p == nullptr            ? "  # not in this fit"
-                       : p->stage == "given"   ? "  # given"
+                       : p->held()             ? "  # " + p->stage
                        : p->identifiable       ? "  # fitted, ± " + number(p->standard_error)
                                                : "  # fitted, not identifiable";
     if (value < 0.0 && std::string(name) != "gravity_nm") {

@@ -66,12 +66,19 @@ void ExpectNominalFrictionAndInertia(const FitResult& r, const core::JointParams
   for (const StageReport& s : r.stages) EXPECT_TRUE(s.covariance_ok) << s.name;
 }
 
-// |estimate − truth| within 1 % of `scale` and the term identifiable.
-void ExpectTerm(const FitResult& r, const std::string& name, double truth, double scale) {
+// A term the joint has: fitted within 1 % and identifiable. One it has not:
+// found negligible in the sweep and held at exactly 0.
+void ExpectTerm(const FitResult& r, const std::string& name, double truth) {
   const ParameterEstimate& p = Get(r, name);
-  EXPECT_NEAR(p.estimate, truth, 0.01 * scale) << name;
+  if (truth == 0.0) {
+    EXPECT_EQ(p.stage, "negligible") << name << " = " << p.estimate;
+    EXPECT_EQ(p.estimate, 0.0) << name;
+    return;
+  }
+  EXPECT_NEAR(p.estimate, truth, 0.01 * std::abs(truth)) << name;
   EXPECT_TRUE(p.identifiable) << name;
   EXPECT_EQ(p.stage, "static") << name;
+  EXPECT_GT(p.standard_error, 0.0) << name;
 }
 
 TEST(FitJointTerms, NominalJointHasNoJointTerms) {
@@ -80,9 +87,9 @@ TEST(FitJointTerms, NominalJointHasNoJointTerms) {
   const FitResult r = FitFriction(
       {data.sweep, data.presliding}, FitOptions{});
   ExpectNominalFrictionAndInertia(r, joint);
-  ExpectTerm(r, "stiffness_nm_rad", 0.0, 1.0);
-  ExpectTerm(r, "gravity_nm", 0.0, 1.0);
-  ExpectTerm(r, "load_nm", 0.0, 1.0);
+  ExpectTerm(r, "stiffness_nm_rad", 0.0);
+  ExpectTerm(r, "gravity_nm", 0.0);
+  ExpectTerm(r, "load_nm", 0.0);
   EXPECT_EQ(Get(r, "viscous_nm_s_rad").stage, "given");
 }
 
@@ -92,9 +99,9 @@ TEST(FitJointTerms, JointWithGravity) {
   const Data data = Excite(joint, 0.0, 1);
   const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
   ExpectNominalFrictionAndInertia(r, joint);
-  ExpectTerm(r, "gravity_nm", 0.5, 0.5);
-  ExpectTerm(r, "stiffness_nm_rad", 0.0, 0.5);
-  ExpectTerm(r, "load_nm", 0.0, 0.5);
+  ExpectTerm(r, "gravity_nm", 0.5);
+  ExpectTerm(r, "stiffness_nm_rad", 0.0);
+  ExpectTerm(r, "load_nm", 0.0);
 }
 
 TEST(FitJointTerms, JointWithStiffness) {
@@ -103,8 +110,8 @@ TEST(FitJointTerms, JointWithStiffness) {
   const Data data = Excite(joint, 0.0, 1);
   const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
   ExpectNominalFrictionAndInertia(r, joint);
-  ExpectTerm(r, "stiffness_nm_rad", 5.0, 5.0);
-  ExpectTerm(r, "gravity_nm", 0.0, 5.0);
+  ExpectTerm(r, "stiffness_nm_rad", 5.0);
+  ExpectTerm(r, "gravity_nm", 0.0);
 }
 
 TEST(FitJointTerms, JointUnderAConstantLoad) {
@@ -112,8 +119,8 @@ TEST(FitJointTerms, JointUnderAConstantLoad) {
   const Data data = Excite(joint, 0.2, 1);
   const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
   ExpectNominalFrictionAndInertia(r, joint);
-  ExpectTerm(r, "load_nm", 0.2, 0.2);
-  ExpectTerm(r, "gravity_nm", 0.0, 0.2);
+  ExpectTerm(r, "load_nm", 0.2);
+  ExpectTerm(r, "gravity_nm", 0.0);
 }
 
 // C·θ̇ and σ2·θ̇ are one torque: with C given, σ2 is the friction's own; with

@@ -70,7 +70,8 @@ TEST(TwinJointYaml, IsAJointFileWithTheFittedFrictionAndInertia) {
   const core::JointParams twin = Load(TwinJointYaml(fit, options));
   EXPECT_NEAR(twin.inertia_kg_m2, fit.Find("inertia_kg_m2")->estimate, 1e-11);  // %.10g
   EXPECT_NEAR(twin.friction.sigma1_nm_s_rad, fit.friction.sigma1_nm_s_rad, 1e-9);
-  EXPECT_NEAR(twin.friction.stribeck_velocity_rad_s, fit.friction.stribeck_velocity_rad_s, 1e-12);
+  EXPECT_NEAR(twin.friction.stribeck_velocity_rad_s, fit.friction.stribeck_velocity_rad_s,
+              1e-9 * fit.friction.stribeck_velocity_rad_s);  // %.10g
   EXPECT_EQ(twin.friction.model, core::FrictionModelType::kLuGre);
   EXPECT_EQ(twin.torque_limit_nm, 4.0);
   EXPECT_EQ(twin.encoder.counts_per_rev, 4096);

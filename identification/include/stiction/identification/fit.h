@@ -96,6 +96,12 @@ struct FitOptions {
   std::optional<double> known_stiffness_nm_rad;
   std::optional<double> known_gravity_nm;
   std::optional<double> known_load_nm;
+  /// A fitted K, G or L whose largest torque over the sweep's positions is
+  /// below this fraction of Fc, or within 3 standard errors of 0, is held at
+  /// 0 (stage "negligible") and the map refitted: it changes nothing the
+  /// data shows, and a trajectory's prediction-error fit is upset by any
+  /// torque its simulation has and the record does not (see FitFriction).
+  double negligible_joint_torque_fraction{0.01};
   /// Viscous C is always given (default 0), never fitted: C·θ̇ and σ2·θ̇
   /// are the same torque in every experiment (core::JointServoPeriod solves
   /// for θ̇ with both in it), so no data separates them. With C = 0 the
@@ -137,12 +143,16 @@ struct FitOptions {
 /// One estimated parameter.
 struct ParameterEstimate {
   std::string name;   // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
-  std::string stage;  // "static", "dynamic" or "given" (held at a given value)
+  /// "static", "dynamic", "given" (held at a given value) or "negligible"
+  /// (a joint term held at 0, see FitOptions::negligible_joint_torque_fraction)
+  std::string stage;
   double estimate{0.0};
   /// From ceres::Covariance, scaled by the residual variance; NaN when the
   /// covariance is rank-deficient ("not identifiable from this data").
   double standard_error{std::numeric_limits<double>::quiet_NaN()};
   bool identifiable{false};
+  /// Held at a value, not estimated: "given" or "negligible".
+  bool held() const { return stage == "given" || stage == "negligible"; }
 };
 
 /// One Ceres solve.
