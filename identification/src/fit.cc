@@ -531,6 +531,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   StageReport static_stage;
   std::optional<Eigen::MatrixXd> static_cov;
   std::vector<int> negligible;
+  std::vector<int> unidentifiable;
   const double initial_log_static[4] = {log_static[0], log_static[1], log_static[2],
                                         log_static[3]};
   for (int pass = 0; pass < 2; ++pass) {
@@ -547,6 +548,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     }
     std::vector<int> held = held_joint_terms;
     held.insert(held.end(), negligible.begin(), negligible.end());
+    held.insert(held.end(), unidentifiable.begin(), unidentifiable.end());
     std::sort(held.begin(), held.end());
     const std::size_t free_terms = 4 - held.size();
     if (free_terms == 0) {
@@ -580,6 +582,16 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       max_position = std::max(max_position, std::abs(p.mean_position_rad));
       max_sin = std::max(max_sin, std::abs(p.mean_sin_position));
     }
+    if (!static_cov) {
+      // The map cannot tell the free terms from the friction (a static model
+      // that misses the Stribeck dip bends them into it): hold them at 0.
+      for (int i = 1; i < 4; ++i) {
+        if (std::find(held.begin(), held.end(), i) == held.end()) unidentifiable.push_back(i);
+      }
+      for (const int i : unidentifiable) joint_terms[i] = 0.0;
+      if (unidentifiable.empty()) break;
+      continue;
+    }
     const double reach[4] = {0.0, max_position, max_sin, 1.0};
     const double coulomb = std::exp(log_static[0]);
     for (int i = 1; i < 4; ++i) {
@@ -596,13 +608,21 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     if (negligible.empty()) break;
     for (const int i : negligible) joint_terms[i] = 0.0;
   }
-  const std::size_t free_joint_terms = 4 - held_joint_terms.size() - negligible.size();
+  const std::size_t free_joint_terms =
+      4 - held_joint_terms.size() - negligible.size() - unidentifiable.size();
   if (!negligible.empty()) {
     std::string names;
     for (const int i : negligible) {
       names += (names.empty() ? "" : ", ") + kJointTermNames[static_cast<std::size_t>(i)];
     }
     static_stage.data += "; " + names + " negligible, held at 0";
+  }
+  if (!unidentifiable.empty()) {
+    std::string names;
+    for (const int i : unidentifiable) {
+      names += (names.empty() ? "" : ", ") + kJointTermNames[static_cast<std::size_t>(i)];
+    }
+    static_stage.data += "; " + names + " not identifiable with this model, held at 0";
   }
   result.stages.push_back(static_stage);
   {
@@ -621,6 +641,11 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
                  Eigen::Matrix4d::Identity(), joint_cov);
     for (const int i : held_joint_terms) {
       terms[static_cast<std::size_t>(i)].stage = "given";
+      terms[static_cast<std::size_t>(i)].standard_error = 0.0;
+      terms[static_cast<std::size_t>(i)].identifiable = true;
+    }
+    for (const int i : unidentifiable) {
+      terms[static_cast<std::size_t>(i)].stage = "unidentifiable";
       terms[static_cast<std::size_t>(i)].standard_error = 0.0;
       terms[static_cast<std::size_t>(i)].identifiable = true;
     }
@@ -938,6 +963,8 @@ std::string FitSummaryTable(const FitResult& result) {
       se = "(given, held fixed)";
     } else if (p.stage == "negligible") {
       se = "(negligible in the sweep, held at 0)";
+    } else if (p.stage == "unidentifiable") {
+      se = "(not identifiable with this model, held at 0)";
     } else if (!p.identifiable) {
       se = "not identifiable from this data";
     } else {

@@ -143,16 +143,21 @@ struct FitOptions {
 /// One estimated parameter.
 struct ParameterEstimate {
   std::string name;   // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
-  /// "static", "dynamic", "given" (held at a given value) or "negligible"
-  /// (a joint term held at 0, see FitOptions::negligible_joint_torque_fraction)
+  /// "static", "dynamic", "given" (held at a given value), "negligible" (a
+  /// joint term held at 0, see FitOptions::negligible_joint_torque_fraction)
+  /// or "unidentifiable" (see held())
   std::string stage;
   double estimate{0.0};
   /// From ceres::Covariance, scaled by the residual variance; NaN when the
   /// covariance is rank-deficient ("not identifiable from this data").
   double standard_error{std::numeric_limits<double>::quiet_NaN()};
   bool identifiable{false};
-  /// Held at a value, not estimated: "given" or "negligible".
-  bool held() const { return stage == "given" || stage == "negligible"; }
+  /// Held at a value, not estimated: "given", "negligible" or
+  /// "unidentifiable" (a joint term the sweep map's covariance could not
+  /// separate from the friction: held at 0).
+  bool held() const {
+    return stage == "given" || stage == "negligible" || stage == "unidentifiable";
+  }
 };
 
 /// One Ceres solve.
