@@ -712,6 +712,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
                             1000);
     }
     result.simulation_substeps = substeps;
+    result.richardson_extrapolation = options.richardson_extrapolation;
     const std::vector<double> schedule =
         trajectories > 0 ? options.trajectory_observer_hz : std::vector<double>{0.0};
     std::size_t free_parameters = 3;
@@ -736,7 +737,8 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
             LuGreSimulationResidual::Create(dynamic[i]->applied_torque_nm,
                                             dynamic[i]->measured_position_rad, run_periods[i],
                                             substeps, options.position_scale_rad,
-                                            is_trajectory[i] ? observer_hz : 0.0),
+                                            is_trajectory[i] ? observer_hz : 0.0,
+                                            options.richardson_extrapolation),
             nullptr, log_static, log_dynamic, joint_terms);
       }
       problem.SetParameterBlockConstant(joint_terms);  // the sweep's estimate
@@ -805,8 +807,11 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     stage.name = "dynamic";
     stage.data =
         "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
-        std::to_string(samples) + " samples, " + std::to_string(substeps) +
-        " sub-steps per sample" +
+        std::to_string(samples) + " samples, " +
+        (options.richardson_extrapolation
+             ? std::to_string(substeps) + " and " + std::to_string(2 * substeps) +
+                   " sub-steps per sample, Richardson-extrapolated"
+             : std::to_string(substeps) + " sub-steps per sample") +
         (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + ")"
                           : std::string()) +
         (options.refine_static_in_dynamic_stage   ? ", all static parameters refined"

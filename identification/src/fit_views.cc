@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "stiction/core/friction_equations.h"
+#include "stiction/identification/cost_functors.h"
 
 namespace stiction::identification {
 
@@ -61,35 +62,32 @@ RunView ReplayRun(const Recording& recording, const FitResult& result, const Fit
   view.kind = ClassifyRecording(recording, options.min_plateau_samples);
   view.observer_hz =
       view.kind == RecordingKind::kTrajectory ? options.trajectory_observer_hz.back() : 0.0;
-  const core::FrictionCoefficients<double> c = result.friction.Coefficients();
-  const FittedJointTerms terms = JointTermsOf(result);
+  // The fit's own residual at the estimate: θ̂_k = θm_k − r_k.
+  const std::size_t n = recording.size();
+  std::vector<double> periods(n, 0.0);
+  for (std::size_t k = 0; k + 1 < n; ++k) periods[k] = recording.time_s[k + 1] - recording.time_s[k];
+  if (n > 1) periods.back() = periods[n - 2];
   const int substeps =
       result.simulation_substeps > 0 ? result.simulation_substeps : options.simulation_substeps;
-  const std::size_t n = recording.size();
-  double theta = recording.measured_position_rad.front();
-  double velocity = 0.0;
-  double bristle = 0.0;
-  double friction = 0.0;
+  const LuGreSimulationResidual residual(recording.applied_torque_nm,
+                                         recording.measured_position_rad, periods, substeps, 1.0,
+                                         view.observer_hz, result.richardson_extrapolation);
+  const core::FrictionParams& f = result.friction;
+  const double log_static[4] = {std::log(f.coulomb_nm), std::log(f.static_nm - f.coulomb_nm),
+                                std::log(f.stribeck_velocity_rad_s), std::log(f.sigma2_nm_s_rad)};
+  const double log_dynamic[3] = {std::log(f.sigma0_nm_rad), std::log(f.sigma1_nm_s_rad),
+                                 std::log(inertia->estimate)};
+  const FittedJointTerms terms = JointTermsOf(result);
+  const double joint[4] = {terms.joint.viscous, terms.joint.stiffness, terms.joint.gravity,
+                           terms.load.constant};
+  std::vector<double> r(n);
+  view.simulated_friction_nm.resize(n);
+  residual.Simulate(log_static, log_dynamic, joint, r.data(), view.simulated_friction_nm.data());
+  view.time_s = recording.time_s;
+  view.measured_position_rad = recording.measured_position_rad;
+  view.applied_torque_nm = recording.applied_torque_nm;
   for (std::size_t k = 0; k < n; ++k) {
-    view.time_s.push_back(recording.time_s[k]);
-    view.measured_position_rad.push_back(recording.measured_position_rad[k]);
-    view.simulated_position_rad.push_back(theta);
-    view.applied_torque_nm.push_back(recording.applied_torque_nm[k]);
-    view.simulated_friction_nm.push_back(friction);
-    if (k + 1 == n) break;
-    const double ts = recording.time_s[k + 1] - recording.time_s[k];
-    const double innovation = recording.measured_position_rad[k] - theta;
-    if (view.observer_hz > 0.0) {  // LuGreSimulationResidual's gains
-      constexpr double kTwoPi = 6.283185307179586;
-      const double p = std::exp(-kTwoPi * view.observer_hz * ts);
-      const double l2 = (1.0 - p) * (1.0 - p) / ts;
-      theta += (2.0 - 2.0 * p - ts * l2) * innovation;
-      velocity += l2 * innovation;
-    }
-    core::JointServoPeriod(terms.joint, terms.load, recording.applied_torque_nm[k], ts, substeps,
-                           theta, velocity, [&](double a, double b, double v, double h) {
-                             return core::LuGreImplicitSubstep(c, a, b, v, h, bristle, friction);
-                           });
+    view.simulated_position_rad.push_back(recording.measured_position_rad[k] - r[k]);
   }
   return view;
 }

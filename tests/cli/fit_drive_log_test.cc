@@ -106,23 +106,29 @@ TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
   ExpectWithin(twin.inertia_kg_m2, truth.inertia_kg_m2, 0.10, "inertia");
 }
 
-// The example's source ran 10 sub-steps per 0.1 ms; the fit's default is 10
-// per 0.5 ms sample, whose numerical damping σ1 absorbs. Finer sub-steps
-// move σ1 towards the truth.
-TEST_F(FitDriveLog, FinerSubstepsMoveSigma1TowardsTheContinuousJoint) {
+// The example's source ran 10 sub-steps per 0.1 ms. Simulated once in 10
+// sub-steps per 0.5 ms sample (the fit's former default) the numerical
+// damping is absorbed into σ1; the default integration (sub-steps of at most
+// 50 µs, Richardson-extrapolated) moves σ1 towards the truth.
+TEST_F(FitDriveLog, TheDefaultIntegrationMovesSigma1TowardsTheContinuousJoint) {
   const core::JointParams truth = core::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
   std::vector<double> sigma1;
-  for (const char* substeps : {"10", "50"}) {
+  for (const bool single : {true, false}) {
     std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
     args.resize(args.size() - 6);  // no plots, no twin
-    args.insert(args.end(), {"--substeps", substeps});
+    if (single) args.insert(args.end(), {"--substeps", "10", "--no-extrapolation"});
     const auto run = RunProgram(kBinary, dir_, args, 120);
     ASSERT_EQ(run.exit_code, 0) << run.err;
+    if (!single) {
+      EXPECT_NE(run.out.find("10 and 20 sub-steps per sample, Richardson-extrapolated"),
+                std::string::npos)
+          << run.out;
+    }
     sigma1.push_back(core::LoadFrictionFile((dir_ / "fitted.yaml").string()).sigma1_nm_s_rad);
   }
   const double t = truth.friction.sigma1_nm_s_rad;
   EXPECT_LT(std::abs(sigma1[1] - t), 0.5 * std::abs(sigma1[0] - t))
-      << "sigma1 at 10 sub-steps " << sigma1[0] << ", at 50 " << sigma1[1] << ", truth " << t;
+      << "sigma1 at 10 sub-steps " << sigma1[0] << ", by default " << sigma1[1] << ", truth " << t;
 }
 
 TEST_F(FitDriveLog, SeveralModelsAreComparedAndTheRecommendedOneIsWritten) {

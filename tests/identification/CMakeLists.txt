@@ -15,6 +15,7 @@ stiction_identification_test(drive_log_test)
 stiction_identification_test(fit_views_test)
 stiction_identification_test(twin_test)
 stiction_identification_test(joint_terms_test)
+stiction_identification_test(continuous_time_test)
 stiction_identification_test(model_selection_test)
 stiction_identification_test(excitation_plan_test stiction_cli)  # excite --plan writes the files
 stiction_identification_test(pipeline_test stiction_cli)  # the excite and fit commands

@@ -57,7 +57,8 @@ std::vector<double> FunctorPositions(const Recording& r, const FitResult& result
   for (std::size_t k = 0; k + 1 < r.size(); ++k) periods[k] = r.time_s[k + 1] - r.time_s[k];
   periods.back() = periods[periods.size() - 2];
   const LuGreSimulationResidual residual(r.applied_torque_nm, r.measured_position_rad, periods,
-                                         result.simulation_substeps, 1.0, observer_hz);
+                                         result.simulation_substeps, 1.0, observer_hz,
+                                         result.richardson_extrapolation);
   const core::FrictionParams& f = result.friction;
   const double log_static[4] = {std::log(f.coulomb_nm), std::log(f.static_nm - f.coulomb_nm),
                                 std::log(f.stribeck_velocity_rad_s), std::log(f.sigma2_nm_s_rad)};

@@ -218,6 +218,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.refine_static_in_dynamic_stage = options.refine_static;
   fit.simulation_substeps = options.simulation_substeps;
+  fit.richardson_extrapolation = !options.no_extrapolation;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -454,10 +455,13 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--substeps", options->simulation_substeps,
-                  "lugre: implicit sub-steps per sample when the fit simulates a run (raise it\n"
-                  "until the estimates stop moving: the continuous-time parameters)")
-      ->check(CLI::Range(1, 1000))
+                  "lugre: implicit sub-steps n per sample when the fit simulates a run (and 2n\n"
+                  "for the extrapolation); 0 = for the data's rate (sub-steps <= 50 us)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_flag("--no-extrapolation", options->no_extrapolation,
+                "lugre: simulate once in n sub-steps instead of extrapolating 2x(2n) - x(n) to\n"
+                "the continuous-time joint (Richardson)");
   cmd->add_option("--columns", options->columns,
                   "the data are drive logs with these columns:\n"
                   "time=NAME,position=NAME,torque=NAME[,velocity=NAME] (other columns ignored)");

@@ -150,19 +150,37 @@ class LuGreSimulationResidual {
   LuGreSimulationResidual(std::vector<double> applied_torque_nm,
                           std::vector<double> measured_position_rad,
                           std::vector<double> sample_period_s, int substeps,
-                          double position_scale_rad, double observer_bandwidth_hz)
+                          double position_scale_rad, double observer_bandwidth_hz,
+                          bool extrapolate = false)
       : applied_torque_nm_(std::move(applied_torque_nm)),
         measured_position_rad_(std::move(measured_position_rad)),
         sample_period_s_(std::move(sample_period_s)),
         substeps_(substeps),
         position_scale_rad_(position_scale_rad),
-        observer_bandwidth_hz_(observer_bandwidth_hz) {}
+        observer_bandwidth_hz_(observer_bandwidth_hz),
+        extrapolate_(extrapolate) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* log_dynamic, const T* joint_terms,
                   T* residual) const {
-    using std::exp;
     using std::isfinite;
+    Simulate(log_static, log_dynamic, joint_terms, residual, static_cast<T*>(nullptr));
+    return isfinite(residual[measured_position_rad_.size() - 1]);
+  }
+
+  /// The residuals r_k (see the class comment) and, if `friction_nm` is not
+  /// null, the simulated friction at the end of each sample's hold [N·m]
+  /// (F̂_0 = 0). With `extrapolate`, the simulated joint is the Richardson
+  /// extrapolation 2·x(2n) − x(n) of two copies of the plant's integration,
+  /// one in n = `substeps` and one in 2n sub-steps per sample: the sub-step
+  /// is first order in h, so the extrapolation removes the leading O(h) error
+  /// (the numerical damping of the implicit sub-steps) and its estimates
+  /// approach the continuous-time parameters as O(h²). Both copies see the
+  /// same observer correction, computed from the extrapolated position.
+  template <typename T>
+  void Simulate(const T* log_static, const T* log_dynamic, const T* joint_terms, T* residual,
+                T* friction_nm) const {
+    using std::exp;
     core::FrictionCoefficients<T> c = StribeckFromLog(log_static);
     c.sigma0 = exp(log_dynamic[0]);
     c.sigma1 = exp(log_dynamic[1]);
@@ -173,14 +191,29 @@ class LuGreSimulationResidual {
     joint.gravity = joint_terms[2];
     core::LoadCoefficients<T> load;
     load.constant = joint_terms[3];
-    T theta = T(measured_position_rad_.front());
-    T velocity = T(0);
-    T bristle = T(0);
-    T friction = T(0);
+    struct Joint {
+      T theta;
+      T velocity{0.0};
+      T bristle{0.0};
+      T friction{0.0};
+    };
+    Joint coarse{T(measured_position_rad_.front())};
+    Joint fine = coarse;
+    const auto combine = [this](const T& x_coarse, const T& x_fine) {
+      return extrapolate_ ? T(2) * x_fine - x_coarse : x_coarse;
+    };
+    const auto step = [&](Joint& j, std::size_t k, int substeps) {
+      core::JointServoPeriod(joint, load, T(applied_torque_nm_[k]), sample_period_s_[k], substeps,
+                             j.theta, j.velocity, [&](const T& a, const T& b, const T& v, const T& h) {
+                               return core::LuGreImplicitSubstep(c, a, b, v, h, j.bristle,
+                                                                 j.friction);
+                             });
+    };
     const std::size_t n = measured_position_rad_.size();
     for (std::size_t k = 0; k < n; ++k) {
-      const T innovation = T(measured_position_rad_[k]) - theta;
+      const T innovation = T(measured_position_rad_[k]) - combine(coarse.theta, fine.theta);
       residual[k] = innovation / T(position_scale_rad_);
+      if (friction_nm != nullptr) friction_nm[k] = combine(coarse.friction, fine.friction);
       if (k + 1 == n) break;
       if (observer_bandwidth_hz_ > 0.0) {
         // Gains [l1, l2] placing both poles of the sampled double integrator
@@ -190,27 +223,27 @@ class LuGreSimulationResidual {
         constexpr double kTwoPi = 6.283185307179586;
         const double p = std::exp(-kTwoPi * observer_bandwidth_hz_ * ts);
         const double l2 = (1.0 - p) * (1.0 - p) / ts;
-        theta += T(2.0 - 2.0 * p - ts * l2) * innovation;
-        velocity += T(l2) * innovation;
+        for (Joint* j : {&coarse, &fine}) {
+          j->theta += T(2.0 - 2.0 * p - ts * l2) * innovation;
+          j->velocity += T(l2) * innovation;
+        }
       }
-      core::JointServoPeriod(joint, load, T(applied_torque_nm_[k]), sample_period_s_[k], substeps_,
-                             theta, velocity, [&](const T& a, const T& b, const T& v, const T& h) {
-                               return core::LuGreImplicitSubstep(c, a, b, v, h, bristle, friction);
-                             });
+      step(coarse, k, substeps_);
+      if (extrapolate_) step(fine, k, 2 * substeps_);
     }
-    return isfinite(residual[n - 1]);
   }
 
   /// The residual count is the number of samples.
   static ceres::CostFunction* Create(std::vector<double> applied_torque_nm,
                                      std::vector<double> measured_position_rad,
                                      std::vector<double> sample_period_s, int substeps,
-                                     double position_scale_rad, double observer_bandwidth_hz) {
+                                     double position_scale_rad, double observer_bandwidth_hz,
+                                     bool extrapolate = false) {
     const int n = static_cast<int>(measured_position_rad.size());
     return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC, 4, 3, 4>(
         new LuGreSimulationResidual(std::move(applied_torque_nm), std::move(measured_position_rad),
                                     std::move(sample_period_s), substeps, position_scale_rad,
-                                    observer_bandwidth_hz),
+                                    observer_bandwidth_hz, extrapolate),
         n);
   }
 
@@ -221,6 +254,7 @@ class LuGreSimulationResidual {
   const int substeps_;
   const double position_scale_rad_;     // residual unit [rad]
   const double observer_bandwidth_hz_;  // 0: open loop (output error)
+  const bool extrapolate_;              // Richardson: 2·x(2n) − x(n)
 };
 
 }  // namespace stiction::identification

@@ -75,11 +75,21 @@ struct FitOptions {
   int max_iterations{200};
   double settled_fraction{0.5};
   std::size_t min_plateau_samples{200};
-  /// Implicit sub-steps per sample in the simulation-error fit; 0: chosen
-  /// for the data's rate, the fewest that keep a sub-step no longer than
-  /// max_substep_s at the median sample period.
-  int simulation_substeps{10};
-  double max_substep_s{1e-5};
+  /// Implicit sub-steps n per sample in the simulation-error fit; 0 (the
+  /// default): chosen for the data's rate, the fewest that keep a sub-step no
+  /// longer than max_substep_s at the median sample period (1 kHz: 20, with
+  /// the extrapolation's second copy at 40; 2 kHz: 10; 20 kHz and up: 1).
+  /// 50 µs with the extrapolation below: on the nominal joint (data at 200
+  /// sub-steps, 2^20 counts/rev encoder with 2 µrad noise) doubling n from
+  /// there moves no estimate by more than 0.4 standard errors
+  /// (FitContinuousTime.RefiningTheIntegrationMovesNoEstimateBeyondItsError).
+  int simulation_substeps{0};
+  double max_substep_s{5e-5};
+  /// Simulate each run twice, in n and 2n sub-steps per sample, and fit the
+  /// Richardson extrapolation 2·θ(2n) − θ(n) (LuGreSimulationResidual): the
+  /// implicit sub-step's O(h) numerical damping cancels, so the estimates are
+  /// the continuous-time parameters to O(h²) (a real joint is continuous).
+  bool richardson_extrapolation{true};
   /// The simulation residual's unit [rad] (conditions the cost).
   double position_scale_rad{1e-6};
   /// Known inertia M [kg·m²]: held fixed in the dynamic stage. Unset: M is
@@ -193,6 +203,7 @@ struct FitResult {
   /// Implicit sub-steps per sample the dynamic stage integrated with (0: no
   /// dynamic stage).
   int simulation_substeps{0};
+  bool richardson_extrapolation{false};  // and 2n, extrapolated
   const ParameterEstimate* Find(const std::string& name) const;
 };
 

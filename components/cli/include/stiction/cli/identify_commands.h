@@ -67,6 +67,9 @@ struct FitCommandOptions {
   /// Implicit sub-steps per sample in the simulation/prediction-error fit
   /// (identification::FitOptions::simulation_substeps).
   int simulation_substeps{identification::FitOptions{}.simulation_substeps};
+  /// Simulate once instead of the Richardson extrapolation
+  /// (identification::FitOptions::richardson_extrapolation).
+  bool no_extrapolation{false};
   /// Foreign drive logs (identification/drive_log.h): `--columns` maps the
   /// log's columns (time=t,position=pos,torque=tau[,velocity=vel]); empty:
   /// the files are lane CSVs. `--units` and `--experiment` apply to every
