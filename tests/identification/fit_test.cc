@@ -20,6 +20,17 @@ const std::string kConfig = STICTION_CONFIG_DIR;
 
 core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
 
+// The data here come from the nominal joint file, integrated in 10 sub-steps
+// per period: these tests fit with that very discretisation (the simulator
+// recovering its own parameters). The continuous-time default integration
+// is tested on data made at 200 sub-steps (continuous_time_test.cc).
+FitOptions SameDiscretisation() {
+  FitOptions options;
+  options.simulation_substeps = 10;
+  options.richardson_extrapolation = false;
+  return options;
+}
+
 // Encoder noise σ used for the noisy cases [rad]: about a third of a count of
 // the 2^20 counts/rev encoder (one count = 6.0e-6 rad).
 constexpr double kNoiseStdRad = 2e-6;
@@ -60,7 +71,7 @@ void ExpectCovers(const FitResult& r, const std::string& name, double truth) {
 TEST(FitFriction, RecoversNominalLuGreFromNoiseFreeData) {
   const core::JointParams joint = Nominal();
   const Data data = Excite(joint, 1);
-  FitOptions options;
+  FitOptions options = SameDiscretisation();
   options.model = core::FrictionModelType::kLuGre;
   const FitResult r = FitFriction({data.sweep, data.presliding}, options);
   ASSERT_TRUE(r.usable) << r.failure;
@@ -108,7 +119,7 @@ TEST(FitFriction, RecoversNominalLuGreThroughAQuantisedNoisyEncoder) {
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "coulomb_nm", t.coulomb_nm, 0.10);
@@ -144,7 +155,7 @@ TEST(FitFriction, WholeTrajectoryRecoversLuGreDynamicsFromNoiseFreeData) {
   const Data data = Excite(joint, 1);
   const Recording trajectory = TrajectoryRun(joint, 1);
   ASSERT_EQ(trajectory.size(), 30000u);
-  const FitResult r = FitFriction({data.sweep, trajectory}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, trajectory}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "static_nm", t.static_nm, 0.02);
@@ -162,7 +173,7 @@ TEST(FitFriction, WholeTrajectoryThroughAQuantisedNoisyEncoder) {
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  const FitResult r = FitFriction({data.sweep, TrajectoryRun(joint, 7)}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, TrajectoryRun(joint, 7)}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "static_nm", t.static_nm, 0.10);
@@ -196,7 +207,7 @@ TEST(FitFriction, RefinedFromAllThreeExperimentsEveryStandardErrorCoversTheTruth
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  FitOptions options;
+  FitOptions options = SameDiscretisation();
   options.refine_static_in_dynamic_stage = true;
   const FitResult r = FitFriction({data.sweep, data.presliding, TrajectoryRun(joint, 7)}, options);
   ASSERT_TRUE(r.usable) << r.failure;

@@ -44,7 +44,12 @@ const Fitted& Fit() {
     f->sweep = RecordingFromSamples(sweep, "sweep");
     f->presliding = RecordingFromSamples(presliding, "presliding");
     f->trajectory = RecordingFromSamples(trajectory, "trajectory");
-    f->result = FitFriction({f->sweep, f->presliding}, FitOptions{});
+    // The nominal joint's own discretisation (10 sub-steps per period), so
+    // the replay follows the noise-free record to rounding.
+    FitOptions options;
+    options.simulation_substeps = 10;
+    options.richardson_extrapolation = false;
+    f->result = FitFriction({f->sweep, f->presliding}, options);
     return f;
   }();
   return *fitted;

@@ -19,6 +19,15 @@ const std::string kConfig = STICTION_CONFIG_DIR;
 
 core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
 
+// As fit_test.cc: the data come from the nominal joint's 10 sub-steps per
+// period, fitted with that discretisation, so the tolerances compare.
+FitOptions SameDiscretisation() {
+  FitOptions options;
+  options.simulation_substeps = 10;
+  options.richardson_extrapolation = false;
+  return options;
+}
+
 struct Data {
   Recording sweep;
   Recording presliding;
@@ -85,7 +94,7 @@ TEST(FitJointTerms, NominalJointHasNoJointTerms) {
   const core::JointParams joint = Nominal();
   const Data data = Excite(joint, 0.0, 1);
   const FitResult r = FitFriction(
-      {data.sweep, data.presliding}, FitOptions{});
+      {data.sweep, data.presliding}, SameDiscretisation());
   ExpectNominalFrictionAndInertia(r, joint);
   ExpectTerm(r, "stiffness_nm_rad", 0.0);
   ExpectTerm(r, "gravity_nm", 0.0);
@@ -97,7 +106,7 @@ TEST(FitJointTerms, JointWithGravity) {
   core::JointParams joint = Nominal();
   joint.gravity_nm = 0.5;
   const Data data = Excite(joint, 0.0, 1);
-  const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ExpectNominalFrictionAndInertia(r, joint);
   ExpectTerm(r, "gravity_nm", 0.5);
   ExpectTerm(r, "stiffness_nm_rad", 0.0);
@@ -108,7 +117,7 @@ TEST(FitJointTerms, JointWithStiffness) {
   core::JointParams joint = Nominal();
   joint.stiffness_nm_rad = 5.0;
   const Data data = Excite(joint, 0.0, 1);
-  const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ExpectNominalFrictionAndInertia(r, joint);
   ExpectTerm(r, "stiffness_nm_rad", 5.0);
   ExpectTerm(r, "gravity_nm", 0.0);
@@ -117,7 +126,7 @@ TEST(FitJointTerms, JointWithStiffness) {
 TEST(FitJointTerms, JointUnderAConstantLoad) {
   const core::JointParams joint = Nominal();
   const Data data = Excite(joint, 0.2, 1);
-  const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ExpectNominalFrictionAndInertia(r, joint);
   ExpectTerm(r, "load_nm", 0.2);
   ExpectTerm(r, "gravity_nm", 0.0);
@@ -129,7 +138,7 @@ TEST(FitJointTerms, JointWithViscousDamping) {
   core::JointParams joint = Nominal();
   joint.viscous_nm_s_rad = 0.1;
   const Data data = Excite(joint, 0.0, 1);
-  FitOptions given;
+  FitOptions given = SameDiscretisation();
   given.viscous_nm_s_rad = 0.1;
   const FitResult r = FitFriction({data.sweep, data.presliding}, given);
   ExpectNominalFrictionAndInertia(r, joint);
@@ -137,7 +146,7 @@ TEST(FitJointTerms, JointWithViscousDamping) {
   EXPECT_EQ(Get(r, "viscous_nm_s_rad").stage, "given");
   EXPECT_EQ(FitSummaryTable(r).find("sigma2 + C"), std::string::npos);
 
-  const FitResult total = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult total = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ASSERT_TRUE(total.usable) << total.failure;
   EXPECT_NEAR(Get(total, "sigma2_nm_s_rad").estimate, 0.4, 0.02 * 0.4);
   EXPECT_NE(FitSummaryTable(total).find("sigma2_nm_s_rad is the total viscous damping sigma2 + C"),
@@ -149,7 +158,7 @@ TEST(FitJointTerms, GivenTermsAreHeld) {
   core::JointParams joint = Nominal();
   joint.stiffness_nm_rad = 5.0;
   const Data data = Excite(joint, 0.0, 1);
-  FitOptions options;
+  FitOptions options = SameDiscretisation();
   options.known_stiffness_nm_rad = 5.0;
   options.known_gravity_nm = 0.0;
   options.known_load_nm = 0.0;

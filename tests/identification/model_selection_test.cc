@@ -41,6 +41,8 @@ std::vector<Candidate> FitAll(const std::vector<Recording>& data) {
     c.model = model;
     FitOptions options;
     options.model = model;
+    options.simulation_substeps = 10;  // the nominal joint's own discretisation
+    options.richardson_extrapolation = false;
     try {
       c.result = FitFriction(data, options);
       c.fitted = true;
