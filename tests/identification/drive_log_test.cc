@@ -255,9 +255,17 @@ TEST_F(DriveLog, ATrajectoryLogIsDetectedAndFittedAsPredictionError) {
   EXPECT_EQ(trajectory.kind, RecordingKind::kTrajectory);
   EXPECT_TRUE(HasNote(trajectory, "experiment: trajectory (detected: moves "));
   EXPECT_FALSE(trajectory.resampled);
+  // Fitted with the simulator's own discretisation (10 sub-steps per
+  // sample): on a noise-free record the prediction-error fit is upset by any
+  // mismatch between the record and its simulation, and the continuous-time
+  // default integration is one (σ1 7.4, M 0.135 instead of 2 and 0.02; see
+  // README, "Identification: excite → fit").
+  FitOptions options;
+  options.simulation_substeps = 10;
+  options.richardson_extrapolation = false;
   const FitResult r = FitFriction(
       {ImportDriveLog(File("scope_regular_sweep.csv"), Scope()).recording, trajectory.recording},
-      FitOptions{});
+      options);
   ASSERT_TRUE(r.usable) << r.failure;
   ASSERT_EQ(r.stages.size(), 2u);
   EXPECT_NE(r.stages[1].data.find("trajectories as prediction error"), std::string::npos);
