@@ -15,7 +15,10 @@ struct TwinOptions {
   long counts_per_rev{0};       // encoder resolution; 0: ideal (unknown)
   /// The inertia when the fit has none (static models) [kg·m²].
   std::optional<double> inertia_kg_m2;
-  int integration_substeps{10};
+  /// The fit's parameters are continuous-time (FitOptions::
+  /// richardson_extrapolation): the twin integrates finely, 10 µs sub-steps
+  /// at a 1 ms servo period.
+  int integration_substeps{100};
 };
 
 /// The joint YAML: inertia (the fit's, or options.inertia_kg_m2), the joint
