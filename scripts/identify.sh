@@ -16,14 +16,21 @@ cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
 transport="${2:-inproc}"
 out=out/identification
+# The nominal joint integrates in 10 sub-steps per period (config/joints/nominal.yaml):
+# its records are fitted with that very discretisation, so the model lanes get
+# the parameters of the plant they run against (the fit's default estimates
+# the continuous-time parameters of a real joint; on this simulator's records
+# that is sigma1 +8 %, and a noise-free trajectory's prediction error does not
+# tolerate the mismatch: see README, "Identification: excite → fit").
+same=(--substeps 10 --no-extrapolation)
 # Over DDS: a domain id of our own (pid-based, 0..199) so parallel runs do not meet.
 "$bin" --log-level warn excite --experiment all --transport "$transport" \
   --domain $(( $$ % 200 )) --out "$out"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/presliding.csv" \
-  --model lugre --out "$out/fitted_lugre.yaml"
+  --model lugre "${same[@]}" --out "$out/fitted_lugre.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" \
   --model stribeck --out "$out/fitted_stribeck.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/trajectory.csv" \
-  --model lugre --out "$out/fitted_lugre_trajectory.yaml"
+  --model lugre "${same[@]}" --out "$out/fitted_lugre_trajectory.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/presliding.csv" \
-  --data "$out/trajectory.csv" --refine-static --model lugre --out "$out/fitted_lugre_refined.yaml"
+  --data "$out/trajectory.csv" --refine-static --model lugre "${same[@]}" --out "$out/fitted_lugre_refined.yaml"
