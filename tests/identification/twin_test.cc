@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -101,6 +102,77 @@ TEST(TwinJointYaml, AStaticFitNeedsAGivenInertiaAndEveryTwinATorqueLimit) {
   unusable.failure = "absurd estimate";
   options.torque_limit_nm = 4.0;
   EXPECT_EQ(Error(unusable, options), "--joint-out: the fit is not usable: absurd estimate");
+}
+
+// The twin in closed loop: a joint with gravity, one with viscous C (given to
+// the fit) and one under a constant load, each integrated in 200 sub-steps,
+// are identified through the default (continuous-time) fit; the paper's sine
+// then runs on the source joint and on its twin (the load is the scenario's,
+// on both), with the pd, srwnn and model lanes, the model lane fed the fit.
+// Every peak error agrees within 2 %.
+TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
+  struct Case {
+    const char* name;
+    double gravity_nm;
+    double viscous_nm_s_rad;
+    double load_nm;
+  };
+  const Case cases[] = {{"gravity", 0.5, 0.0, 0.0}, {"viscous", 0.0, 0.1, 0.0},
+                        {"load", 0.0, 0.0, 0.2}};
+  for (const Case& c : cases) {
+    core::JointParams source = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+    source.integration_substeps = 200;
+    source.gravity_nm = c.gravity_nm;
+    source.viscous_nm_s_rad = c.viscous_nm_s_rad;
+    std::vector<Recording> data;
+    for (const bool sweep : {true, false}) {
+      core::ScenarioParams scenario =
+          sweep ? VelocitySweepScenario(source, VelocitySweepParams{}, 1)
+                : PreslidingScenario(source, PreslidingParams{}, 1);
+      scenario.load.constant_nm = c.load_nm;
+      std::vector<core::LaneSample> samples;
+      RunExperiment(scenario, [&](const core::LaneSample& s) { samples.push_back(s); });
+      data.push_back(RecordingFromSamples(samples, sweep ? "sweep" : "presliding"));
+    }
+    FitOptions fit_options;
+    fit_options.viscous_nm_s_rad = c.viscous_nm_s_rad;
+    const FitResult fit = FitFriction(data, fit_options);
+    ASSERT_TRUE(fit.usable) << c.name << ": " << fit.failure;
+    TwinOptions twin_options;
+    twin_options.torque_limit_nm = source.torque_limit_nm;
+    const core::JointParams twin = Load(TwinJointYaml(fit, twin_options));
+
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("stiction_twin_loop_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream out(dir / "fitted_lugre.yaml");
+      out << FittedYaml(fit);
+    }
+    core::ConfigOptions config;
+    config.fit_dir = dir.string();
+    core::ScenarioParams paper = core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", config);
+    std::filesystem::remove_all(dir);
+    paper.load.constant_nm = c.load_nm;
+    for (const char* lane_name : {"pd", "model", "srwnn"}) {
+      const core::LaneSpec* lane = nullptr;
+      for (const core::LaneSpec& l : paper.lanes) {
+        if (l.name == lane_name) lane = &l;
+      }
+      ASSERT_NE(lane, nullptr) << lane_name;
+      double peak[2] = {0.0, 0.0};
+      for (int which = 0; which < 2; ++which) {
+        core::LaneSpec run = *lane;
+        run.joint = which == 0 ? source : twin;
+        peak[which] = core::RunLane(paper, run).metrics.peak_error_rad;
+      }
+      EXPECT_NEAR(peak[1], peak[0], 0.02 * peak[0])
+          << c.name << " joint, " << lane_name << ": twin " << peak[1] << " rad, source "
+          << peak[0] << " rad";
+      std::printf("%s joint, %s lane: peak error source %.4e rad, twin %.4e rad (%+.2f %%)\n",
+                  c.name, lane_name, peak[0], peak[1], 100.0 * (peak[1] / peak[0] - 1.0));
+    }
+  }
 }
 
 }  // namespace
