@@ -427,6 +427,24 @@ std::vector<Case> Catalogue() {
        Joint({"--command-timeout-ms", "-20"}),
        2,
        {"--command-timeout-ms: -20 must be > 0"}},
+      {"fit_negative_stiffness",
+       {{"data.csv", LaneCsv(20)}},
+       [] {
+         std::vector<std::string> a = Fit();
+         a.insert(a.end(), {"--stiffness-nm-rad", "-1"});
+         return a;
+       }(),
+       2,
+       {"--stiffness-nm-rad: -1 must be >= 0"}},
+      {"fit_gravity_not_a_number",
+       {{"data.csv", LaneCsv(20)}},
+       [] {
+         std::vector<std::string> a = Fit();
+         a.insert(a.end(), {"--gravity-nm", "nan"});
+         return a;
+       }(),
+       2,
+       {"--gravity-nm: 'nan' is not a number"}},
       {"cli_number_out_of_range",
        kValidScenario,
        Joint({"--domain", "999"}),

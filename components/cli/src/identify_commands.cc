@@ -435,17 +435,19 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--viscous-nm-s-rad", options->viscous_nm_s_rad,
                   "the joint's viscous C outside friction, held (it and sigma2 both multiply\n"
                   "the velocity: no data separates them; with 0, sigma2 is sigma2 + C)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegativeFiniteNumber())
       ->capture_default_str();
   auto joint_terms = std::make_shared<std::array<double, 3>>();
   CLI::Option* stiffness_option =
       cmd->add_option("--stiffness-nm-rad", (*joint_terms)[0],
                       "known stiffness K, held (default: fitted from the sweep)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(NonNegativeFiniteNumber());
   CLI::Option* gravity_option = cmd->add_option(
-      "--gravity-nm", (*joint_terms)[1], "known gravity G (G·sin θ), held (default: fitted)");
+      "--gravity-nm", (*joint_terms)[1], "known gravity G (G·sin θ), held (default: fitted)")
+                                      ->check(FiniteNumber());
   CLI::Option* load_option = cmd->add_option(
-      "--load-nm", (*joint_terms)[2], "known constant load torque L, held (default: fitted)");
+      "--load-nm", (*joint_terms)[2], "known constant load torque L, held (default: fitted)")
+                                   ->check(FiniteNumber());
   cmd->add_option("--max-iterations", options->max_iterations, "Ceres iterations per stage")
       ->capture_default_str();
   cmd->add_option("--trajectory-observer-hz", options->trajectory_observer_hz,

@@ -7,9 +7,13 @@
 
 namespace stiction::cli {
 
-const CLI::Validator& PositiveNumber() {
-  static const CLI::Validator validator(
-      [](std::string& text) -> std::string {
+namespace {
+
+// A validator of a finite number that `accept` takes ("" or what is wrong).
+CLI::Validator NumberValidator(std::string (*accept)(const std::string& text, double value),
+                               const char* name) {
+  return CLI::Validator(
+      [accept](std::string& text) -> std::string {
         const char* begin = text.c_str();
         char* end = nullptr;
         errno = 0;
@@ -18,10 +22,34 @@ const CLI::Validator& PositiveNumber() {
             !std::isfinite(value)) {
           return "'" + text + "' is not a number";
         }
-        if (!(value > 0.0)) return text + " must be > 0";
-        return "";
+        return accept(text, value);
+      },
+      name);
+}
+
+}  // namespace
+
+const CLI::Validator& PositiveNumber() {
+  static const CLI::Validator validator = NumberValidator(
+      [](const std::string& text, double value) -> std::string {
+        return value > 0.0 ? "" : text + " must be > 0";
       },
       "POSITIVE");
+  return validator;
+}
+
+const CLI::Validator& NonNegativeFiniteNumber() {
+  static const CLI::Validator validator = NumberValidator(
+      [](const std::string& text, double value) -> std::string {
+        return value >= 0.0 ? "" : text + " must be >= 0";
+      },
+      "NONNEGATIVE");
+  return validator;
+}
+
+const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator validator =
+      NumberValidator([](const std::string&, double) -> std::string { return ""; }, "NUMBER");
   return validator;
 }
 

@@ -19,6 +19,9 @@ constexpr int kExitUsage = 2;    // bad command line, configuration or data
 /// number" / "-20 must be > 0" (CLI11's own PositiveNumber reports a range up
 /// to DBL_MAX, printed in full).
 const CLI::Validator& PositiveNumber();
+/// The same for a finite number >= 0 ("-1 must be >= 0"), and any finite one.
+const CLI::Validator& NonNegativeFiniteNumber();
+const CLI::Validator& FiniteNumber();
 
 /// One `stiction <name>` subcommand: its CLI11 app (options bound to state the
 /// run function owns) and what runs when it is selected. `run` returns an exit
