@@ -532,8 +532,7 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   std::optional<Eigen::MatrixXd> static_cov;
   std::vector<int> negligible;
   std::vector<int> unidentifiable;
-  const double initial_log_static[4] = {log_static[0], log_static[1], log_static[2],
-                                        log_static[3]};
+  const double initial_log_static[4] = {log_static[0], log_static[1], log_static[2], log_static[3]};
   for (int pass = 0; pass < 2; ++pass) {
     std::copy(initial_log_static, initial_log_static + 4, log_static);
     static_problem = std::make_unique<ceres::Problem>(problem_options);
@@ -596,8 +595,8 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     const double coulomb = std::exp(log_static[0]);
     for (int i = 1; i < 4; ++i) {
       if (std::find(held.begin(), held.end(), i) != held.end()) continue;
-      const bool small = std::abs(joint_terms[i]) * reach[i] <
-                         options.negligible_joint_torque_fraction * coulomb;
+      const bool small =
+          std::abs(joint_terms[i]) * reach[i] < options.negligible_joint_torque_fraction * coulomb;
       bool insignificant = false;
       if (static_cov) {
         const Eigen::Index row = static_cast<Eigen::Index>(static_size) + i;
@@ -708,8 +707,8 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(all.size() / 2),
                        all.end());
       const double median_s = all[all.size() / 2];
-      substeps = std::clamp(static_cast<int>(std::ceil(median_s / options.max_substep_s - 1e-9)), 1,
-                            1000);
+      substeps =
+          std::clamp(static_cast<int>(std::ceil(median_s / options.max_substep_s - 1e-9)), 1, 1000);
     }
     result.simulation_substeps = substeps;
     result.richardson_extrapolation = options.richardson_extrapolation;
@@ -734,11 +733,10 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       ceres::Problem& problem = *problems.back();
       for (std::size_t i = 0; i < dynamic.size(); ++i) {
         problem.AddResidualBlock(
-            LuGreSimulationResidual::Create(dynamic[i]->applied_torque_nm,
-                                            dynamic[i]->measured_position_rad, run_periods[i],
-                                            substeps, options.position_scale_rad,
-                                            is_trajectory[i] ? observer_hz : 0.0,
-                                            options.richardson_extrapolation),
+            LuGreSimulationResidual::Create(
+                dynamic[i]->applied_torque_nm, dynamic[i]->measured_position_rad, run_periods[i],
+                substeps, options.position_scale_rad, is_trajectory[i] ? observer_hz : 0.0,
+                options.richardson_extrapolation),
             nullptr, log_static, log_dynamic, joint_terms);
       }
       problem.SetParameterBlockConstant(joint_terms);  // the sweep's estimate

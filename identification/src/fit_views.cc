@@ -65,7 +65,8 @@ RunView ReplayRun(const Recording& recording, const FitResult& result, const Fit
   // The fit's own residual at the estimate: θ̂_k = θm_k − r_k.
   const std::size_t n = recording.size();
   std::vector<double> periods(n, 0.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) periods[k] = recording.time_s[k + 1] - recording.time_s[k];
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    periods[k] = recording.time_s[k + 1] - recording.time_s[k];
   if (n > 1) periods.back() = periods[n - 2];
   const int substeps =
       result.simulation_substeps > 0 ? result.simulation_substeps : options.simulation_substeps;

@@ -42,10 +42,10 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
   for (const char* name : {"viscous_nm_s_rad", "stiffness_nm_rad", "gravity_nm"}) {
     const ParameterEstimate* p = result.Find(name);
     double value = p ? p->estimate : 0.0;
-    std::string note = p == nullptr            ? "  # not in this fit"
-                       : p->held()             ? "  # " + p->stage
-                       : p->identifiable       ? "  # fitted, ± " + number(p->standard_error)
-                                               : "  # fitted, not identifiable";
+    std::string note = p == nullptr      ? "  # not in this fit"
+                       : p->held()       ? "  # " + p->stage
+                       : p->identifiable ? "  # fitted, ± " + number(p->standard_error)
+                                         : "  # fitted, not identifiable";
     if (value < 0.0 && std::string(name) != "gravity_nm") {
       if (!(p->identifiable && -value <= 3.0 * p->standard_error)) {
         throw core::ConfigError("--joint-out: the fitted " + std::string(name) + " = " +

@@ -93,8 +93,7 @@ void ExpectTerm(const FitResult& r, const std::string& name, double truth) {
 TEST(FitJointTerms, NominalJointHasNoJointTerms) {
   const core::JointParams joint = Nominal();
   const Data data = Excite(joint, 0.0, 1);
-  const FitResult r = FitFriction(
-      {data.sweep, data.presliding}, SameDiscretisation());
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ExpectNominalFrictionAndInertia(r, joint);
   ExpectTerm(r, "stiffness_nm_rad", 0.0);
   ExpectTerm(r, "gravity_nm", 0.0);
@@ -171,8 +170,7 @@ TEST(FitJointTerms, GivenTermsAreHeld) {
   // A wrong given stiffness biases the friction: the terms matter.
   options.known_stiffness_nm_rad = 0.0;
   const FitResult wrong = FitFriction({data.sweep, data.presliding}, options);
-  EXPECT_FALSE(wrong.usable &&
-               std::abs(Get(wrong, "coulomb_nm").estimate - 0.85) < 0.02 * 0.85 &&
+  EXPECT_FALSE(wrong.usable && std::abs(Get(wrong, "coulomb_nm").estimate - 0.85) < 0.02 * 0.85 &&
                std::abs(Get(wrong, "sigma2_nm_s_rad").estimate - 0.3) < 0.02 * 0.3);
 }
 

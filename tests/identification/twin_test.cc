@@ -117,8 +117,8 @@ TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
     double viscous_nm_s_rad;
     double load_nm;
   };
-  const Case cases[] = {{"gravity", 0.5, 0.0, 0.0}, {"viscous", 0.0, 0.1, 0.0},
-                        {"load", 0.0, 0.0, 0.2}};
+  const Case cases[] = {
+      {"gravity", 0.5, 0.0, 0.0}, {"viscous", 0.0, 0.1, 0.0}, {"load", 0.0, 0.0, 0.2}};
   for (const Case& c : cases) {
     core::JointParams source = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
     source.integration_substeps = 200;
@@ -126,9 +126,9 @@ TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
     source.viscous_nm_s_rad = c.viscous_nm_s_rad;
     std::vector<Recording> data;
     for (const bool sweep : {true, false}) {
-      core::ScenarioParams scenario =
-          sweep ? VelocitySweepScenario(source, VelocitySweepParams{}, 1)
-                : PreslidingScenario(source, PreslidingParams{}, 1);
+      core::ScenarioParams scenario = sweep
+                                          ? VelocitySweepScenario(source, VelocitySweepParams{}, 1)
+                                          : PreslidingScenario(source, PreslidingParams{}, 1);
       scenario.load.constant_nm = c.load_nm;
       std::vector<core::LaneSample> samples;
       RunExperiment(scenario, [&](const core::LaneSample& s) { samples.push_back(s); });
@@ -167,8 +167,8 @@ TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
         peak[which] = core::RunLane(paper, run).metrics.peak_error_rad;
       }
       EXPECT_NEAR(peak[1], peak[0], 0.02 * peak[0])
-          << c.name << " joint, " << lane_name << ": twin " << peak[1] << " rad, source "
-          << peak[0] << " rad";
+          << c.name << " joint, " << lane_name << ": twin " << peak[1] << " rad, source " << peak[0]
+          << " rad";
       std::printf("%s joint, %s lane: peak error source %.4e rad, twin %.4e rad (%+.2f %%)\n",
                   c.name, lane_name, peak[0], peak[1], 100.0 * (peak[1] / peak[0] - 1.0));
     }

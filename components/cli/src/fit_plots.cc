@@ -194,12 +194,11 @@ std::vector<std::string> WriteFitPlots(const std::string& dir,
   std::string csv = "index,name,estimate,standard_error,ci95_percent,label\n";
   for (std::size_t i = 0; i < result.parameters.size(); ++i) {
     const identification::ParameterEstimate& p = result.parameters[i];
-    const double ci = p.identifiable && !p.held()
-                          ? 196.0 * p.standard_error / std::abs(p.estimate)
-                          : std::nan("");
-    const std::string label = p.held() ? Short(p.estimate) + " (" + p.stage + ")"
-                              : !p.identifiable  ? Short(p.estimate) + " (not identifiable)"
-                                                 : Short(p.estimate) + " ± " + Short(ci) + " %";
+    const double ci = p.identifiable && !p.held() ? 196.0 * p.standard_error / std::abs(p.estimate)
+                                                  : std::nan("");
+    const std::string label = p.held()          ? Short(p.estimate) + " (" + p.stage + ")"
+                              : !p.identifiable ? Short(p.estimate) + " (not identifiable)"
+                                                : Short(p.estimate) + " ± " + Short(ci) + " %";
     csv += std::to_string(i + 1) + "," + p.name + "," + G(p.estimate) + "," +
            (p.identifiable ? G(p.standard_error) : std::string("NaN")) + "," + G(ci) + ",\"" +
            label + "\"\n";

@@ -442,12 +442,12 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       cmd->add_option("--stiffness-nm-rad", (*joint_terms)[0],
                       "known stiffness K, held (default: fitted from the sweep)")
           ->check(NonNegativeFiniteNumber());
-  CLI::Option* gravity_option = cmd->add_option(
-      "--gravity-nm", (*joint_terms)[1], "known gravity G (G·sin θ), held (default: fitted)")
-                                      ->check(FiniteNumber());
-  CLI::Option* load_option = cmd->add_option(
-      "--load-nm", (*joint_terms)[2], "known constant load torque L, held (default: fitted)")
-                                   ->check(FiniteNumber());
+  CLI::Option* gravity_option = cmd->add_option("--gravity-nm", (*joint_terms)[1],
+                                                "known gravity G (G·sin θ), held (default: fitted)")
+                                    ->check(FiniteNumber());
+  CLI::Option* load_option = cmd->add_option("--load-nm", (*joint_terms)[2],
+                                             "known constant load torque L, held (default: fitted)")
+                                 ->check(FiniteNumber());
   cmd->add_option("--max-iterations", options->max_iterations, "Ceres iterations per stage")
       ->capture_default_str();
   cmd->add_option("--trajectory-observer-hz", options->trajectory_observer_hz,
@@ -488,16 +488,16 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");
-  list.push_back({cmd, [options, inertia, inertia_option, torque_limit, torque_limit_option,
-                        joint_terms, stiffness_option, gravity_option,
-                        load_option](spdlog::logger& log) {
-                    if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
-                    if (stiffness_option->count() > 0) options->stiffness_nm_rad = (*joint_terms)[0];
-                    if (gravity_option->count() > 0) options->gravity_nm = (*joint_terms)[1];
-                    if (load_option->count() > 0) options->load_nm = (*joint_terms)[2];
-                    if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
-                    return RunFit(*options, log);
-                  }});
+  list.push_back(
+      {cmd, [options, inertia, inertia_option, torque_limit, torque_limit_option, joint_terms,
+             stiffness_option, gravity_option, load_option](spdlog::logger& log) {
+         if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
+         if (stiffness_option->count() > 0) options->stiffness_nm_rad = (*joint_terms)[0];
+         if (gravity_option->count() > 0) options->gravity_nm = (*joint_terms)[1];
+         if (load_option->count() > 0) options->load_nm = (*joint_terms)[2];
+         if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
+         return RunFit(*options, log);
+       }});
 }
 
 }  // namespace stiction::cli

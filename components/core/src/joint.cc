@@ -151,7 +151,7 @@ void JointPlant::Step(double commanded_torque_nm, double servo_period_s) {
   if (!drift_.empty()) ApplyDrift(state_.time_s);
 
   const JointCoefficients<double> coefficients{joint_.inertia_kg_m2, joint_.viscous_nm_s_rad,
-                                                joint_.stiffness_nm_rad, joint_.gravity_nm};
+                                               joint_.stiffness_nm_rad, joint_.gravity_nm};
   const LoadCoefficients<double> load_now{constant_load_nm_, brake_nm_,
                                           load_.brake_smoothing_rad_s};
   double theta = state_.position_rad;

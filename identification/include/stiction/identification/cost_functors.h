@@ -62,7 +62,9 @@ struct PlateauLoad {
 class CoulombViscousSweepResidual {
  public:
   CoulombViscousSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
-      : plateau_(plateau), velocity_rad_s_(plateau.velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
+      : plateau_(plateau),
+        velocity_rad_s_(plateau.velocity_rad_s),
+        mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* joint, T* residual) const {
@@ -95,7 +97,9 @@ class CoulombViscousSweepResidual {
 class StribeckSweepResidual {
  public:
   StribeckSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
-      : plateau_(plateau), velocity_rad_s_(plateau.velocity_rad_s), mean_torque_nm_(mean_torque_nm) {}
+      : plateau_(plateau),
+        velocity_rad_s_(plateau.velocity_rad_s),
+        mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* joint, T* residual) const {
@@ -203,11 +207,11 @@ class LuGreSimulationResidual {
       return extrapolate_ ? T(2) * x_fine - x_coarse : x_coarse;
     };
     const auto step = [&](Joint& j, std::size_t k, int substeps) {
-      core::JointServoPeriod(joint, load, T(applied_torque_nm_[k]), sample_period_s_[k], substeps,
-                             j.theta, j.velocity, [&](const T& a, const T& b, const T& v, const T& h) {
-                               return core::LuGreImplicitSubstep(c, a, b, v, h, j.bristle,
-                                                                 j.friction);
-                             });
+      core::JointServoPeriod(
+          joint, load, T(applied_torque_nm_[k]), sample_period_s_[k], substeps, j.theta, j.velocity,
+          [&](const T& a, const T& b, const T& v, const T& h) {
+            return core::LuGreImplicitSubstep(c, a, b, v, h, j.bristle, j.friction);
+          });
     };
     const std::size_t n = measured_position_rad_.size();
     for (std::size_t k = 0; k < n; ++k) {

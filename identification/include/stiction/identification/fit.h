@@ -152,7 +152,7 @@ struct FitOptions {
 
 /// One estimated parameter.
 struct ParameterEstimate {
-  std::string name;   // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
+  std::string name;  // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
   /// "static", "dynamic", "given" (held at a given value), "negligible" (a
   /// joint term held at 0, see FitOptions::negligible_joint_torque_fraction)
   /// or "unidentifiable" (see held())
