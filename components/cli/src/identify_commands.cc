@@ -479,8 +479,9 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"
                   "static map, measured vs simulated runs, parameters with 95 % intervals");
   cmd->add_option("--joint-out", options->joint_out,
-                  "write the digital twin here: a joint file (fitted inertia and friction, the\n"
-                  "--torque-limit-nm given, the encoder resolution seen in the logs)");
+                  "write the digital twin here: a joint file (fitted inertia, friction, stiffness\n"
+                  "and gravity, the viscous C and --torque-limit-nm given, the encoder resolution\n"
+                  "seen in the logs)");
   auto torque_limit = std::make_shared<double>(0.0);
   CLI::Option* torque_limit_option = cmd->add_option("--torque-limit-nm", *torque_limit,
                                                      "the drive's torque limit, for --joint-out")
