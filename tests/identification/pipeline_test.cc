@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "stiction/cli/identify_commands.h"
@@ -153,6 +155,55 @@ TEST_F(Pipeline, BadDataIsAConfigErrorNamingFileRowAndColumn) {
     EXPECT_EQ(std::string(e.what()).rfind(bad + ":42: column 'time_s': '", 0), 0u) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(fit.out_file));
+}
+
+// A joint with gravity through the commands a user runs: `stiction excite
+// --joint J.yaml` (J integrated in 200 sub-steps), then `stiction fit
+// --joint-out`. The twin carries the gravity, and its friction and inertia
+// are within the nominal fit's tolerances (fit_test.cc).
+TEST_F(Pipeline, AJointWithGravityIsIdentifiedThroughExciteAndFit) {
+  const std::filesystem::path dir = *dir_ / "gravity";
+  std::filesystem::create_directories(dir);
+  core::JointParams truth = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+  {
+    std::ifstream in(kConfig + "/joints/nominal.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto replace = [&text](const std::string& from, const std::string& to) {
+      const std::size_t at = text.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      text.replace(at, from.size(), to);
+    };
+    replace("gravity_nm: 0.0", "gravity_nm: 0.5");
+    replace("integration_substeps: 10", "integration_substeps: 200");
+    std::ofstream(dir / "joint.yaml") << text;
+  }
+  truth.gravity_nm = 0.5;
+  for (const char* experiment : {"velocity-sweep", "presliding"}) {
+    ExciteOptions excite;
+    excite.experiment = experiment;
+    excite.joint_file = (dir / "joint.yaml").string();
+    excite.out_dir = dir.string();
+    RunExcite(excite, Log());
+  }
+  FitCommandOptions fit;
+  fit.data_files = {(dir / "velocity_sweep.csv").string(), (dir / "presliding.csv").string()};
+  fit.out_file = (dir / "fitted.yaml").string();
+  fit.joint_out = (dir / "twin.yaml").string();
+  fit.torque_limit_nm = 10.0;
+  ASSERT_EQ(RunFit(fit, Log()), kExitOk);
+  const core::JointParams twin = core::LoadJointFile(fit.joint_out);
+  EXPECT_NEAR(twin.gravity_nm, 0.5, 0.005);
+  EXPECT_EQ(twin.stiffness_nm_rad, 0.0);  // negligible in the sweep
+  const core::FrictionParams& t = truth.friction;
+  const core::FrictionParams& f = twin.friction;
+  EXPECT_NEAR(f.coulomb_nm, t.coulomb_nm, 0.02 * t.coulomb_nm);
+  EXPECT_NEAR(f.static_nm, t.static_nm, 0.02 * t.static_nm);
+  EXPECT_NEAR(f.sigma2_nm_s_rad, t.sigma2_nm_s_rad, 0.02 * t.sigma2_nm_s_rad);
+  EXPECT_NEAR(f.stribeck_velocity_rad_s, t.stribeck_velocity_rad_s,
+              0.05 * t.stribeck_velocity_rad_s);
+  EXPECT_NEAR(f.sigma0_nm_rad, t.sigma0_nm_rad, 0.10 * t.sigma0_nm_rad);
+  EXPECT_NEAR(f.sigma1_nm_s_rad, t.sigma1_nm_s_rad, 0.25 * t.sigma1_nm_s_rad);
+  EXPECT_NEAR(twin.inertia_kg_m2, truth.inertia_kg_m2, 0.05 * truth.inertia_kg_m2);
 }
 
 }  // namespace
