@@ -62,9 +62,7 @@ struct PlateauLoad {
 class CoulombViscousSweepResidual {
  public:
   CoulombViscousSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
-      : plateau_(plateau),
-        velocity_rad_s_(plateau.velocity_rad_s),
-        mean_torque_nm_(mean_torque_nm) {}
+      : plateau_(plateau), mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* joint, T* residual) const {
@@ -74,7 +72,7 @@ class CoulombViscousSweepResidual {
     c.static_level = c.coulomb;
     c.stribeck_velocity = T(1);
     c.sigma2 = exp(log_static[1]);
-    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_)) -
+    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(plateau_.velocity_rad_s)) -
                   plateau_.Torque(joint);
     return true;
   }
@@ -86,7 +84,6 @@ class CoulombViscousSweepResidual {
 
  private:
   const PlateauLoad plateau_;
-  const double velocity_rad_s_;
   const double mean_torque_nm_;
 };
 
@@ -97,14 +94,12 @@ class CoulombViscousSweepResidual {
 class StribeckSweepResidual {
  public:
   StribeckSweepResidual(const PlateauLoad& plateau, double mean_torque_nm)
-      : plateau_(plateau),
-        velocity_rad_s_(plateau.velocity_rad_s),
-        mean_torque_nm_(mean_torque_nm) {}
+      : plateau_(plateau), mean_torque_nm_(mean_torque_nm) {}
 
   template <typename T>
   bool operator()(const T* log_static, const T* joint, T* residual) const {
     const core::FrictionCoefficients<T> c = StribeckFromLog(log_static);
-    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(velocity_rad_s_)) -
+    residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(plateau_.velocity_rad_s)) -
                   plateau_.Torque(joint);
     return true;
   }
@@ -116,7 +111,6 @@ class StribeckSweepResidual {
 
  private:
   const PlateauLoad plateau_;
-  const double velocity_rad_s_;
   const double mean_torque_nm_;
 };
 
