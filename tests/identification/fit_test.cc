@@ -20,6 +20,17 @@ const std::string kConfig = STICTION_CONFIG_DIR;
 
 core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
 
+// The data here come from the nominal joint file, integrated in 10 sub-steps
+// per period: these tests fit with that very discretisation (the simulator
+// recovering its own parameters). The continuous-time default integration
+// is tested on data made at 200 sub-steps (continuous_time_test.cc).
+FitOptions SameDiscretisation() {
+  FitOptions options;
+  options.simulation_substeps = 10;
+  options.richardson_extrapolation = false;
+  return options;
+}
+
 // Encoder noise σ used for the noisy cases [rad]: about a third of a count of
 // the 2^20 counts/rev encoder (one count = 6.0e-6 rad).
 constexpr double kNoiseStdRad = 2e-6;
@@ -60,7 +71,7 @@ void ExpectCovers(const FitResult& r, const std::string& name, double truth) {
 TEST(FitFriction, RecoversNominalLuGreFromNoiseFreeData) {
   const core::JointParams joint = Nominal();
   const Data data = Excite(joint, 1);
-  FitOptions options;
+  FitOptions options = SameDiscretisation();
   options.model = core::FrictionModelType::kLuGre;
   const FitResult r = FitFriction({data.sweep, data.presliding}, options);
   ASSERT_TRUE(r.usable) << r.failure;
@@ -97,7 +108,7 @@ TEST(FitFriction, StaticModelsFromTheSweepAndAicPrefersStribeck) {
   coulomb.model = core::FrictionModelType::kCoulombViscous;
   const FitResult c = FitFriction({data.sweep}, coulomb);
   ASSERT_TRUE(c.usable) << c.failure;
-  EXPECT_EQ(c.parameters.size(), 2u);
+  EXPECT_EQ(c.parameters.size(), 6u);  // Fc, σ2, and C (given), K, G, L
   // Same sweep points, so AIC/BIC compare: the Stribeck curve is the truth.
   EXPECT_LT(s.stages[0].aic, c.stages[0].aic);
   EXPECT_LT(s.stages[0].bic, c.stages[0].bic);
@@ -108,7 +119,7 @@ TEST(FitFriction, RecoversNominalLuGreThroughAQuantisedNoisyEncoder) {
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, data.presliding}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "coulomb_nm", t.coulomb_nm, 0.10);
@@ -144,7 +155,7 @@ TEST(FitFriction, WholeTrajectoryRecoversLuGreDynamicsFromNoiseFreeData) {
   const Data data = Excite(joint, 1);
   const Recording trajectory = TrajectoryRun(joint, 1);
   ASSERT_EQ(trajectory.size(), 30000u);
-  const FitResult r = FitFriction({data.sweep, trajectory}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, trajectory}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "static_nm", t.static_nm, 0.02);
@@ -162,7 +173,7 @@ TEST(FitFriction, WholeTrajectoryThroughAQuantisedNoisyEncoder) {
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  const FitResult r = FitFriction({data.sweep, TrajectoryRun(joint, 7)}, FitOptions{});
+  const FitResult r = FitFriction({data.sweep, TrajectoryRun(joint, 7)}, SameDiscretisation());
   ASSERT_TRUE(r.usable) << r.failure;
   const core::FrictionParams& t = joint.friction;
   ExpectWithin(r, "static_nm", t.static_nm, 0.10);
@@ -196,7 +207,7 @@ TEST(FitFriction, RefinedFromAllThreeExperimentsEveryStandardErrorCoversTheTruth
   joint.encoder.counts_per_rev = 1 << 20;
   joint.encoder.noise_std_rad = kNoiseStdRad;
   const Data data = Excite(joint, 7);
-  FitOptions options;
+  FitOptions options = SameDiscretisation();
   options.refine_static_in_dynamic_stage = true;
   const FitResult r = FitFriction({data.sweep, data.presliding, TrajectoryRun(joint, 7)}, options);
   ASSERT_TRUE(r.usable) << r.failure;
@@ -275,11 +286,13 @@ TEST(CostFunctors, AutodiffMatchesNumericDifferences) {
   // (1 % of |x|) is 0.044 on ln vs and the extrapolation then misses by 1 %.
   numeric.ridders_relative_initial_step_size = 1e-4;
   {
-    std::unique_ptr<ceres::CostFunction> cost(StribeckSweepResidual::Create(0.007, 1.02));
+    std::unique_ptr<ceres::CostFunction> cost(
+        StribeckSweepResidual::Create(PlateauLoad{0.007, 0.4, 0.38}, 1.02));
     const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
     ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
     double log_static[4] = {std::log(0.8), std::log(0.3), std::log(0.012), std::log(0.25)};
-    const double* parameters[] = {log_static};
+    double joint[4] = {0.1, 5.0, 0.5, 0.2};
+    const double* parameters[] = {log_static, joint};
     ceres::GradientChecker::ProbeResults results;
     EXPECT_TRUE(checker.Probe(parameters, 1e-6, &results)) << results.error_log;
   }
@@ -301,7 +314,11 @@ TEST(CostFunctors, AutodiffMatchesNumericDifferences) {
       ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
       double log_static[4] = {std::log(0.85), std::log(0.35), std::log(0.01), std::log(0.3)};
       double log_dynamic[3] = {std::log(1500.0), std::log(1.5), std::log(0.02)};
-      const double* parameters[] = {log_static, log_dynamic};
+      // C, K and G present: the plant's whole sub-step is differentiated (L
+      // is differentiated at 0: a nonzero L is a torque step at t = 0, whose
+      // bristle ringing reverses the velocity, a kink for the differences).
+      double joint[4] = {0.1, 5.0, 0.5, 0.0};
+      const double* parameters[] = {log_static, log_dynamic, joint};
       ceres::GradientChecker::ProbeResults results;
       // Entries span ~12 decades (∂θ/∂M is 1e-12 rad at the first samples), so
       // the relative tolerance is looser here (worst seen: 5.6e-3 on a 1e-12 entry).

@@ -212,10 +212,15 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   fit.model = models.front();
   fit.huber_scale_nm = options.huber_scale_nm;
   fit.known_inertia_kg_m2 = options.inertia_kg_m2;
+  fit.viscous_nm_s_rad = options.viscous_nm_s_rad;
+  fit.known_stiffness_nm_rad = options.stiffness_nm_rad;
+  fit.known_gravity_nm = options.gravity_nm;
+  fit.known_load_nm = options.load_nm;
   fit.max_iterations = options.max_iterations;
   fit.trajectory_observer_hz = options.trajectory_observer_hz;
   fit.refine_static_in_dynamic_stage = options.refine_static;
   fit.simulation_substeps = options.simulation_substeps;
+  fit.richardson_extrapolation = !options.no_extrapolation;
   fit.on_progress = [&log](const identification::FitProgress& p) {
     log.info("fit [{}] iteration {:3d}: cost {:.6e}, |gradient| {:.3e}, |step| {:.3e}", p.stage,
              p.iteration, p.cost, p.gradient_max_norm, p.step_norm);
@@ -429,6 +434,22 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   CLI::Option* inertia_option = cmd->add_option(
       "--inertia-kg-m2", *inertia, "known inertia, held fixed in the lugre fit (default: fitted)");
+  cmd->add_option("--viscous-nm-s-rad", options->viscous_nm_s_rad,
+                  "the joint's viscous C outside friction, held (it and sigma2 both multiply\n"
+                  "the velocity: no data separates them; with 0, sigma2 is sigma2 + C)")
+      ->check(NonNegativeFiniteNumber())
+      ->capture_default_str();
+  auto joint_terms = std::make_shared<std::array<double, 3>>();
+  CLI::Option* stiffness_option =
+      cmd->add_option("--stiffness-nm-rad", (*joint_terms)[0],
+                      "known stiffness K, held (default: fitted from the sweep)")
+          ->check(NonNegativeFiniteNumber());
+  CLI::Option* gravity_option = cmd->add_option("--gravity-nm", (*joint_terms)[1],
+                                                "known gravity G (G·sin θ), held (default: fitted)")
+                                    ->check(FiniteNumber());
+  CLI::Option* load_option = cmd->add_option("--load-nm", (*joint_terms)[2],
+                                             "known constant load torque L, held (default: fitted)")
+                                 ->check(FiniteNumber());
   cmd->add_option("--max-iterations", options->max_iterations, "Ceres iterations per stage")
       ->capture_default_str();
   cmd->add_option("--trajectory-observer-hz", options->trajectory_observer_hz,
@@ -438,10 +459,13 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--substeps", options->simulation_substeps,
-                  "lugre: implicit sub-steps per sample when the fit simulates a run (raise it\n"
-                  "until the estimates stop moving: the continuous-time parameters)")
-      ->check(CLI::Range(1, 1000))
+                  "lugre: implicit sub-steps n per sample when the fit simulates a run (and 2n\n"
+                  "for the extrapolation); 0 = for the data's rate (sub-steps <= 50 us)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_flag("--no-extrapolation", options->no_extrapolation,
+                "lugre: simulate once in n sub-steps instead of extrapolating 2x(2n) - x(n) to\n"
+                "the continuous-time joint (Richardson)");
   cmd->add_option("--columns", options->columns,
                   "the data are drive logs with these columns:\n"
                   "time=NAME,position=NAME,torque=NAME[,velocity=NAME] (other columns ignored)");
@@ -457,8 +481,9 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
                   "write the fit's figures here (gnuplot PNGs, their scripts and data): the\n"
                   "static map, measured vs simulated runs, parameters with 95 % intervals");
   cmd->add_option("--joint-out", options->joint_out,
-                  "write the digital twin here: a joint file (fitted inertia and friction, the\n"
-                  "--torque-limit-nm given, the encoder resolution seen in the logs)");
+                  "write the digital twin here: a joint file (fitted inertia, friction, stiffness\n"
+                  "and gravity, the viscous C and --torque-limit-nm given, the encoder resolution\n"
+                  "seen in the logs)");
   auto torque_limit = std::make_shared<double>(0.0);
   CLI::Option* torque_limit_option = cmd->add_option("--torque-limit-nm", *torque_limit,
                                                      "the drive's torque limit, for --joint-out")
@@ -466,12 +491,16 @@ void AddFitCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_flag("--refine-static", options->refine_static,
                 "lugre: fit all seven parameters (Fc, Fs, vs, sigma2 too) in the dynamic stage,\n"
                 "from the sweep's estimate; give presliding and trajectory data together");
-  list.push_back({cmd, [options, inertia, inertia_option, torque_limit,
-                        torque_limit_option](spdlog::logger& log) {
-                    if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
-                    if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
-                    return RunFit(*options, log);
-                  }});
+  list.push_back(
+      {cmd, [options, inertia, inertia_option, torque_limit, torque_limit_option, joint_terms,
+             stiffness_option, gravity_option, load_option](spdlog::logger& log) {
+         if (inertia_option->count() > 0) options->inertia_kg_m2 = *inertia;
+         if (stiffness_option->count() > 0) options->stiffness_nm_rad = (*joint_terms)[0];
+         if (gravity_option->count() > 0) options->gravity_nm = (*joint_terms)[1];
+         if (load_option->count() > 0) options->load_nm = (*joint_terms)[2];
+         if (torque_limit_option->count() > 0) options->torque_limit_nm = *torque_limit;
+         return RunFit(*options, log);
+       }});
 }
 
 }  // namespace stiction::cli

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "stiction/core/friction.h"
+#include "stiction/core/joint_dynamics.h"
 #include "stiction/identification/recording.h"
 
 namespace stiction::identification {
@@ -41,6 +42,13 @@ struct SweepPoint {
   /// the joint stick-slips on this plateau (the mean torque is then not the
   /// steady-state friction at θ̇d) and the fits leave the point out.
   bool steady{true};
+  /// Means of θm and sin θm over the settled part (the spring and gravity
+  /// torques of the plateau's balance) [rad], [-].
+  double mean_position_rad{0.0};
+  double mean_sin_position{0.0};
+  /// The friction's share of the mean torque, |τ̄(v) − τ̄(−v)|/2 with the
+  /// plateau at −v (|τ̄| without one); set by FitFriction [N·m].
+  double friction_share_nm{0.0};
 };
 
 /// Plateaus of constant nonzero θ̇d with θ̈d = 0, at least min_samples long;
@@ -67,14 +75,49 @@ struct FitOptions {
   int max_iterations{200};
   double settled_fraction{0.5};
   std::size_t min_plateau_samples{200};
-  /// Implicit sub-steps per sample in the simulation-error fit.
-  int simulation_substeps{10};
+  /// Implicit sub-steps n per sample in the simulation-error fit; 0 (the
+  /// default): chosen for the data's rate, the fewest that keep a sub-step no
+  /// longer than max_substep_s at the median sample period (1 kHz: 20, with
+  /// the extrapolation's second copy at 40; 2 kHz: 10; 20 kHz and up: 1).
+  /// 50 µs with the extrapolation below: on the nominal joint (data at 200
+  /// sub-steps, 2^20 counts/rev encoder with 2 µrad noise) doubling n from
+  /// there moves no estimate by more than 0.4 standard errors
+  /// (FitContinuousTime.RefiningTheIntegrationMovesNoEstimateBeyondItsError).
+  int simulation_substeps{0};
+  double max_substep_s{5e-5};
+  /// Simulate each run twice, in n and 2n sub-steps per sample, and fit the
+  /// Richardson extrapolation 2·θ(2n) − θ(n) (LuGreSimulationResidual): the
+  /// implicit sub-step's O(h) numerical damping cancels, so the estimates are
+  /// the continuous-time parameters to O(h²) (a real joint is continuous).
+  bool richardson_extrapolation{true};
   /// The simulation residual's unit [rad] (conditions the cost).
   double position_scale_rad{1e-6};
   /// Known inertia M [kg·m²]: held fixed in the dynamic stage. Unset: M is
   /// fitted, starting from initial_inertia_kg_m2.
   std::optional<double> known_inertia_kg_m2;
   double initial_inertia_kg_m2{0.01};
+  /// The joint's terms outside friction (core::JointParams), fitted in the
+  /// static stage from the plateaus' balance
+  ///   τ̄ = F(v) + C·v + K·mean θ + G·mean sin θ + L
+  /// and held in the dynamic stage's simulation. Given: held at that value;
+  /// unset: fitted. K and G separate because the sweep's fast plateaus travel
+  /// up to 1.5 rad (sin θ departs from θ), L because each plateau is run in
+  /// both directions over the same positions (the even part of the map).
+  std::optional<double> known_stiffness_nm_rad;
+  std::optional<double> known_gravity_nm;
+  std::optional<double> known_load_nm;
+  /// A fitted K, G or L whose largest torque over the sweep's positions is
+  /// below this fraction of Fc, or within 3 standard errors of 0, is held at
+  /// 0 (stage "negligible") and the map refitted: it changes nothing the
+  /// data shows, and a trajectory's prediction-error fit is upset by any
+  /// torque its simulation has and the record does not (see FitFriction).
+  double negligible_joint_torque_fraction{0.01};
+  /// Viscous C is always given (default 0), never fitted: C·θ̇ and σ2·θ̇
+  /// are the same torque in every experiment (core::JointServoPeriod solves
+  /// for θ̇ with both in it), so no data separates them. With C = 0 the
+  /// estimate of σ2 is the joint's total viscous damping σ2 + C, and the
+  /// report says so; with the true C given, σ2 is the friction's own.
+  double viscous_nm_s_rad{0.0};
   /// Sweep plateaus slower than this factor × the speed where the measured
   /// map peaks are left out (stick-slip/dither bias fades above the peak).
   double sweep_speed_margin{2.0};
@@ -109,13 +152,22 @@ struct FitOptions {
 
 /// One estimated parameter.
 struct ParameterEstimate {
-  std::string name;   // the friction key, e.g. "coulomb_nm", or "inertia_kg_m2"
-  std::string stage;  // "static" or "dynamic"
+  std::string name;  // the friction key, e.g. "coulomb_nm", or a joint key ("inertia_kg_m2")
+  /// "static", "dynamic", "given" (held at a given value), "negligible" (a
+  /// joint term held at 0, see FitOptions::negligible_joint_torque_fraction)
+  /// or "unidentifiable" (see held())
+  std::string stage;
   double estimate{0.0};
   /// From ceres::Covariance, scaled by the residual variance; NaN when the
   /// covariance is rank-deficient ("not identifiable from this data").
   double standard_error{std::numeric_limits<double>::quiet_NaN()};
   bool identifiable{false};
+  /// Held at a value, not estimated: "given", "negligible" or
+  /// "unidentifiable" (a joint term the sweep map's covariance could not
+  /// separate from the friction: held at 0).
+  bool held() const {
+    return stage == "given" || stage == "negligible" || stage == "unidentifiable";
+  }
 };
 
 /// One Ceres solve.
@@ -148,8 +200,20 @@ struct FitResult {
   /// `failure` says why and nothing may be written.
   bool usable{false};
   std::string failure;
+  /// Implicit sub-steps per sample the dynamic stage integrated with (0: no
+  /// dynamic stage).
+  int simulation_substeps{0};
+  bool richardson_extrapolation{false};  // and 2n, extrapolated
   const ParameterEstimate* Find(const std::string& name) const;
 };
+
+/// The fitted joint outside friction: M (0 when the fit has none), C, K, G
+/// and the constant load L, as core::JointServoPeriod takes them.
+struct FittedJointTerms {
+  core::JointCoefficients<double> joint;
+  core::LoadCoefficients<double> load;
+};
+FittedJointTerms JointTermsOf(const FitResult& result);
 
 /// Fits options.model to the recordings (see RecordingKind): the static
 /// models and LuGre's static part to the velocity-sweep points, LuGre's σ0,

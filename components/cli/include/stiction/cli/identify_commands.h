@@ -51,6 +51,13 @@ struct FitCommandOptions {
   std::string out_file{"fitted.yaml"};
   double huber_scale_nm{0.0};
   std::optional<double> inertia_kg_m2;
+  /// The joint's terms outside friction: given ones are held, the others
+  /// fitted (identification::FitOptions::known_stiffness_nm_rad, ...). C is
+  /// always given (default 0; it and sigma2 are not separable).
+  double viscous_nm_s_rad{0.0};
+  std::optional<double> stiffness_nm_rad;
+  std::optional<double> gravity_nm;
+  std::optional<double> load_nm;
   int max_iterations{200};
   /// Output-injection observer schedule of the trajectory runs [Hz]; 0 = pure
   /// simulation error (identification::FitOptions::trajectory_observer_hz).
@@ -61,6 +68,9 @@ struct FitCommandOptions {
   /// Implicit sub-steps per sample in the simulation/prediction-error fit
   /// (identification::FitOptions::simulation_substeps).
   int simulation_substeps{identification::FitOptions{}.simulation_substeps};
+  /// Simulate once instead of the Richardson extrapolation
+  /// (identification::FitOptions::richardson_extrapolation).
+  bool no_extrapolation{false};
   /// Foreign drive logs (identification/drive_log.h): `--columns` maps the
   /// log's columns (time=t,position=pos,torque=tau[,velocity=vel]); empty:
   /// the files are lane CSVs. `--units` and `--experiment` apply to every

@@ -21,6 +21,9 @@ constexpr int kExitUsage = 2;    // bad command line, configuration or data
 /// number" / "-20 must be > 0" (CLI11's own PositiveNumber reports a range up
 /// to DBL_MAX, printed in full).
 const CLI::Validator& PositiveNumber();
+/// The same for a finite number >= 0 ("-1 must be >= 0"), and any finite one.
+const CLI::Validator& NonNegativeFiniteNumber();
+const CLI::Validator& FiniteNumber();
 
 /// CLI11 transform of a --transport option into its enum: one of `allowed`
 /// by name (the help lists them), anything else refused with the list.
