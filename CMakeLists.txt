@@ -29,6 +29,8 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)
+# NLopt: Debian libnlopt-dev ships NLoptConfig.cmake (target NLopt::nlopt, the C API nlopt.h).
+find_package(NLopt REQUIRED CONFIG)
 
 include(GNUInstallDirs)
 # Where an installed `stiction` finds config/, relative to PREFIX.

@@ -1,6 +1,7 @@
 # stiction::identification — offline Ceres fitting of friction models from
 # recorded runs, and the identification experiments. Depends on core only
-# (never on Fast DDS).
+# (never on Fast DDS). Also `stiction tune`'s gain search (NLopt's BOBYQA on
+# closed-loop runs of core's plant).
 add_library(stiction_identification
   src/drive_log.cc
   src/excitation_plan.cc
@@ -9,6 +10,7 @@ add_library(stiction_identification
   src/fit_views.cc
   src/model_selection.cc
   src/recording.cc
+  src/tune.cc
   src/twin.cc
 )
 add_library(stiction::identification ALIAS stiction_identification)
@@ -18,5 +20,5 @@ target_include_directories(stiction_identification PUBLIC
 target_compile_features(stiction_identification PUBLIC cxx_std_17)
 target_link_libraries(stiction_identification
   PUBLIC stiction_core Ceres::ceres
-  PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:stiction_warnings>)
+  PRIVATE Eigen3::Eigen NLopt::nlopt $<BUILD_INTERFACE:stiction_warnings>)
 set_target_properties(stiction_identification PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -10,6 +10,7 @@ add_library(stiction_cli
   src/suite_plan.cc
   src/suite_report.cc
   src/transport.cc
+  src/tune_command.cc
   src/dds_compare.cc
   src/process_group.cc
   src/node_commands.cc

@@ -11,6 +11,7 @@ add_library(stiction_core
   src/compensators/srwnn_config.cc
   src/compensators/torque_profile_config.cc
   src/config.cc
+  src/config_writers.cc
   src/csv_table.cc
   src/friction.cc
   src/input_file.cc

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   AddBenchCommand(app, commands);
   AddExciteCommand(app, commands);
   AddFitCommand(app, commands);
+  AddTuneCommand(app, commands);
 
   try {
     app.parse(argc, argv);

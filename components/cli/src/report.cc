@@ -99,21 +99,27 @@ Report BuildReport(const core::ScenarioParams& scenario, const std::string& tran
     }
     return nullptr;
   };
+  // The baseline is a pd lane as configured: a tuned pd lane is compared with
+  // it, never taken for it.
+  const auto is_baseline_pd = [&spec_of](const core::LaneResult& r) {
+    const core::LaneSpec* spec = spec_of(r.name);
+    return r.compensator == "pd" && (spec == nullptr || !spec->compensator.tuned);
+  };
   double first_pd_peak = std::nan("");
   for (const core::LaneResult& r : results) {
-    if (r.compensator == "pd" && std::isnan(first_pd_peak))
-      first_pd_peak = r.metrics.peak_error_rad;
+    if (is_baseline_pd(r) && std::isnan(first_pd_peak)) first_pd_peak = r.metrics.peak_error_rad;
   }
   for (const core::LaneResult& r : results) {
     LaneReport lane;
     lane.name = r.name;
     lane.compensator = r.compensator;
     lane.metrics = r.metrics;
+    if (spec_of(r.name) != nullptr) lane.tuned = spec_of(r.name)->compensator.tuned;
     double pd_peak = first_pd_peak;
     const core::LaneSpec* spec = spec_of(r.name);
     for (const core::LaneResult& pd : results) {
       const core::LaneSpec* pd_spec = spec_of(pd.name);
-      if (pd.compensator == "pd" && spec != nullptr && pd_spec != nullptr &&
+      if (is_baseline_pd(pd) && spec != nullptr && pd_spec != nullptr &&
           SameJointAndTrajectory(*spec, *pd_spec)) {
         pd_peak = pd.metrics.peak_error_rad;
         break;
@@ -147,6 +153,12 @@ std::string ReportJson(const Report& report) {
                             {"rejected_inputs", m.rejected_inputs},
                             {"saturated_cycles", m.saturated_cycles},
                             {"csv", lane.csv_file}};
+    entry["tuned"] = nullptr;
+    if (lane.tuned) {
+      entry["tuned"] = {{"by", lane.tuned->by},
+                        {"objective", lane.tuned->objective},
+                        {"objective_value_rad", lane.tuned->objective_value_rad}};
+    }
     if (lane.has_transport) {
       const LaneTransport& t = lane.transport;
       entry["transport"] = {{"cycles", t.cycles},
@@ -171,6 +183,11 @@ std::string ReportJson(const Report& report) {
   return root.dump(2) + "\n";
 }
 
+std::string CompensatorColumn(const LaneReport& lane) {
+  return lane.tuned ? lane.compensator + ", tuned (" + lane.tuned->objective + ")"
+                    : lane.compensator;
+}
+
 std::string MarkdownTable(const Report& report) {
   std::string out =
       "| lane | compensator | peak error [rad] | RMS error [rad] | improvement over pd | "
@@ -178,7 +195,7 @@ std::string MarkdownTable(const Report& report) {
       "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const LaneReport& lane : report.lanes) {
     const core::LaneMetrics& m = lane.metrics;
-    out += "| " + lane.name + " | " + lane.compensator + " | " +
+    out += "| " + lane.name + " | " + CompensatorColumn(lane) + " | " +
            FormatScientific(m.peak_error_rad) + " | " + FormatScientific(m.rms_error_rad) + " | " +
            (std::isnan(lane.improvement_over_pd) ? std::string("—")
                                                  : FormatFixed(lane.improvement_over_pd, 1) + "×") +

@@ -48,7 +48,7 @@ std::string PeakErrorPivot(const SuiteResult& result) {
                                    [&](const LaneReport& l) { return l.name == name; });
       if (it == s.report.lanes.end()) {
         out += " — |";
-      } else if (it->compensator == "pd") {
+      } else if (it->compensator == "pd" && !it->tuned) {
         out += " " + FormatScientific(it->metrics.peak_error_rad) + " |";
       } else {
         out += " " + FormatScientific(it->metrics.peak_error_rad) + " (" +
@@ -70,7 +70,7 @@ std::string LongTable(const SuiteResult& result) {
   for (const SuiteScenarioResult& s : result.scenarios) {
     for (const LaneReport& lane : s.report.lanes) {
       const core::LaneMetrics& m = lane.metrics;
-      out += "| " + s.plan.name + " | " + lane.name + " | " + lane.compensator + " | " +
+      out += "| " + s.plan.name + " | " + lane.name + " | " + CompensatorColumn(lane) + " | " +
              FormatScientific(m.peak_error_rad) + " | " + FormatScientific(m.rms_error_rad) +
              " | " + Ratio(lane.improvement_over_pd) + " | " + FormatFixed(m.peak_torque_nm, 3) +
              " | " + FormatFixed(m.rms_torque_nm, 3) + " | " + FormatFixed(m.max_weight_norm, 3) +

@@ -1,8 +1,10 @@
 #include "stiction/core/compensator_registry.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "stiction/core/config_readers.h"
+#include "stiction/core/config_writers.h"
 
 namespace stiction::core {
 
@@ -57,8 +59,32 @@ CompensatorParams ReadCompensator(StrictMap map) {
                        map.Key("type") + " = '" + type + "' must be one of: " + CompensatorNames());
   }
   CompensatorParams params = kind->read(map);
+  if (map.Has("tuned")) {
+    StrictMap tuned = map.PresentSection("tuned");
+    TunedMark mark;
+    mark.by = tuned.String("by");
+    mark.objective = tuned.Choice<std::string>("objective", {{"peak", "peak"}, {"rms", "rms"}});
+    mark.objective_value_rad = tuned.Number("objective_value_rad");
+    tuned.Finish();
+    params.tuned = mark;
+  }
   map.Finish();
   return params;
+}
+
+std::string CompensatorYaml(const CompensatorParams& params, const std::string& directory) {
+  const CompensatorKind* kind = FindCompensatorKind(params.type);
+  if (kind == nullptr || kind->write == nullptr) {
+    throw std::invalid_argument("a '" + params.type + "' compensator cannot be written to a file");
+  }
+  std::string out = "type: " + params.type + "\n";
+  if (params.tuned) {
+    out += "tuned:\n"
+           "  by: " + params.tuned->by + "\n" +
+           "  objective: " + params.tuned->objective + "\n" +
+           "  objective_value_rad: " + YamlNumber(params.tuned->objective_value_rad) + "\n";
+  }
+  return out + kind->write(params, directory);
 }
 
 }  // namespace stiction::core

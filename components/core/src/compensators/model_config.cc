@@ -1,9 +1,11 @@
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "stiction/core/config.h"
 #include "stiction/core/config_readers.h"
+#include "stiction/core/config_writers.h"
 #include "stiction/core/model_compensator.h"
 
 namespace stiction::core {
@@ -68,6 +70,26 @@ ModelCompensatorParams ReadModel(StrictMap& map) {
   return p;
 }
 
+// The friction is written as `friction_file:`, the fitted file it was read
+// from, relative to `directory` (an inline friction has no file: not written).
+std::string WriteModel(const CompensatorParams& params, const std::string& directory) {
+  const ModelCompensatorParams& p = params.Get<ModelCompensator>();
+  if (p.friction_file.empty()) {
+    throw std::invalid_argument(
+        "a model compensator with an inline friction: map cannot be written (no fitted file)");
+  }
+  const std::filesystem::path base =
+      std::filesystem::absolute(directory.empty() ? "." : directory).lexically_normal();
+  const std::string friction_file =
+      std::filesystem::absolute(p.friction_file).lexically_normal().lexically_relative(base)
+          .string();
+  const char* observer = p.observer == FrictionObserverType::kLuGre ? "lugre" : "static";
+  return WriteFeedback(p.feedback) + "inertia_kg_m2: " + YamlNumber(p.inertia_kg_m2) + "\n" +
+         "observer: " + observer + "\n" +
+         "observer_substeps: " + std::to_string(p.observer_substeps) + "\n" +
+         "friction_file: " + friction_file + "  # the fit it was tuned with\n";
+}
+
 }  // namespace
 
 CompensatorKind ModelKind() {
@@ -75,7 +97,8 @@ CompensatorKind ModelKind() {
           "fitted friction model: tau = kv*r + M_hat*theta_d_ddot + F_hat (LuGre or static "
           "observer on theta_d_dot)",
           true, "",
-          [](StrictMap& map) { return CompensatorParams::Of<ModelCompensator>(ReadModel(map)); }};
+          [](StrictMap& map) { return CompensatorParams::Of<ModelCompensator>(ReadModel(map)); },
+          WriteModel};
 }
 
 }  // namespace stiction::core

@@ -1,5 +1,6 @@
 #include "stiction/core/compensator.h"
 #include "stiction/core/config_readers.h"
+#include "stiction/core/config_writers.h"
 
 namespace stiction::core {
 
@@ -16,6 +17,9 @@ CompensatorKind PdKind() {
   return {PdCompensator::kType, "PD-type baseline: tau = kv*r, r = e_dot + Lambda*e", true,
           "pd.yaml", [](StrictMap& map) {
             return CompensatorParams::Of<PdCompensator>(ReadFeedback(map.Section("feedback")));
+          },
+          [](const CompensatorParams& params, const std::string&) {
+            return WriteFeedback(params.Get<PdCompensator>());
           }};
 }
 

@@ -13,7 +13,8 @@ CompensatorKind PdCoulombKind() {
             p.velocity_smoothing_rad_s =
                 map.Number("velocity_smoothing_rad_s", p.velocity_smoothing_rad_s);
             return CompensatorParams::Of<PdCoulombCompensator>(p);
-          }};
+          },
+          nullptr};
 }
 
 }  // namespace stiction::core

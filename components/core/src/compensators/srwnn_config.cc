@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "stiction/core/config_readers.h"
+#include "stiction/core/config_writers.h"
 #include "stiction/core/srwnn.h"
 
 namespace stiction::core {
@@ -88,6 +89,59 @@ RobustTermParams ReadRobust(StrictMap map) {
   return p;
 }
 
+// A per-node array (row-major, i·product_nodes + j) as one row per input.
+std::string NodeRows(const std::vector<double>& values, int product_nodes) {
+  std::string out = "[";
+  const std::size_t columns = static_cast<std::size_t>(product_nodes);
+  for (std::size_t row = 0; row * columns < values.size(); ++row) {
+    out += (row == 0 ? "" : ", ") +
+           YamlNumberList(std::vector<double>(values.begin() + row * columns,
+                                              values.begin() + (row + 1) * columns));
+  }
+  return out + "]";
+}
+
+const char* Bool(bool value) { return value ? "true" : "false"; }
+
+std::string WriteSrwnn(const CompensatorParams& params, const std::string&) {
+  const SrwnnParams& p = params.Get<SrwnnCompensator>();
+  const SrwnnNetworkParams& n = p.network;
+  std::string inputs;
+  for (NetworkInput input : n.inputs) {
+    inputs += (inputs.empty() ? "" : ", ") + std::string(NetworkInputName(input));
+  }
+  std::string out = WriteFeedback(p.feedback) + "network:\n  inputs: [" + inputs + "]\n";
+  for (const InputScalingNameEntry& entry : kInputScalingNames) {
+    if (entry.scaling == n.input_scaling) {
+      out += "  input_scaling: " + std::string(entry.name) + "\n";
+    }
+  }
+  if (n.input_scaling == InputScaling::kRunningPeak) {
+    out += "  input_scale_floor: " + YamlNumberList(n.input_scale_floor) + "\n" +
+           "  input_scale_memory_s: " + YamlNumber(n.input_scale_memory_s) + "\n";
+  } else {
+    out += "  input_scale: " + YamlNumberList(n.input_scale) + "\n";
+  }
+  const SrwnnAdaptationParams& a = p.adaptation;
+  out += "  product_nodes: " + std::to_string(n.product_nodes) + "\n" +
+         "  translation: " + NodeRows(n.translation, n.product_nodes) + "\n" +
+         "  dilation: " + NodeRows(n.dilation, n.product_nodes) + "\n" +
+         "  self_feedback: " + NodeRows(n.self_feedback, n.product_nodes) + "\n" +
+         "  linear_terms: " + Bool(n.linear_terms) + "\n" +
+         "adaptation:\n" +
+         "  learning_rate: " + YamlNumber(a.learning_rate) + "\n" +
+         "  initial_weight: " + YamlNumber(a.initial_weight) + "\n" +
+         "  projection: " + Bool(a.projection) + "\n" +
+         "  weight_norm_bound: " + YamlNumber(a.weight_norm_bound) + "\n" +
+         "  adapt_wavelets: " + Bool(a.adapt_wavelets) + "\n" +
+         "  wavelet_learning_rate: " + YamlNumber(a.wavelet_learning_rate) + "\n" +
+         "  min_dilation: " + YamlNumber(a.min_dilation) + "\n" +
+         "robust:\n" +
+         "  gain_nm: " + YamlNumber(p.robust.gain_nm) + "\n" +
+         "  boundary_layer_rad_s: " + YamlNumber(p.robust.boundary_layer_rad_s) + "\n";
+  return out;
+}
+
 }  // namespace
 
 CompensatorKind SrwnnKind() {
@@ -100,7 +154,8 @@ CompensatorKind SrwnnKind() {
             p.adaptation = ReadAdaptation(map.Section("adaptation"));
             if (map.Has("robust")) p.robust = ReadRobust(map.PresentSection("robust"));
             return CompensatorParams::Of<SrwnnCompensator>(p);
-          }};
+          },
+          WriteSrwnn};
 }
 
 }  // namespace stiction::core

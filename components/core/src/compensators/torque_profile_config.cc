@@ -16,7 +16,8 @@ CompensatorKind TorqueProfileKind() {
             p.rest_s = profile.Number("rest_s");
             profile.Finish();
             return CompensatorParams::Of<TorqueProfileCompensator>(p);
-          }};
+          },
+          nullptr};
 }
 
 }  // namespace stiction::core

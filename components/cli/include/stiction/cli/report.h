@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct LaneTransport {
 struct LaneReport {
   std::string name;
   std::string compensator;  // "pd", "srwnn", ...
+  /// Set for a compensator file written by `stiction tune` (its `tuned:` map):
+  /// report.md shows "srwnn, tuned (peak)", report.json a `tuned` object.
+  std::optional<core::TunedMark> tuned;
   core::LaneMetrics metrics;
   double improvement_over_pd{0.0};  // PD peak error / this lane's (the pd lane on the same
                                     // joint and trajectory, else the first); NaN without a pd lane
@@ -63,6 +67,9 @@ std::string FormatGeneral(double value);
 std::string TransportSummary(const LaneReport& lane);
 
 std::string ReportJson(const Report& report);
+/// The compensator column of the tables: "srwnn", or "srwnn, tuned (peak)"
+/// for a tuned lane (report.md and suite.md alike).
+std::string CompensatorColumn(const LaneReport& lane);
 /// The Markdown table printed by `stiction compare` (and the body of report.md).
 std::string MarkdownTable(const Report& report);
 std::string ReportMarkdown(const Report& report);

@@ -47,5 +47,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list);
 /// `stiction excite` and `stiction fit` (identify_commands.cc).
 void AddExciteCommand(CLI::App& app, SubcommandList& list);
 void AddFitCommand(CLI::App& app, SubcommandList& list);
+/// `stiction tune` (tune_command.cc).
+void AddTuneCommand(CLI::App& app, SubcommandList& list);
 
 }  // namespace stiction::cli

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +35,15 @@ class SettingsOf final : public CompensatorSettings {
   typename C::Params params_;
 };
 
+/// How a compensator file was tuned (its `tuned:` map, written by `stiction
+/// tune`): reports show such a lane as tuned, so that nobody takes it for a
+/// shipped or the paper's configuration.
+struct TunedMark {
+  std::string by;               // what tuned it: "stiction tune"
+  std::string objective;        // "peak" | "rms": the tracking-error figure minimised
+  double objective_value_rad{0.0};  // its value on the scenario it was tuned on
+};
+
 /// The configuration of one compensator, as loaded from
 /// config/compensators/*.yaml or an inline `compensator:` map: the registered
 /// kind's name and its settings. Immutable once made; copies share the
@@ -41,11 +51,13 @@ class SettingsOf final : public CompensatorSettings {
 struct CompensatorParams {
   std::string type;  // a registered name: "pd", "srwnn", ... (RegisteredCompensators)
   std::shared_ptr<const CompensatorSettings> settings;
+  /// Set when the file carries a `tuned:` map (TunedMark); empty otherwise.
+  std::optional<TunedMark> tuned;
 
   /// The configuration of compensator class C (C::kType, C::Params).
   template <class C>
   static CompensatorParams Of(typename C::Params params) {
-    return {C::kType, std::make_shared<SettingsOf<C>>(std::move(params))};
+    return {C::kType, std::make_shared<SettingsOf<C>>(std::move(params)), std::nullopt};
   }
   /// This configuration's settings if it is one of class C, else null.
   template <class C>
@@ -85,7 +97,18 @@ struct CompensatorKind {
   /// Reads the keys of a compensator map other than `type` (the caller
   /// finishes the map).
   CompensatorParams (*read)(StrictMap& map);
+  /// The keys `read` takes, as YAML text in the shape of the shipped files
+  /// (after `type:`; paths relative to `directory`, where the file will be).
+  /// Null: this kind cannot be written (nor tuned).
+  std::string (*write)(const CompensatorParams& params, const std::string& directory);
 };
+
+/// A compensator file's YAML text: `type:`, the `tuned:` map if set, then the
+/// kind's keys (CompensatorKind::write), in the shape of config/compensators/
+/// so that LoadCompensatorFile reads it back to the same parameters.
+/// `directory`: where the file will be written (paths in it are relative to
+/// it). std::invalid_argument if the kind has no writer.
+std::string CompensatorYaml(const CompensatorParams& params, const std::string& directory);
 
 /// Every compensator kind, in the order the docs and --help list them.
 const std::vector<CompensatorKind>& RegisteredCompensators();

@@ -1,0 +1,28 @@
+#include "stiction/core/config_writers.h"
+
+#include <cstdio>
+
+namespace stiction::core {
+
+std::string YamlNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
+  return buffer;
+}
+
+std::string YamlNumberList(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out += (i == 0 ? "" : ", ") + YamlNumber(values[i]);
+  }
+  return out + "]";
+}
+
+std::string WriteFeedback(const FeedbackParams& feedback) {
+  return "feedback:\n"
+         "  lambda_per_s: " + YamlNumber(feedback.lambda_per_s) + "\n" +
+         "  kv_nm_s_rad: " + YamlNumber(feedback.kv_nm_s_rad) + "\n" +
+         "  error_rate_filter_hz: " + YamlNumber(feedback.error_rate_filter_hz) + "\n";
+}
+
+}  // namespace stiction::core
