@@ -63,13 +63,13 @@ add_dependencies(bench_latency_test stiction)
 gtest_discover_tests(bench_latency_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180)
 
 # `stiction tune` on paper.yaml (issue 18): the tuned lanes read back by compare.
-add_executable(tune_test tune_test.cc)
-target_link_libraries(tune_test PRIVATE stiction_core nlohmann_json::nlohmann_json GTest::gmock
+add_executable(tune_command_test tune_command_test.cc)
+target_link_libraries(tune_command_test PRIVATE stiction_core nlohmann_json::nlohmann_json GTest::gmock
                                         GTest::gtest_main stiction_warnings)
-target_compile_definitions(tune_test PRIVATE
+target_compile_definitions(tune_command_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-add_dependencies(tune_test stiction)
-gtest_discover_tests(tune_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180
+add_dependencies(tune_command_test stiction)
+gtest_discover_tests(tune_command_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 180
                                                    FIXTURES_REQUIRED fitted_friction
                                                    ENVIRONMENT "${STICTION_TEST_FIT_DIR_ENV}")

@@ -28,3 +28,4 @@ target_compile_definitions(excite_over_dds_test PRIVATE
 add_dependencies(excite_over_dds_test stiction)
 gtest_discover_tests(excite_over_dds_test DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS integration TIMEOUT 600)
+stiction_identification_test(tune_test)
