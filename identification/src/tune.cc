@@ -133,8 +133,8 @@ constexpr const char* kKvKey = "feedback.kv_nm_s_rad";
 // other feedback gains of `values` (Λ, the ė filter): the margin is a factor
 // on kv, so kv_edge = DiscreteGainMargin at kv = 1.
 double MarginKvLimit(const core::FeedbackParams& lane, const std::vector<TunedGain>& gains,
-                     const std::vector<double>& values, double inertia_kg_m2,
-                     double servo_period_s, double min_margin) {
+                     const std::vector<double>& values, double inertia_kg_m2, double servo_period_s,
+                     double min_margin) {
   core::FeedbackParams f = lane;
   for (std::size_t i = 0; i < gains.size(); ++i) {
     if (gains[i].key == kKvKey) continue;
@@ -214,8 +214,8 @@ double SearchObjective(unsigned n, const double* x, double* /*gradient*/, void* 
     const int index = static_cast<int>(search->history.size()) + 1;
     search->history.push_back(search->Evaluate(values, index));
     const TuneEvaluation& e = search->history.back();
-    if (e.feasible && (search->best_feasible < 0 ||
-                       e.merit < search->history[search->best_feasible].merit)) {
+    if (e.feasible &&
+        (search->best_feasible < 0 || e.merit < search->history[search->best_feasible].merit)) {
       search->best_feasible = index - 1;
     }
     const int batch = std::max(1, search->options.evaluations_per_batch);
@@ -224,8 +224,7 @@ double SearchObjective(unsigned n, const double* x, double* /*gradient*/, void* 
       progress.evaluations = index;
       progress.max_evaluations = search->options.max_evaluations;
       progress.gains = &search->gains;
-      progress.best =
-          search->best_feasible < 0 ? nullptr : &search->history[search->best_feasible];
+      progress.best = search->best_feasible < 0 ? nullptr : &search->history[search->best_feasible];
       (*search->on_batch)(progress);
     }
     return e.merit;
@@ -237,15 +236,24 @@ double SearchObjective(unsigned n, const double* x, double* /*gradient*/, void* 
 
 const char* StopReason(nlopt_result result) {
   switch (result) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "stopval reached";
-    case NLOPT_FTOL_REACHED: return "ftol reached";
-    case NLOPT_XTOL_REACHED: return "xtol reached";
-    case NLOPT_MAXEVAL_REACHED: return "max evaluations reached";
-    case NLOPT_MAXTIME_REACHED: return "max time reached";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff limited";
-    case NLOPT_FORCED_STOP: return "forced stop";
-    default: return "failure";
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "stopval reached";
+    case NLOPT_FTOL_REACHED:
+      return "ftol reached";
+    case NLOPT_XTOL_REACHED:
+      return "xtol reached";
+    case NLOPT_MAXEVAL_REACHED:
+      return "max evaluations reached";
+    case NLOPT_MAXTIME_REACHED:
+      return "max time reached";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff limited";
+    case NLOPT_FORCED_STOP:
+      return "forced stop";
+    default:
+      return "failure";
   }
 }
 
@@ -304,8 +312,8 @@ std::vector<TunedGain> TunableGains(const core::CompensatorParams& compensator,
     // Nyquist frequency 1/(2Ts), where α = 1 − exp(−π) = 0.96 is nearly off.
     // An unfiltered lane starts there.
     const double nyquist_hz = 0.5 / servo_period_s;
-    const double filter = feedback->error_rate_filter_hz > 0.0 ? feedback->error_rate_filter_hz
-                                                                : nyquist_hz;
+    const double filter =
+        feedback->error_rate_filter_hz > 0.0 ? feedback->error_rate_filter_hz : nyquist_hz;
     gains.push_back({"feedback.error_rate_filter_hz", "f_ė", 5.0, nyquist_hz, true,
                      feedback->error_rate_filter_hz, filter});
     // λ: validation asks ≥ 0; 100–100000 (the paper's 1300 and the shipped 3000 inside).
@@ -315,9 +323,8 @@ std::vector<TunedGain> TunableGains(const core::CompensatorParams& compensator,
     gains.push_back({"robust.gain_nm", "εN", 0.0, 0.5 * pd_peak_torque_nm, false,
                      srwnn->robust.gain_nm, srwnn->robust.gain_nm});
     // φ: validation asks ≥ 0 (0 = pure sign, which chatters); 1e-3–1 rad/s.
-    const double layer = srwnn->robust.boundary_layer_rad_s > 0.0
-                             ? srwnn->robust.boundary_layer_rad_s
-                             : 0.05;
+    const double layer =
+        srwnn->robust.boundary_layer_rad_s > 0.0 ? srwnn->robust.boundary_layer_rad_s : 0.05;
     gains.push_back({"robust.boundary_layer_rad_s", "φ", 1e-3, 1.0, true,
                      srwnn->robust.boundary_layer_rad_s, layer});
   }
@@ -376,11 +383,10 @@ const core::LaneSpec& TunedLane(const core::ScenarioParams& scenario,
 
 // The scenario's first pd lane as configured (not itself tuned).
 const core::LaneSpec& PdLane(const core::ScenarioParams& scenario) {
-  const auto pd_it = std::find_if(scenario.lanes.begin(), scenario.lanes.end(),
-                                  [](const core::LaneSpec& l) {
-                                    return l.compensator.type == core::PdCompensator::kType &&
-                                           !l.compensator.tuned;
-                                  });
+  const auto pd_it =
+      std::find_if(scenario.lanes.begin(), scenario.lanes.end(), [](const core::LaneSpec& l) {
+        return l.compensator.type == core::PdCompensator::kType && !l.compensator.tuned;
+      });
   if (pd_it == scenario.lanes.end()) {
     throw core::ConfigError("scenario " + scenario.name +
                             " has no pd lane (as shipped) for the peak-torque constraint");
@@ -484,10 +490,9 @@ TuneResult TuneLane(const core::ScenarioParams& scenario_in, const std::string& 
                              " simulations (raise --max-evaluations, or relax "
                              "--max-torque-ratio / --min-gain-margin)");
   }
-  const bool keep_shipped =
-      search.best_feasible < 0 ||
-      (result.shipped.feasible &&
-       result.shipped.merit <= search.history[search.best_feasible].merit);
+  const bool keep_shipped = search.best_feasible < 0 ||
+                            (result.shipped.feasible &&
+                             result.shipped.merit <= search.history[search.best_feasible].merit);
   result.best = keep_shipped ? result.shipped : search.history[search.best_feasible];
   result.tuned = WithGains(lane_it->compensator, search.gains, result.best.gains);
   result.tuned.tuned = core::TunedMark{"stiction tune", TuneObjectiveName(options.objective),

@@ -56,9 +56,8 @@ class Tune : public ::testing::Test {
     std::string scenario;
     for (const std::string& line : Lines(ReadFile(kPaper))) {
       if (line.rfind("lanes:", 0) == 0) break;
-      scenario += line.rfind("joint:", 0) == 0
-                      ? "joint: " + kConfigDir + "/joints/nominal.yaml\n"
-                      : line + "\n";
+      scenario += line.rfind("joint:", 0) == 0 ? "joint: " + kConfigDir + "/joints/nominal.yaml\n"
+                                               : line + "\n";
     }
     const std::string shipped = lane == "pd" ? "pd.yaml" : "srwnn.yaml";
     scenario += "lanes:\n  - name: pd\n    compensator: " + kConfigDir + "/compensators/pd.yaml\n";
@@ -68,9 +67,8 @@ class Tune : public ::testing::Test {
     }
     scenario += "  - name: tuned\n    compensator: " + tuned.string() + "\n";
     WriteFile(dir_ / "scenario.yaml", scenario);
-    const RunResult compare =
-        Stiction({"compare", "--scenario", (dir_ / "scenario.yaml").string(), "--out",
-                  (dir_ / "compare").string()});
+    const RunResult compare = Stiction({"compare", "--scenario", (dir_ / "scenario.yaml").string(),
+                                        "--out", (dir_ / "compare").string()});
     EXPECT_EQ(compare.exit_code, 0) << compare.err;
     return nlohmann::json::parse(ReadFile(dir_ / "compare" / "report.json"));
   }
@@ -111,12 +109,13 @@ TEST_F(Tune, TunedSrwnnIsThirtyTimesBetterThanPdWithinTheTorqueBound) {
   EXPECT_TRUE(LaneNamed(report, "srwnn")["tuned"].is_null());
   ASSERT_TRUE(lane["tuned"].is_object());
   EXPECT_EQ(lane["tuned"]["by"], "stiction tune");
-  const double improvement = pd["peak_error_rad"].get<double>() /
-                             lane["peak_error_rad"].get<double>();
+  const double improvement =
+      pd["peak_error_rad"].get<double>() / lane["peak_error_rad"].get<double>();
   EXPECT_GE(improvement, 30.0) << "tuned srwnn " << lane["peak_error_rad"] << " rad, pd "
                                << pd["peak_error_rad"] << " rad";
   EXPECT_LE(lane["peak_torque_nm"].get<double>(), 1.5 * pd["peak_torque_nm"].get<double>());
-  EXPECT_THAT(ReadFile(dir_ / "compare" / "report.md"), HasSubstr("| tuned | srwnn, tuned (peak) |"));
+  EXPECT_THAT(ReadFile(dir_ / "compare" / "report.md"),
+              HasSubstr("| tuned | srwnn, tuned (peak) |"));
 }
 
 TEST_F(Tune, TunedPdIsNoWorseThanTheShippedPd) {
@@ -135,9 +134,9 @@ TEST_F(Tune, TunedPdIsNoWorseThanTheShippedPd) {
 TEST_F(Tune, IsDeterministicForASeed) {
   const fs::path out = dir_ / "tuned.yaml";
   // A shorter search: the two runs must agree to the byte, not be good.
-  const std::vector<std::string> args = {"tune", "--scenario", kPaper, "--lane", "srwnn",
-                                         "--out", out.string(), "--max-evaluations", "20",
-                                         "--duration", "9", "--seed", "5"};
+  const std::vector<std::string> args = {
+      "tune", "--scenario", kPaper, "--lane", "srwnn", "--out", out.string(), "--max-evaluations",
+      "20",   "--duration", "9",    "--seed", "5"};
   const RunResult first = Stiction(args);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string first_text = ReadFile(out);
@@ -166,19 +165,26 @@ TEST_F(Tune, BadInputIsOneLineExitTwoAndNothingWritten) {
   WriteFile(dir_ / "no_pd.yaml", no_pd);
 
   const std::vector<BadTune> cases = {
-      {"unknown lane", {"--scenario", kPaper, "--lane", "nope"},
+      {"unknown lane",
+       {"--scenario", kPaper, "--lane", "nope"},
        "lane 'nope' is not in scenario paper (its lanes: pd, pd-coulomb, model, srwnn,"},
-      {"untunable lane", {"--scenario", kPaper, "--lane", "pd-coulomb"},
+      {"untunable lane",
+       {"--scenario", kPaper, "--lane", "pd-coulomb"},
        "lane 'pd-coulomb' (compensator pd-coulomb) cannot be tuned"},
-      {"no pd lane", {"--scenario", (dir_ / "no_pd.yaml").string(), "--lane", "srwnn"},
+      {"no pd lane",
+       {"--scenario", (dir_ / "no_pd.yaml").string(), "--lane", "srwnn"},
        "has no pd lane (as shipped) for the peak-torque constraint"},
-      {"torque ratio", {"--scenario", kPaper, "--lane", "pd", "--max-torque-ratio", "-1"},
+      {"torque ratio",
+       {"--scenario", kPaper, "--lane", "pd", "--max-torque-ratio", "-1"},
        "--max-torque-ratio"},
-      {"gain margin", {"--scenario", kPaper, "--lane", "pd", "--min-gain-margin", "0.5"},
+      {"gain margin",
+       {"--scenario", kPaper, "--lane", "pd", "--min-gain-margin", "0.5"},
        "--min-gain-margin"},
-      {"evaluations", {"--scenario", kPaper, "--lane", "pd", "--max-evaluations", "0"},
+      {"evaluations",
+       {"--scenario", kPaper, "--lane", "pd", "--max-evaluations", "0"},
        "--max-evaluations"},
-      {"duration", {"--scenario", kPaper, "--lane", "pd", "--duration", "3"},
+      {"duration",
+       {"--scenario", kPaper, "--lane", "pd", "--duration", "3"},
        "--duration = 3 s must be longer than the steady-state window's start (6 s)"},
   };
   for (const BadTune& c : cases) {

@@ -47,8 +47,8 @@ class CompensatorYamlTest : public ::testing::Test {
 };
 
 TEST_F(CompensatorYamlTest, ShippedPdAndSrwnnFilesReadBackToTheSameText) {
-  for (const char* file : {"pd.yaml", "pd_robust.yaml", "srwnn.yaml", "srwnn_paper.yaml",
-                           "srwnn_tuned.yaml"}) {
+  for (const char* file :
+       {"pd.yaml", "pd_robust.yaml", "srwnn.yaml", "srwnn_paper.yaml", "srwnn_tuned.yaml"}) {
     const CompensatorParams shipped = LoadCompensatorFile(kConfigDir + "/compensators/" + file);
     std::string first;
     const CompensatorParams back = RoundTrip(shipped, &first);
@@ -58,14 +58,16 @@ TEST_F(CompensatorYamlTest, ShippedPdAndSrwnnFilesReadBackToTheSameText) {
 }
 
 TEST_F(CompensatorYamlTest, SrwnnValuesSurviveTheRoundTrip) {
-  SrwnnParams p = LoadCompensatorFile(kConfigDir + "/compensators/srwnn.yaml").Get<SrwnnCompensator>();
+  SrwnnParams p =
+      LoadCompensatorFile(kConfigDir + "/compensators/srwnn.yaml").Get<SrwnnCompensator>();
   p.feedback.kv_nm_s_rad = 18.0498;
   p.feedback.error_rate_filter_hz = 495.824;
   p.adaptation.learning_rate = 6660.86;
   p.robust.gain_nm = 0.00395397;
   p.robust.boundary_layer_rad_s = 0.0499761;
   p.network.dilation[3] = 7.5;  // row 1, node 1
-  const SrwnnParams back = RoundTrip(CompensatorParams::Of<SrwnnCompensator>(p)).Get<SrwnnCompensator>();
+  const SrwnnParams back =
+      RoundTrip(CompensatorParams::Of<SrwnnCompensator>(p)).Get<SrwnnCompensator>();
   EXPECT_EQ(back.feedback.kv_nm_s_rad, 18.0498);
   EXPECT_EQ(back.feedback.error_rate_filter_hz, 495.824);
   EXPECT_EQ(back.adaptation.learning_rate, 6660.86);
@@ -104,7 +106,8 @@ TEST_F(CompensatorYamlTest, TunedMarkIsWrittenAndRead) {
 
 TEST_F(CompensatorYamlTest, TunedMarkIsReadStrictly) {
   const std::string pd = "type: pd\nfeedback: {lambda_per_s: 5, kv_nm_s_rad: 40}\n";
-  Write("extra.yaml", pd + "tuned: {by: me, objective: peak, objective_value_rad: 1e-4, when: now}\n");
+  Write("extra.yaml",
+        pd + "tuned: {by: me, objective: peak, objective_value_rad: 1e-4, when: now}\n");
   Write("objective.yaml", pd + "tuned: {by: me, objective: best, objective_value_rad: 1e-4}\n");
   Write("missing.yaml", pd + "tuned: {by: me, objective: peak}\n");
   const auto message = [&](const std::string& name) {
@@ -124,7 +127,8 @@ TEST_F(CompensatorYamlTest, TunedMarkIsReadStrictly) {
 }
 
 TEST_F(CompensatorYamlTest, KindsWithoutAWriterAreRefused) {
-  const CompensatorParams coulomb = LoadCompensatorFile(kConfigDir + "/compensators/pd_coulomb.yaml");
+  const CompensatorParams coulomb =
+      LoadCompensatorFile(kConfigDir + "/compensators/pd_coulomb.yaml");
   EXPECT_THROW(CompensatorYaml(coulomb, dir_.string()), std::invalid_argument);
 }
 

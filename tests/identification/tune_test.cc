@@ -60,9 +60,8 @@ TEST(DiscreteGainMargin, AnUnstableLoopHasAMarginBelowOne) {
 }
 
 TEST(TunableGains, PdHasLambdaAndKvWithinTheValidationRanges) {
-  const auto gains = TunableGains(core::CompensatorParams::Of<core::PdCompensator>(
-                                      Feedback(5.0, 40.0)),
-                                  kInertia, kTs, 1.0);
+  const auto gains = TunableGains(
+      core::CompensatorParams::Of<core::PdCompensator>(Feedback(5.0, 40.0)), kInertia, kTs, 1.0);
   ASSERT_EQ(gains.size(), 2u);
   EXPECT_EQ(gains[0].key, "feedback.lambda_per_s");
   EXPECT_EQ(gains[1].key, "feedback.kv_nm_s_rad");

@@ -46,12 +46,11 @@ std::string Gains(const std::vector<identification::TunedGain>& gains,
 
 // The command that makes this file again (every option that shapes it).
 std::string CommandLine(const TuneCommandOptions& o, std::uint64_t seed) {
-  std::string out = "stiction tune --scenario " + o.scenario_file + " --lane " + o.lane +
-                    " --out " + o.out_file + " --objective " + o.objective +
-                    " --max-torque-ratio " + FormatGeneral(o.max_torque_ratio) +
-                    " --min-gain-margin " + FormatGeneral(o.min_gain_margin) + " --seed " +
-                    std::to_string(seed) + " --max-evaluations " +
-                    std::to_string(o.max_evaluations);
+  std::string out =
+      "stiction tune --scenario " + o.scenario_file + " --lane " + o.lane + " --out " + o.out_file +
+      " --objective " + o.objective + " --max-torque-ratio " + FormatGeneral(o.max_torque_ratio) +
+      " --min-gain-margin " + FormatGeneral(o.min_gain_margin) + " --seed " + std::to_string(seed) +
+      " --max-evaluations " + std::to_string(o.max_evaluations);
   if (o.duration_s != 0.0) out += " --duration " + FormatGeneral(o.duration_s);
   if (!o.fit_dir.empty()) out += " --fit-dir " + o.fit_dir;
   return out;
@@ -67,11 +66,11 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
                           const core::ScenarioParams& scenario,
                           const identification::TuneResult& r) {
   const char* objective = o.objective == "peak" ? "peak error" : "RMS error";
-  const std::string directory =
-      std::filesystem::path(o.out_file).parent_path().string();
+  const std::string directory = std::filesystem::path(o.out_file).parent_path().string();
   std::string out;
   out += "# Tuned by `stiction tune` for lane '" + o.lane + "' of scenario " + scenario.name +
-         " (" + o.scenario_file + "),\n# on its joint, in process. NOT a shipped or the paper's "
+         " (" + o.scenario_file +
+         "),\n# on its joint, in process. NOT a shipped or the paper's "
          "configuration: reports show this lane as tuned.\n";
   out += "# Made by: " + CommandLine(o, seed) + "\n";
   out += "# Objective: the " + std::string(objective) +
@@ -84,22 +83,23 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
          " rad, peak torque " + FormatFixed(r.pd.peak_torque_nm, 3) + " N·m\n";
   out += "# Constraints: peak torque ≤ " + FormatGeneral(o.max_torque_ratio) +
          " × the pd lane's (tuned: " + FormatFixed(r.best.metrics.peak_torque_nm, 3) +
-         " N·m = " + FormatFixed(r.best.torque_ratio, 3) +
-         "×);\n# discrete gain margin ≥ " + FormatGeneral(o.min_gain_margin) + " (tuned: " +
-         FormatFixed(r.best.gain_margin, 3) +
+         " N·m = " + FormatFixed(r.best.torque_ratio, 3) + "×);\n# discrete gain margin ≥ " +
+         FormatGeneral(o.min_gain_margin) + " (tuned: " + FormatFixed(r.best.gain_margin, 3) +
          "): the factor on kv to the stability edge of the sampled loop\n"
          "# τ = kv(ė + Λe) on the inertia, ė by backward difference (and its filter), "
          "zero-order hold\n# (README, `stiction tune`). kv's upper bound is cut to "
          "kv_edge(Λ, f_ė)/margin at each point.\n";
-  out += "# Search: NLopt BOBYQA, " + std::to_string(r.history.size()) +
-         " simulations (" + std::to_string(r.simulations) + " with the pd lane and the lane as "
-         "shipped), stopped: " + r.stop_reason + ".\n";
+  out += "# Search: NLopt BOBYQA, " + std::to_string(r.history.size()) + " simulations (" +
+         std::to_string(r.simulations) +
+         " with the pd lane and the lane as "
+         "shipped), stopped: " +
+         r.stop_reason + ".\n";
   out += "# Gains [bounds]: shipped -> tuned\n";
   for (std::size_t i = 0; i < r.gains.size(); ++i) {
     const identification::TunedGain& g = r.gains[i];
     out += "#   " + g.symbol + " (" + g.key + ") [" + FormatGeneral(g.lower) + ", " +
-           FormatGeneral(g.upper) + (g.log_scale ? ", log" : "") + "]: " +
-           FormatGeneral(g.shipped) + " -> " + FormatGeneral(r.best.gains[i]) + "\n";
+           FormatGeneral(g.upper) + (g.log_scale ? ", log" : "") +
+           "]: " + FormatGeneral(g.shipped) + " -> " + FormatGeneral(r.best.gains[i]) + "\n";
   }
   out += "# History: the best feasible point after each 10 simulations\n";
   const identification::TuneEvaluation* best = nullptr;
@@ -107,11 +107,11 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
     if (e.feasible && (best == nullptr || e.merit < best->merit)) best = &e;
     if (e.index % 10 == 0 || e.index == static_cast<int>(r.history.size())) {
       out += "#   " + std::to_string(e.index) + ": ";
-      out += best == nullptr ? std::string("none feasible yet")
-                             : FormatScientific(best->objective_rad) + " rad, torque " +
-                                   FormatFixed(best->torque_ratio, 2) + "×, margin " +
-                                   FormatFixed(best->gain_margin, 2) + "; " +
-                                   Gains(r.gains, best->gains);
+      out += best == nullptr
+                 ? std::string("none feasible yet")
+                 : FormatScientific(best->objective_rad) + " rad, torque " +
+                       FormatFixed(best->torque_ratio, 2) + "×, margin " +
+                       FormatFixed(best->gain_margin, 2) + "; " + Gains(r.gains, best->gains);
       out += "\n";
     }
   }
@@ -123,8 +123,7 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
   // A lane whose fit is missing is left out (with a warning) unless it is the
   // lane to tune.
   std::vector<core::LeftOutLane> left_out;
-  const core::ScenarioParams scenario =
-      core::LoadScenarioFile(o.scenario_file, config, &left_out);
+  const core::ScenarioParams scenario = core::LoadScenarioFile(o.scenario_file, config, &left_out);
   for (const core::LeftOutLane& lane : left_out) {
     if (lane.lane == o.lane) throw lane.error;
     log.warn("{}: lane '{}' left out: {}; {}", scenario.name, lane.lane, lane.error.what(),
@@ -142,10 +141,11 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
   const std::string out_dir = std::filesystem::path(o.out_file).parent_path().string();
   RequireWritableDirectory(out_dir, "--out");
 
-  log.info("tune: lane '{}' of scenario {}, {} error, peak torque <= {} x pd's, gain margin "
-           ">= {}, up to {} simulations",
-           o.lane, scenario.name, o.objective, FormatGeneral(o.max_torque_ratio),
-           FormatGeneral(o.min_gain_margin), o.max_evaluations);
+  log.info(
+      "tune: lane '{}' of scenario {}, {} error, peak torque <= {} x pd's, gain margin "
+      ">= {}, up to {} simulations",
+      o.lane, scenario.name, o.objective, FormatGeneral(o.max_torque_ratio),
+      FormatGeneral(o.min_gain_margin), o.max_evaluations);
   const auto start = std::chrono::steady_clock::now();
   const identification::TuneResult result = identification::TuneLane(
       scenario, o.lane, options, [&](const identification::TuneProgress& p) {
@@ -156,23 +156,25 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
                    p.max_evaluations, wall_s);
           return;
         }
-        log.info("tune: {}/{} simulations ({:.1f} s): best {} {} rad, peak torque {}x pd's, "
-                 "gain margin {}; {}",
-                 p.evaluations, p.max_evaluations, wall_s, o.objective,
-                 FormatScientific(p.best->objective_rad), FormatFixed(p.best->torque_ratio, 2),
-                 FormatFixed(p.best->gain_margin, 2), Gains(*p.gains, p.best->gains));
+        log.info(
+            "tune: {}/{} simulations ({:.1f} s): best {} {} rad, peak torque {}x pd's, "
+            "gain margin {}; {}",
+            p.evaluations, p.max_evaluations, wall_s, o.objective,
+            FormatScientific(p.best->objective_rad), FormatFixed(p.best->torque_ratio, 2),
+            FormatFixed(p.best->gain_margin, 2), Gains(*p.gains, p.best->gains));
       });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WriteFileAtomically(o.out_file, TunedFileText(o, options.seed, scenario, result));
-  std::printf("tuned lane '%s' (%s): %s %s rad (pd %s rad, %.1fx better; as shipped %s rad), "
-              "peak torque %.2fx pd's, gain margin %.2f\n  %s\n",
-              o.lane.c_str(), result.tuned.type.c_str(), o.objective.c_str(),
-              FormatScientific(result.best.objective_rad).c_str(),
-              FormatScientific(result.pd_objective_rad).c_str(),
-              result.pd_objective_rad / result.best.objective_rad,
-              FormatScientific(result.shipped.objective_rad).c_str(), result.best.torque_ratio,
-              result.best.gain_margin, Gains(result.gains, result.best.gains).c_str());
+  std::printf(
+      "tuned lane '%s' (%s): %s %s rad (pd %s rad, %.1fx better; as shipped %s rad), "
+      "peak torque %.2fx pd's, gain margin %.2f\n  %s\n",
+      o.lane.c_str(), result.tuned.type.c_str(), o.objective.c_str(),
+      FormatScientific(result.best.objective_rad).c_str(),
+      FormatScientific(result.pd_objective_rad).c_str(),
+      result.pd_objective_rad / result.best.objective_rad,
+      FormatScientific(result.shipped.objective_rad).c_str(), result.best.torque_ratio,
+      result.best.gain_margin, Gains(result.gains, result.best.gains).c_str());
   std::fflush(stdout);
   log.info("tune: {} simulations in {:.1f} s wall ({}); wrote {}", result.simulations, wall_s,
            result.stop_reason, o.out_file);

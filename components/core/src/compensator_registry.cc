@@ -79,10 +79,11 @@ std::string CompensatorYaml(const CompensatorParams& params, const std::string& 
   }
   std::string out = "type: " + params.type + "\n";
   if (params.tuned) {
-    out += "tuned:\n"
-           "  by: " + params.tuned->by + "\n" +
-           "  objective: " + params.tuned->objective + "\n" +
-           "  objective_value_rad: " + YamlNumber(params.tuned->objective_value_rad) + "\n";
+    out +=
+        "tuned:\n"
+        "  by: " +
+        params.tuned->by + "\n" + "  objective: " + params.tuned->objective + "\n" +
+        "  objective_value_rad: " + YamlNumber(params.tuned->objective_value_rad) + "\n";
   }
   return out + kind->write(params, directory);
 }

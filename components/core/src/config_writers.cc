@@ -20,7 +20,8 @@ std::string YamlNumberList(const std::vector<double>& values) {
 
 std::string WriteFeedback(const FeedbackParams& feedback) {
   return "feedback:\n"
-         "  lambda_per_s: " + YamlNumber(feedback.lambda_per_s) + "\n" +
+         "  lambda_per_s: " +
+         YamlNumber(feedback.lambda_per_s) + "\n" +
          "  kv_nm_s_rad: " + YamlNumber(feedback.kv_nm_s_rad) + "\n" +
          "  error_rate_filter_hz: " + YamlNumber(feedback.error_rate_filter_hz) + "\n";
 }

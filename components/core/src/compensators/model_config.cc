@@ -80,9 +80,10 @@ std::string WriteModel(const CompensatorParams& params, const std::string& direc
   }
   const std::filesystem::path base =
       std::filesystem::absolute(directory.empty() ? "." : directory).lexically_normal();
-  const std::string friction_file =
-      std::filesystem::absolute(p.friction_file).lexically_normal().lexically_relative(base)
-          .string();
+  const std::string friction_file = std::filesystem::absolute(p.friction_file)
+                                        .lexically_normal()
+                                        .lexically_relative(base)
+                                        .string();
   const char* observer = p.observer == FrictionObserverType::kLuGre ? "lugre" : "static";
   return WriteFeedback(p.feedback) + "inertia_kg_m2: " + YamlNumber(p.inertia_kg_m2) + "\n" +
          "observer: " + observer + "\n" +
@@ -96,7 +97,8 @@ CompensatorKind ModelKind() {
   return {ModelCompensator::kType,
           "fitted friction model: tau = kv*r + M_hat*theta_d_ddot + F_hat (LuGre or static "
           "observer on theta_d_dot)",
-          true, "",
+          true,
+          "",
           [](StrictMap& map) { return CompensatorParams::Of<ModelCompensator>(ReadModel(map)); },
           WriteModel};
 }

@@ -14,8 +14,11 @@ FeedbackParams ReadFeedback(StrictMap map) {
 }
 
 CompensatorKind PdKind() {
-  return {PdCompensator::kType, "PD-type baseline: tau = kv*r, r = e_dot + Lambda*e", true,
-          "pd.yaml", [](StrictMap& map) {
+  return {PdCompensator::kType,
+          "PD-type baseline: tau = kv*r, r = e_dot + Lambda*e",
+          true,
+          "pd.yaml",
+          [](StrictMap& map) {
             return CompensatorParams::Of<PdCompensator>(ReadFeedback(map.Section("feedback")));
           },
           [](const CompensatorParams& params, const std::string&) {

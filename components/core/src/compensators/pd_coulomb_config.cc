@@ -5,8 +5,10 @@ namespace stiction::core {
 
 CompensatorKind PdCoulombKind() {
   return {PdCoulombCompensator::kType,
-          "PD plus Coulomb feedforward: tau = kv*r + Fc*tanh(theta_d_dot/eps)", true,
-          "pd_coulomb.yaml", [](StrictMap& map) {
+          "PD plus Coulomb feedforward: tau = kv*r + Fc*tanh(theta_d_dot/eps)",
+          true,
+          "pd_coulomb.yaml",
+          [](StrictMap& map) {
             PdCoulombParams p;
             p.feedback = ReadFeedback(map.Section("feedback"));
             p.coulomb_nm = map.Number("coulomb_nm");

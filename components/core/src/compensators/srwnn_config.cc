@@ -127,16 +127,14 @@ std::string WriteSrwnn(const CompensatorParams& params, const std::string&) {
          "  translation: " + NodeRows(n.translation, n.product_nodes) + "\n" +
          "  dilation: " + NodeRows(n.dilation, n.product_nodes) + "\n" +
          "  self_feedback: " + NodeRows(n.self_feedback, n.product_nodes) + "\n" +
-         "  linear_terms: " + Bool(n.linear_terms) + "\n" +
-         "adaptation:\n" +
+         "  linear_terms: " + Bool(n.linear_terms) + "\n" + "adaptation:\n" +
          "  learning_rate: " + YamlNumber(a.learning_rate) + "\n" +
          "  initial_weight: " + YamlNumber(a.initial_weight) + "\n" +
          "  projection: " + Bool(a.projection) + "\n" +
          "  weight_norm_bound: " + YamlNumber(a.weight_norm_bound) + "\n" +
          "  adapt_wavelets: " + Bool(a.adapt_wavelets) + "\n" +
          "  wavelet_learning_rate: " + YamlNumber(a.wavelet_learning_rate) + "\n" +
-         "  min_dilation: " + YamlNumber(a.min_dilation) + "\n" +
-         "robust:\n" +
+         "  min_dilation: " + YamlNumber(a.min_dilation) + "\n" + "robust:\n" +
          "  gain_nm: " + YamlNumber(p.robust.gain_nm) + "\n" +
          "  boundary_layer_rad_s: " + YamlNumber(p.robust.boundary_layer_rad_s) + "\n";
   return out;
@@ -147,7 +145,9 @@ std::string WriteSrwnn(const CompensatorParams& params, const std::string&) {
 CompensatorKind SrwnnKind() {
   return {SrwnnCompensator::kType,
           "self-recurrent wavelet neural network: tau = f_hat + kv*r - beta, online weight law",
-          true, "srwnn.yaml", [](StrictMap& map) {
+          true,
+          "srwnn.yaml",
+          [](StrictMap& map) {
             SrwnnParams p;
             p.feedback = ReadFeedback(map.Section("feedback"));
             p.network = ReadNetwork(map.Section("network"));

@@ -5,7 +5,9 @@ namespace stiction::core {
 
 CompensatorKind TorqueProfileKind() {
   return {TorqueProfileCompensator::kType,
-          "open-loop presliding torque profile (identification; no feedback)", false, "",
+          "open-loop presliding torque profile (identification; no feedback)",
+          false,
+          "",
           [](StrictMap& map) {
             StrictMap profile = map.Section("torque_profile");
             TorqueProfileParams p;

@@ -50,7 +50,7 @@ struct TuneOptions {
   double max_torque_ratio{1.5};
   /// DiscreteGainMargin ≥ this, ≥ 1 (1: up to the stability edge).
   double min_gain_margin{2.0};
-  int max_evaluations{120};      // closed-loop simulations of the search, ≥ 1
+  int max_evaluations{120};       // closed-loop simulations of the search, ≥ 1
   int evaluations_per_batch{10};  // on_batch is called after each this many
   /// Seeds NLopt's random numbers (nlopt_srand; BOBYQA itself draws none) and
   /// replaces the scenario's seed, i.e. the joint's noise realisation tuned on.
@@ -76,7 +76,7 @@ struct TuneEvaluation {
 struct TuneProgress {
   int evaluations{0};
   int max_evaluations{0};
-  const TuneEvaluation* best{nullptr};  // the best feasible so far; null if none yet
+  const TuneEvaluation* best{nullptr};           // the best feasible so far; null if none yet
   const std::vector<TunedGain>* gains{nullptr};  // what best->gains are
 };
 

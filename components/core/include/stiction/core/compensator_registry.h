@@ -39,8 +39,8 @@ class SettingsOf final : public CompensatorSettings {
 /// tune`): reports show such a lane as tuned, so that nobody takes it for a
 /// shipped or the paper's configuration.
 struct TunedMark {
-  std::string by;               // what tuned it: "stiction tune"
-  std::string objective;        // "peak" | "rms": the tracking-error figure minimised
+  std::string by;                   // what tuned it: "stiction tune"
+  std::string objective;            // "peak" | "rms": the tracking-error figure minimised
   double objective_value_rad{0.0};  // its value on the scenario it was tuned on
 };
 
