@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  stiction compare --scenario config/scenarios/paper.yaml --out out/paper\n"
       "  stiction excite --joint config/joints/nominal.yaml --out out/identification\n"
+      "  stiction tune --scenario config/scenarios/paper.yaml --lane srwnn --out tuned.yaml\n"
       "  stiction joint --help\n"
       "Exit codes: 0 ok, 1 run-time failure, 2 bad command line, configuration or data.");
   app.fallthrough();  // global options (--log-level) also after the subcommand

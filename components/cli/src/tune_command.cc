@@ -101,11 +101,13 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
            FormatGeneral(g.upper) + (g.log_scale ? ", log" : "") +
            "]: " + FormatGeneral(g.shipped) + " -> " + FormatGeneral(r.best.gains[i]) + "\n";
   }
-  out += "# History: the best feasible point after each 10 simulations\n";
+  const int batch = identification::TuneOptions{}.evaluations_per_batch;  // as the log's
+  out +=
+      "# History: the best feasible point after each " + std::to_string(batch) + " simulations\n";
   const identification::TuneEvaluation* best = nullptr;
   for (const identification::TuneEvaluation& e : r.history) {
     if (e.feasible && (best == nullptr || e.merit < best->merit)) best = &e;
-    if (e.index % 10 == 0 || e.index == static_cast<int>(r.history.size())) {
+    if (e.index % batch == 0 || e.index == static_cast<int>(r.history.size())) {
       out += "#   " + std::to_string(e.index) + ": ";
       out += best == nullptr
                  ? std::string("none feasible yet")
