@@ -19,6 +19,7 @@ add_library(stiction_cli
   src/suite_plan.cc
   src/suite_report.cc
   src/transport.cc
+  src/tune_command.cc
   src/dds_compare.cc
   src/node_commands.cc
   src/identify_commands.cc

@@ -1,5 +1,6 @@
 #include "stiction/core/compensator.h"
 #include "stiction/core/config_readers.h"
+#include "stiction/core/config_writers.h"
 
 namespace stiction::core {
 
@@ -13,9 +14,15 @@ FeedbackParams ReadFeedback(StrictMap map) {
 }
 
 CompensatorKind PdKind() {
-  return {PdCompensator::kType, "PD-type baseline: tau = kv*r, r = e_dot + Lambda*e", true,
-          "pd.yaml", [](StrictMap& map) {
+  return {PdCompensator::kType,
+          "PD-type baseline: tau = kv*r, r = e_dot + Lambda*e",
+          true,
+          "pd.yaml",
+          [](StrictMap& map) {
             return CompensatorParams::Of<PdCompensator>(ReadFeedback(map.Section("feedback")));
+          },
+          [](const CompensatorParams& params, const std::string&) {
+            return WriteFeedback(params.Get<PdCompensator>());
           }};
 }
 
