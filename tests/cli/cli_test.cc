@@ -291,6 +291,46 @@ TEST_F(Cli, CompareShortPaperRunWritesReport) {
   }
 }
 
+// --joint: the scenario on another joint (a twin from `fit --joint-out`). The
+// run is exactly that of the scenario rewritten with that joint, which is
+// written beside the report; a bad joint file stops it before anything is written.
+TEST_F(Cli, CompareOnAnotherJointRunsTheScenarioOnThatJoint) {
+  const std::string scenario = Write("short.yaml", ShortPaperScenario());
+  std::string heavy = ReadFile(kConfigDir + "/joints/nominal.yaml");
+  const std::string inertia = "inertia_kg_m2: 0.02";
+  ASSERT_NE(heavy.find(inertia), std::string::npos);
+  heavy.replace(heavy.find(inertia), inertia.size(), "inertia_kg_m2: 0.05");
+  const std::string joint = Write("heavy.yaml", heavy);
+  const fs::path on_joint = dir_ / "on_joint";
+  const RunResult run =
+      Run({"compare", "--scenario", scenario, "--joint", joint, "--out", on_joint.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_TRUE(fs::exists(on_joint / "scenario.yaml"));
+  EXPECT_THAT(ReadFile(on_joint / "scenario.yaml"), HasSubstr("heavy.yaml"));
+
+  std::string by_hand = ShortPaperScenario();
+  const std::string nominal = "joint: " + kConfigDir + "/joints/nominal.yaml";
+  by_hand.replace(by_hand.find(nominal), nominal.size(), "joint: " + joint);
+  const fs::path written = dir_ / "by_hand";
+  ASSERT_EQ(
+      Run({"compare", "--scenario", Write("by_hand.yaml", by_hand), "--out", written.string()})
+          .exit_code,
+      0);
+  const fs::path plain = dir_ / "plain";
+  ASSERT_EQ(Run({"compare", "--scenario", scenario, "--out", plain.string()}).exit_code, 0);
+  EXPECT_EQ(ReadFile(on_joint / "pd.csv"), ReadFile(written / "pd.csv"));
+  EXPECT_NE(ReadFile(on_joint / "pd.csv"), ReadFile(plain / "pd.csv"));
+
+  heavy.replace(heavy.find("inertia_kg_m2: 0.05"), 19, "inertia_kg_m2: -0.05");
+  const fs::path refused = dir_ / "refused";
+  const RunResult bad = Run({"compare", "--scenario", scenario, "--joint", Write("bad.yaml", heavy),
+                             "--out", refused.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("bad.yaml:"));
+  EXPECT_THAT(bad.err, HasSubstr(": inertia_kg_m2 = -0.05 must be > 0"));
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 // ---- the fit directory: --fit-dir, else STICTION_FIT_DIR, else out/identification -------
 
 class FitDirCli : public Cli {

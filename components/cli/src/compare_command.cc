@@ -91,11 +91,41 @@ Report RunScenarioToDir(const core::ScenarioParams& scenario, const ScenarioRunO
   return report;
 }
 
+namespace {
+
+// --joint: the scenario rebased onto `joint_file`, validated whole before
+// anything is written, then written as out_dir/scenario.yaml; returns its path.
+std::string ScenarioOnJoint(const CompareOptions& options, const core::ConfigOptions& config) {
+  core::LoadJointFile(options.joint_file);  // its errors name the joint file
+  std::vector<core::LeftOutLane> left_out;
+  const core::ScenarioParams original = core::LoadScenarioFile(
+      options.scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
+  const std::string yaml =
+      core::RebasedScenarioYaml(options.scenario_file, options.joint_file, original.seed, config);
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create output directory '" + options.out_dir +
+                             "': " + ec.message());
+  }
+  const std::string path = options.out_dir + "/scenario.yaml";
+  WriteFileAtomically(path, yaml);
+  return path;
+}
+
+}  // namespace
+
 void RunCompare(const CompareOptions& options, spdlog::logger& log) {
   const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
   std::vector<core::LeftOutLane> left_out;
+  const std::string scenario_file =
+      options.joint_file.empty() ? options.scenario_file : ScenarioOnJoint(options, config);
+  if (!options.joint_file.empty()) {
+    log.info("scenario {} on joint {}: {}", options.scenario_file, options.joint_file,
+             scenario_file);
+  }
   const core::ScenarioParams scenario = core::LoadScenarioFile(
-      options.scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
+      scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
   for (const core::LeftOutLane& lane : left_out) {
     log.warn("{}: lane '{}' left out: {}; {}", scenario.name, lane.lane, lane.error.what(),
              MissingFitHint(lane.error));
@@ -158,6 +188,11 @@ void AddCompareCommand(CLI::App& app, SubcommandList& list) {
           ->check(CLI::ExistingFile);
   CLI::Option* suite_opt =
       cmd->add_flag("--suite", *run_suite, "run the whole comparison suite (see --scenarios)");
+  cmd->add_option("--joint", options->joint_file,
+                  "joint YAML to run the scenario on instead of its own (e.g. a twin from "
+                  "`stiction fit --joint-out`); written with the scenario as DIR/scenario.yaml")
+      ->check(CLI::ExistingFile)
+      ->excludes(suite_opt);
   suite_opt->excludes(scenario_opt);
   cmd->add_option("--out", *out_given, "output directory (default: out, with --suite out/suite)");
   cmd->add_option("--transport", options->transport,

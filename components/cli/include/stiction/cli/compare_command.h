@@ -13,6 +13,9 @@ namespace stiction::cli {
 
 struct CompareOptions {
   std::string scenario_file;
+  /// --joint FILE: run the scenario on this joint instead of its own (a twin
+  /// from `stiction fit --joint-out`); lanes with a joint of their own keep it.
+  std::string joint_file;
   std::string out_dir{"out"};
   Transport transport{Transport::kInProcess};
   std::uint32_t domain_id{0};
@@ -32,7 +35,9 @@ struct CompareOptions {
 
 /// `stiction compare`: loads and validates the scenario (nothing is written if
 /// it is bad), runs every lane against an identical joint, prints the Markdown
-/// table and writes DIR/report.json, DIR/report.md and DIR/<lane>.csv.
+/// table and writes DIR/report.json, DIR/report.md and DIR/<lane>.csv. With a
+/// joint file, the scenario it runs is first written as DIR/scenario.yaml (the
+/// scenario rebased onto that joint, which the DDS nodes load too).
 /// Throws core::ConfigError for bad input, std::runtime_error for I/O.
 void RunCompare(const CompareOptions& options, spdlog::logger& log);
 
