@@ -275,7 +275,7 @@ TEST_F(CycloneInterop, CycloneReaderDecodesJointNamesAndMeasuredPositions) {
 TEST_F(CycloneInterop, OneMessageCarriesEveryLaneOfTheProcessInLaneOrder) {
   const std::uint64_t expected = 3000 / 10 + 1;
   const Run run = RunJointWithCycloneReader(
-      "lockstep", expected, {"--ros-joint-name", "shoulder,elbow,wrist"}, {"j1", "j2", "j3"});
+      "lockstep", expected, {"--ros-joint-names", "shoulder,elbow,wrist"}, {"j1", "j2", "j3"});
   // The reader prints one line per joint of a message: the names repeat in
   // lane order, the three lines of a message share its stamp.
   const std::vector<std::string> names = {"shoulder", "elbow", "wrist"};

@@ -294,12 +294,12 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       "ROS 2 mirror: the joint also publishes sensor_msgs/msg/JointState on rt/joint_states\n"
       "(not suffixed by --topic-suffix) every round(servo rate / --ros-rate-hz) cycles, one\n"
       "message with every lane of the process (as joint_state_broadcaster does): name[i] =\n"
-      "--ros-joint-name's i-th name (default: the lane), position = measured (encoder)\n"
+      "--ros-joint-names' i-th name (default: the lane), position = measured (encoder)\n"
       "position [rad], velocity [rad/s], effort = applied torque [N·m]. header.stamp:\n"
       "simulated time in lockstep, the system clock (the scheduled tick) in realtime.\n"
       "Example (ROS 2 tools see joints 'shoulder' and 'elbow'):\n"
       "  stiction joint --config config/scenarios/paper.yaml --lanes pd,srwnn \\\n"
-      "    --ros-joint-name shoulder,elbow");
+      "    --ros-joint-names shoulder,elbow");
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/control_loop.xml", "control_loop");
   cmd->add_option("--mode", st->mode, "lockstep | realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
@@ -337,8 +337,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--ros-topic", st->ros.topic,
                   "ROS 2 mirror topic (DDS name; ROS 2 adds the rt/ prefix to /joint_states)")
       ->capture_default_str();
-  cmd->add_option("--ros-joint-name", st->ros.joint_names,
-                  "JointState.name of each lane, in lane order (default: the lane names)")
+  // One spelling with `stiction control --ros-joint-names`; the singular of
+  // earlier releases is kept as an alias.
+  cmd->add_option("--ros-joint-names,--ros-joint-name", st->ros.joint_names,
+                  "JointState.name of each lane, a,b,c in lane order (default: the lane names)")
       ->delimiter(',');
   cmd->add_option("--ros-frame-id", st->ros.frame_id,
                   "JointState header.frame_id (default: empty)");

@@ -75,7 +75,7 @@ RosJointStatesMirror::RosJointStatesMirror(dds::Participant& participant,
     throw core::ConfigError("--ros-rate-hz 0: the ROS 2 mirror is off, nothing to construct");
   }
   if (!options.joint_names.empty() && options.joint_names.size() != lanes.size()) {
-    throw core::ConfigError("--ros-joint-name: " + std::to_string(options.joint_names.size()) +
+    throw core::ConfigError("--ros-joint-names: " + std::to_string(options.joint_names.size()) +
                             " name(s) for " + std::to_string(lanes.size()) +
                             " lane(s); give one per lane, in lane order");
   }
