@@ -99,6 +99,30 @@ TEST(JointStateMap, AStampNotAfterThePreviousOneIsRejected) {
   EXPECT_EQ(map.counters().rejected(), 2u);
 }
 
+// A robot restarted (or a simulation clock started again): its stamps jump
+// back by far more than any reordering. The time origin moves to the new
+// first stamp and the run id changes, so the lanes start a new run.
+TEST(JointStateMap, AClockThatGoesBackHalfASecondIsARestartWithANewTimeOrigin) {
+  JointStateMap map({"a"});
+  EXPECT_EQ(map.run_id(), 1u);
+  EXPECT_EQ(map.Map({"a"}, {0.0}, {}, 100 * kMs), JointStateVerdict::kAccepted);
+  EXPECT_EQ(map.Map({"a"}, {0.1}, {}, 900 * kMs), JointStateVerdict::kAccepted);
+  EXPECT_NEAR(map.time_s(), 0.8, 1e-12);
+  // 499 ms back: a late message of the same run, rejected.
+  EXPECT_EQ(map.Map({"a"}, {0.2}, {}, 401 * kMs), JointStateVerdict::kStampNotIncreasing);
+  EXPECT_EQ(map.run_id(), 1u);
+  // 500 ms back or more: the robot's clock started again.
+  EXPECT_EQ(map.Map({"a"}, {0.3}, {}, 1 * kMs), JointStateVerdict::kAccepted);
+  EXPECT_EQ(map.run_id(), 2u);
+  EXPECT_EQ(map.counters().restarts, 1u);
+  EXPECT_EQ(map.time_s(), 0.0);
+  EXPECT_EQ(map.dt_s(), 0.0);
+  EXPECT_EQ(map.positions_rad(), (Values{0.3}));
+  EXPECT_EQ(map.Map({"a"}, {0.3}, {}, 3 * kMs), JointStateVerdict::kAccepted);
+  EXPECT_NEAR(map.time_s(), 0.002, 1e-12);
+  EXPECT_EQ(map.counters().rejected(), 1u);
+}
+
 TEST(JointStateMap, BadJointListsAreConfigErrors) {
   EXPECT_THROW(JointStateMap(Names{}), core::ConfigError);
   try {

@@ -101,7 +101,13 @@ JointStateVerdict JointStateMap::Map(const std::vector<std::string>& name,
       return Count(JointStateVerdict::kNotFinite);
     }
   }
-  if (have_epoch_ && stamp_ns <= previous_ns_) return Count(JointStateVerdict::kStampNotIncreasing);
+  if (have_epoch_ && stamp_ns <= previous_ns_) {
+    if (previous_ns_ - stamp_ns < kRestartBackstepNs) {
+      return Count(JointStateVerdict::kStampNotIncreasing);
+    }
+    ++counters_.restarts;  // a new run of the robot's clock: a new time origin
+    have_epoch_ = false;
+  }
   if (!have_epoch_) {
     have_epoch_ = true;
     epoch_ns_ = stamp_ns;

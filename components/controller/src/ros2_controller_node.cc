@@ -161,6 +161,15 @@ class RosLoop {
       }
       return;
     }
+    if (map_.run_id() != run_id_) {
+      run_id_ = map_.run_id();
+      if (run_id_ > 1) {
+        log_.warn(
+            "ros2: the robot's clock went back (restart {}): time origin reset, every lane "
+            "starts a new run",
+            run_id_ - 1);
+      }
+    }
     const bool resumed = stale_.exchange(false);
     if (resumed)
       log_.warn("ros2: joint states are back at t = {:.3f} s: publishing", map_.time_s());
@@ -171,6 +180,7 @@ class RosLoop {
       LaneStateSample s;
       s.sequence = sequence_;
       s.time_s = map_.time_s();
+      s.source_id = run_id_;  // a new run of the robot's clock restarts the lane
       s.measured_position_rad = map_.positions_rad()[i];
       // After a silent stream the robot applied an older effort: no adaptation
       // on this interval (the law did not compute what was applied).
@@ -208,6 +218,7 @@ class RosLoop {
   std_msgs::msg::dds_::Float64MultiArray_ command_;
   RosControlCounters counters_;
   std::uint64_t sequence_{0};
+  std::uint64_t run_id_{0};  // JointStateMap::run_id() of the last accepted state
   std::atomic<bool> stopped_{false};
   std::atomic<bool> finished_{false};
   std::atomic<bool> seen_state_{false};
@@ -276,11 +287,11 @@ Ros2ControllerRunSummary RunRos2ControllerNode(const Ros2ControllerNodeOptions& 
   }
   log->info(
       "ros2: states received {}, accepted {}, rejected {} (missing name {}, named twice {}, "
-      "lengths {}, non-finite {}, stamp {}), name orders {}, commands published {}, "
-      "stream timeouts {}",
+      "lengths {}, non-finite {}, stamp {}), name orders {}, robot restarts {}, commands "
+      "published {}, stream timeouts {}",
       c.states_received, c.map.accepted, c.map.rejected(), c.map.missing_name, c.map.duplicate_name,
       c.map.length_mismatch, c.map.not_finite, c.map.stamp_not_increasing, c.map.remaps,
-      c.commands_published, c.stream_timeouts);
+      c.map.restarts, c.commands_published, c.stream_timeouts);
   return summary;
 }
 

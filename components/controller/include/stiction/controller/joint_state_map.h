@@ -32,7 +32,8 @@ struct JointStateMapCounters {
   std::uint64_t length_mismatch{0};
   std::uint64_t not_finite{0};
   std::uint64_t stamp_not_increasing{0};
-  std::uint64_t remaps{0};  // name orders seen (the first message's counts as one)
+  std::uint64_t remaps{0};    // name orders seen (the first message's counts as one)
+  std::uint64_t restarts{0};  // the robot's clock went back kRestartBackstepNs or more
   std::uint64_t rejected() const {
     return missing_name + duplicate_name + length_mismatch + not_finite + stamp_not_increasing;
   }
@@ -47,8 +48,15 @@ struct JointStateMapCounters {
 ///
 /// Time: t = header.stamp − the stamp of the first accepted state [s], so a
 /// robot at any rate, regular or not, gives the compensators its real dt.
+/// A stamp that goes back by kRestartBackstepNs or more is a restarted robot
+/// (or a simulation clock started again), not a reordered message: the time
+/// origin moves to it (t = 0 again) and run_id() changes, so the lanes start
+/// a new run (compensators reset, the trajectory from its start). A smaller
+/// step back is rejected (kStampNotIncreasing).
 class JointStateMap {
  public:
+  static constexpr std::int64_t kRestartBackstepNs = 500'000'000;  // 0.5 s
+
   /// `joint_names`: the controller's joints, in lane order (the order of the
   /// effort command). Throws core::ConfigError if empty, or a name is empty
   /// or given twice.
@@ -70,6 +78,9 @@ class JointStateMap {
   /// kMissingName / kDuplicateName / kNotFinite: which configured joint.
   const std::string& offending_joint() const { return joint_names_[offending_]; }
   const JointStateMapCounters& counters() const { return counters_; }
+  /// 1 for the first run of the robot's clock, +1 at each restart (never 0:
+  /// LaneStateSample::source_id).
+  std::uint64_t run_id() const { return counters_.restarts + 1; }
 
  private:
   JointStateVerdict Remap(const std::vector<std::string>& name);
