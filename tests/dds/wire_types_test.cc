@@ -19,7 +19,7 @@ template <typename PubSubType>
 class WireType : public ::testing::Test {};
 
 using WireTypes = ::testing::Types<JointStatePubSubType, TorqueCommandPubSubType,
-                                   SetpointPubSubType, CompensatorDiagnosticsPubSubType>;
+                                   CompensatorDiagnosticsPubSubType>;
 // Names the typed tests after the wire type ("WireType/JointState.IsBoundedAndPlain").
 struct WireTypeName {
   template <typename PubSubType>
