@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fit_test_support.h"
 #include "stiction/core/config.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
@@ -15,34 +16,16 @@
 namespace stiction::identification {
 namespace {
 
-const std::string kConfig = STICTION_CONFIG_DIR;
-
-struct Data {
-  Recording sweep;
-  Recording presliding;
-};
+using fit_test::Data;
+using fit_test::Excite;
+using fit_test::ExpectFrictionAndInertiaRecovered;
+using fit_test::Get;
 
 // The nominal joint integrated in 200 sub-steps per 1 ms period (5 µs).
 core::JointParams FineJoint() {
-  core::JointParams joint = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+  core::JointParams joint = fit_test::Nominal();
   joint.integration_substeps = 200;
   return joint;
-}
-
-Data Excite(const core::JointParams& joint, std::uint64_t seed) {
-  std::vector<core::LaneSample> sweep;
-  std::vector<core::LaneSample> presliding;
-  RunVelocitySweep(joint, VelocitySweepParams{}, seed,
-                   [&](const core::LaneSample& s) { sweep.push_back(s); });
-  RunPresliding(joint, PreslidingParams{}, seed,
-                [&](const core::LaneSample& s) { presliding.push_back(s); });
-  return {RecordingFromSamples(sweep, "sweep"), RecordingFromSamples(presliding, "presliding")};
-}
-
-const ParameterEstimate& Get(const FitResult& r, const std::string& name) {
-  const ParameterEstimate* p = r.Find(name);
-  if (p == nullptr) throw std::runtime_error("no estimate " + name);
-  return *p;
 }
 
 const char* const kDynamic[] = {"static_nm", "sigma0_nm_rad", "sigma1_nm_s_rad", "inertia_kg_m2"};
@@ -104,26 +87,12 @@ TEST(FitContinuousTime, RecoversDataMadeAt200Substeps) {
   const Data data = Excite(joint, 1);
   const FitResult r = FitFriction({data.sweep, data.presliding}, FitOptions{});
   ASSERT_TRUE(r.usable) << r.failure;
-  const core::FrictionParams& t = joint.friction;
-  const std::pair<const char*, std::pair<double, double>> checks[] = {
-      {"coulomb_nm", {t.coulomb_nm, 0.02}},
-      {"static_nm", {t.static_nm, 0.02}},
-      {"sigma2_nm_s_rad", {t.sigma2_nm_s_rad, 0.02}},
-      {"stribeck_velocity_rad_s", {t.stribeck_velocity_rad_s, 0.05}},
-      {"sigma0_nm_rad", {t.sigma0_nm_rad, 0.10}},
-      {"sigma1_nm_s_rad", {t.sigma1_nm_s_rad, 0.005}},
-      {"inertia_kg_m2", {joint.inertia_kg_m2, 0.05}}};
-  for (const auto& [name, truth] : checks) {
-    EXPECT_NEAR(Get(r, name).estimate, truth.first, truth.second * truth.first) << name;
-  }
+  ExpectFrictionAndInertiaRecovered(r, joint, 0.005);
   // The former fixed integration, for contrast: σ1 is biased by the
   // fit's own numerical damping.
-  FitOptions former;
-  former.simulation_substeps = 10;
-  former.richardson_extrapolation = false;
-  const FitResult f = FitFriction({data.sweep, data.presliding}, former);
+  const FitResult f = FitFriction({data.sweep, data.presliding}, fit_test::SameDiscretisation());
   ASSERT_TRUE(f.usable) << f.failure;
-  EXPECT_LT(Get(f, "sigma1_nm_s_rad").estimate, 0.95 * t.sigma1_nm_s_rad);
+  EXPECT_LT(Get(f, "sigma1_nm_s_rad").estimate, 0.95 * joint.friction.sigma1_nm_s_rad);
 }
 
 }  // namespace

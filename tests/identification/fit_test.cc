@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fit_test_support.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/cost_functors.h"
@@ -16,39 +17,15 @@
 namespace stiction::identification {
 namespace {
 
-const std::string kConfig = STICTION_CONFIG_DIR;
-
-core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
-
-// The data here come from the nominal joint file, integrated in 10 sub-steps
-// per period: these tests fit with that very discretisation (the simulator
-// recovering its own parameters). The continuous-time default integration
-// is tested on data made at 200 sub-steps (continuous_time_test.cc).
-FitOptions SameDiscretisation() {
-  FitOptions options;
-  options.simulation_substeps = 10;
-  options.richardson_extrapolation = false;
-  return options;
-}
+using fit_test::Data;
+using fit_test::Excite;
+using fit_test::kConfig;
+using fit_test::Nominal;
+using fit_test::SameDiscretisation;
 
 // Encoder noise σ used for the noisy cases [rad]: about a third of a count of
 // the 2^20 counts/rev encoder (one count = 6.0e-6 rad).
 constexpr double kNoiseStdRad = 2e-6;
-
-struct Data {
-  Recording sweep;
-  Recording presliding;
-};
-
-Data Excite(const core::JointParams& joint, std::uint64_t seed) {
-  std::vector<core::LaneSample> sweep;
-  std::vector<core::LaneSample> presliding;
-  RunVelocitySweep(joint, VelocitySweepParams{}, seed,
-                   [&](const core::LaneSample& s) { sweep.push_back(s); });
-  RunPresliding(joint, PreslidingParams{}, seed,
-                [&](const core::LaneSample& s) { presliding.push_back(s); });
-  return {RecordingFromSamples(sweep, "sweep"), RecordingFromSamples(presliding, "presliding")};
-}
 
 double Estimate(const FitResult& r, const std::string& name) {
   const ParameterEstimate* p = r.Find(name);

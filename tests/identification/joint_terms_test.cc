@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fit_test_support.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/experiments.h"
@@ -15,23 +16,11 @@
 namespace stiction::identification {
 namespace {
 
-const std::string kConfig = STICTION_CONFIG_DIR;
-
-core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
-
-// As fit_test.cc: the data come from the nominal joint's 10 sub-steps per
-// period, fitted with that discretisation, so the tolerances compare.
-FitOptions SameDiscretisation() {
-  FitOptions options;
-  options.simulation_substeps = 10;
-  options.richardson_extrapolation = false;
-  return options;
-}
-
-struct Data {
-  Recording sweep;
-  Recording presliding;
-};
+using fit_test::Data;
+using fit_test::ExpectFrictionAndInertiaRecovered;
+using fit_test::Get;
+using fit_test::Nominal;
+using fit_test::SameDiscretisation;
 
 // The shipped sweep and presliding experiments on `joint` under a constant
 // load torque (the scenario's load, as `stiction excite` runs it).
@@ -50,28 +39,11 @@ Data Excite(const core::JointParams& joint, double load_nm, std::uint64_t seed) 
   return data;
 }
 
-const ParameterEstimate& Get(const FitResult& r, const std::string& name) {
-  const ParameterEstimate* p = r.Find(name);
-  if (p == nullptr) throw std::runtime_error("no estimate " + name);
-  return *p;
-}
-
 // The nominal joint's tolerances (fit_test.cc,
 // RecoversNominalLuGreFromNoiseFreeData).
 void ExpectNominalFrictionAndInertia(const FitResult& r, const core::JointParams& joint) {
   ASSERT_TRUE(r.usable) << r.failure;
-  const core::FrictionParams& t = joint.friction;
-  const std::pair<const char*, std::pair<double, double>> checks[] = {
-      {"coulomb_nm", {t.coulomb_nm, 0.02}},
-      {"static_nm", {t.static_nm, 0.02}},
-      {"sigma2_nm_s_rad", {t.sigma2_nm_s_rad, 0.02}},
-      {"stribeck_velocity_rad_s", {t.stribeck_velocity_rad_s, 0.05}},
-      {"sigma0_nm_rad", {t.sigma0_nm_rad, 0.10}},
-      {"sigma1_nm_s_rad", {t.sigma1_nm_s_rad, 0.25}},
-      {"inertia_kg_m2", {joint.inertia_kg_m2, 0.05}}};
-  for (const auto& [name, truth] : checks) {
-    EXPECT_NEAR(Get(r, name).estimate, truth.first, truth.second * truth.first) << name;
-  }
+  ExpectFrictionAndInertiaRecovered(r, joint, 0.25);
   for (const StageReport& s : r.stages) EXPECT_TRUE(s.covariance_ok) << s.name;
 }
 
