@@ -29,8 +29,7 @@ class Nodes : public nodetest::NodeTest {};
 // The headline property of lockstep: a run over DDS, one process per
 // participant, reproduces the in-process run sample for sample.
 TEST_F(Nodes, LockstepOverDdsEqualsInProcess) {
-  const std::string scenario =
-      Scenario(3.0, Lane("pd", "pd.yaml") + Lane("srwnn", "srwnn.yaml"));
+  const std::string scenario = Scenario(3.0, Lane("pd", "pd.yaml") + Lane("srwnn", "srwnn.yaml"));
   const fs::path inproc = dir_ / "inproc";
   const fs::path dds = dir_ / "dds";
   ASSERT_EQ(RunCommand({"compare", "--scenario", scenario, "--out", inproc.string()}, "inproc",

@@ -102,12 +102,7 @@ std::string ScenarioOnJoint(const CompareOptions& options, const core::ConfigOpt
       options.scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
   const std::string yaml =
       core::RebasedScenarioYaml(options.scenario_file, options.joint_file, original.seed, config);
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) {
-    throw std::runtime_error("cannot create output directory '" + options.out_dir +
-                             "': " + ec.message());
-  }
+  CreateOutputDirectory(options.out_dir);
   const std::string path = options.out_dir + "/scenario.yaml";
   WriteFileAtomically(path, yaml);
   return path;
@@ -131,12 +126,7 @@ void RunCompare(const CompareOptions& options, spdlog::logger& log) {
              MissingFitHint(lane.error));
   }
 
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) {
-    throw std::runtime_error("cannot create output directory '" + options.out_dir +
-                             "': " + ec.message());
-  }
+  CreateOutputDirectory(options.out_dir);
 
   ScenarioRunOptions run;
   run.transport = options.transport;

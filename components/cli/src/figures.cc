@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -26,36 +27,28 @@ int Column(core::LaneColumn column) { return static_cast<int>(column) + 1; }
 // One colour per kind of compensator (its place in the registry), the same in
 // every scenario's figure; a second lane of a kind (srwnn-tuned beside srwnn)
 // takes the next spare colour.
-std::string LaneColour(const Report& report, std::size_t lane_index) {
+std::vector<std::string> LaneColours(const Report& report) {
   static const char* const kKinds[] = {"#d62728", "#8c564b", "#1f77b4",
                                        "#2ca02c", "#7f7f7f", "#bcbd22"};
   static const char* const kSpare[] = {"#ff7f0e", "#9467bd", "#e377c2", "#17becf"};
   constexpr std::size_t kKindCount = sizeof(kKinds) / sizeof(kKinds[0]);
   constexpr std::size_t kSpareCount = sizeof(kSpare) / sizeof(kSpare[0]);
   const std::vector<core::CompensatorKind>& kinds = core::RegisteredCompensators();
-  const std::string& type = report.lanes[lane_index].compensator;
-  std::size_t earlier_of_type = 0;
-  std::size_t earlier_seconds = 0;  // earlier lanes that already took a spare colour
-  for (std::size_t i = 0; i < lane_index; ++i) {
-    const std::string& other = report.lanes[i].compensator;
-    std::size_t before = 0;
-    for (std::size_t j = 0; j < i; ++j) before += report.lanes[j].compensator == other ? 1 : 0;
-    if (before > 0) ++earlier_seconds;
-    if (other == type) ++earlier_of_type;
+  std::vector<std::string> colours;
+  std::set<std::string> coloured_kinds;
+  std::size_t spares = 0;
+  for (const LaneReport& lane : report.lanes) {
+    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const core::CompensatorKind& k) {
+      return lane.compensator == k.name;
+    });
+    const auto index = static_cast<std::size_t>(kind - kinds.begin());
+    if (index < kKindCount && coloured_kinds.insert(lane.compensator).second) {
+      colours.emplace_back(kKinds[index]);
+    } else {
+      colours.emplace_back(kSpare[spares++ % kSpareCount]);
+    }
   }
-  const auto kind = std::find_if(kinds.begin(), kinds.end(),
-                                 [&](const core::CompensatorKind& k) { return type == k.name; });
-  const std::size_t kind_index = static_cast<std::size_t>(kind - kinds.begin());
-  if (earlier_of_type == 0 && kind != kinds.end() && kind_index < kKindCount) {
-    return kKinds[kind_index];
-  }
-  return kSpare[earlier_seconds % kSpareCount];
-}
-
-std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
-  return buffer;
+  return colours;
 }
 
 // gnuplot double-quoted string: backslash and quote escaped.
@@ -72,6 +65,7 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
                         const std::string& every, bool with_desired) {
   std::string plot = "plot ";
   bool first = true;
+  const std::vector<std::string> colours = LaneColours(report);
   if (with_desired && !report.lanes.empty()) {
     plot += Quoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
             std::to_string(Column(core::LaneColumn::kTime)) + ":" +
@@ -84,9 +78,8 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
     if (weights_only && std::isnan(lane.metrics.max_weight_norm)) continue;
     plot += std::string(first ? "" : ", \\\n     ") + Quoted(lane.csv_file) + " skip 1" + every +
             " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
-            std::to_string(y_column) + " with lines lw 1.5 lc rgb " +
-            Quoted(LaneColour(report, i)) + " title " +
-            Quoted((with_desired ? "θ " : "") + lane.name);
+            std::to_string(y_column) + " with lines lw 1.5 lc rgb " + Quoted(colours[i]) +
+            " title " + Quoted((with_desired ? "θ " : "") + lane.name);
     first = false;
   }
   return plot + "\n";
@@ -103,7 +96,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
   const long stride =
       rows > kMaxPlotPoints ? static_cast<long>(std::ceil(rows / kMaxPlotPoints)) : 1;
   const std::string every = stride > 1 ? " every " + std::to_string(stride) : "";
-  const std::string ss = Num(report.steady_state_from_s);
+  const std::string ss = FormatGeneral(report.steady_state_from_s);
   bool any_weights = false;
   for (const LaneReport& lane : report.lanes) {
     any_weights = any_weights || !std::isnan(lane.metrics.max_weight_norm);
@@ -136,7 +129,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
   s += "set grid lc rgb \"#dddddd\"\n";
   s += "set key outside right top vertical samplen 2 width 1\n";
   s += "set lmargin 12\nset rmargin 24\n";
-  s += "set xrange [0:" + Num(report.duration_s) + "]\n";
+  s += "set xrange [0:" + FormatGeneral(report.duration_s) + "]\n";
   s += "set arrow 1 from " + ss + ", graph 0 to " + ss +
        ", graph 1 nohead dt 3 lw 1.5 lc rgb \"#555555\"\n";
   s += "set format y \"%g\"\n";
@@ -155,7 +148,8 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
   for (const LaneReport& lane : report.lanes) {
     peak_torque_nm = std::max(peak_torque_nm, lane.metrics.peak_torque_nm);
   }
-  const std::string torque_range = Num(peak_torque_nm > 0.0 ? 1.25 * peak_torque_nm : 1.0);
+  const std::string torque_range =
+      FormatGeneral(peak_torque_nm > 0.0 ? 1.25 * peak_torque_nm : 1.0);
   s += "set title \"(c) controller torque τ (commanded; axis at 1.25× the steady-state peak)\"\n";
   s += "set ylabel \"τ [N·m]\"\n";
   s += "set yrange [-" + torque_range + ":" + torque_range + "]\n";
@@ -195,8 +189,7 @@ void GnuplotRunner::Start(const std::string& key, const std::string& dir, const 
   running_.push_back({key, dir, output, std::chrono::steady_clock::now()});
 }
 
-GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job,
-                                             const ProcessGroup::Exit& exit) const {
+GnuplotRunner::Outcome GnuplotRunner::Finish(const Job& job, const ProcessGroup::Exit& exit) const {
   Outcome outcome;
   outcome.key = job.key;
   outcome.output = job.output;

@@ -31,12 +31,6 @@ namespace stiction::cli {
 
 namespace {
 
-void CreateDirectory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
-}
-
 struct Experiment {
   const char* name;  // --experiment
   const char* file;  // scenario file in the experiments directory, and the CSV's stem
@@ -67,7 +61,7 @@ void ExciteInProcess(const core::ScenarioParams& scenario, const std::string& cs
 void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
                    const std::string& stem, const std::string& csv_path, spdlog::logger& log) {
   const std::string scenarios_dir = options.out_dir + "/scenarios";
-  CreateDirectory(scenarios_dir);
+  CreateOutputDirectory(scenarios_dir);
   const std::string scenario_file = scenarios_dir + "/" + stem + ".yaml";
   const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
   WriteFileAtomically(scenario_file, core::RebasedScenarioYaml(source_file, options.joint_file,
@@ -82,7 +76,7 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   dds.profile = "identification";
   dds.lanes_from_recorder = true;
   const std::string run_dir = options.out_dir + "/dds/" + stem;
-  CreateDirectory(run_dir);
+  CreateOutputDirectory(run_dir);
   RunLanesOverDds(scenario, dds, run_dir, log);
   std::filesystem::rename(run_dir + "/" + scenario.lanes.front().name + ".csv", csv_path);
   PrintWritten(
@@ -114,7 +108,7 @@ void WritePlan(const ExciteOptions& options, const std::string& dir) {
   const identification::ExcitationPlan plan = identification::PlanExcitation(
       sweep.trajectory.sweep,
       presliding.lanes.front().compensator.Get<core::TorqueProfileCompensator>(), limits);
-  CreateDirectory(options.out_dir);
+  CreateOutputDirectory(options.out_dir);
   const std::pair<std::string, std::string> files[] = {
       {"velocity_sweep_reference.csv", identification::SweepReferenceCsv(plan)},
       {"presliding_torque.csv", identification::PreslidingTorqueCsv(plan)},
@@ -179,7 +173,7 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
     throw core::ConfigError("--experiment " + options.experiment +
                             " must be one of: velocity-sweep, presliding, trajectory, all");
   }
-  CreateDirectory(options.out_dir);
+  CreateOutputDirectory(options.out_dir);
   log.info("excite {} ({}) from {} into {}", options.experiment, TransportName(options.transport),
            dir, options.out_dir);
   for (const auto& [experiment, scenario] : runs) {

@@ -239,6 +239,12 @@ std::string ReportMarkdown(const Report& report) {
   return out;
 }
 
+void CreateOutputDirectory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
+}
+
 void RequireWritableDirectory(const std::string& dir, const std::string& flag) {
   if (dir.empty()) return;
   std::error_code ec;

@@ -84,12 +84,8 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     }
   }
 
+  CreateOutputDirectory(options.out_dir);
   std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) {
-    throw std::runtime_error("cannot create output directory '" + options.out_dir +
-                             "': " + ec.message());
-  }
   std::string gnuplot;
   if (options.figures) {
     gnuplot = FindGnuplot();

@@ -64,7 +64,7 @@ CompensatorParams ReadCompensator(StrictMap map) {
     TunedMark mark;
     mark.by = tuned.String("by");
     const std::vector<std::pair<const char*, std::string>> objectives = {{"peak", "peak"},
-                                                                          {"rms", "rms"}};
+                                                                         {"rms", "rms"}};
     mark.objective = tuned.Choice("objective", objectives);
     mark.objective_value_rad = tuned.Number("objective_value_rad");
     tuned.Finish();

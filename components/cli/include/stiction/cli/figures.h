@@ -1,14 +1,11 @@
 #pragma once
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "stiction/cli/process_group.h"
-
 #include "stiction/cli/report.h"
 
 namespace stiction::cli {
@@ -65,7 +62,7 @@ class GnuplotRunner {
   std::string gnuplot_;
   std::size_t max_parallel_;
   std::chrono::milliseconds timeout_;
-  ProcessGroup processes_;       // one child per running job, named by its key
+  ProcessGroup processes_;  // one child per running job, named by its key
   std::vector<Job> running_;
   std::vector<Outcome> done_;
 };

@@ -84,6 +84,9 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 /// --out FILE's directory. Throws core::ConfigError naming `flag` and `dir`.
 /// An empty `dir` is the working directory: nothing to do.
 void RequireWritableDirectory(const std::string& dir, const std::string& flag);
+/// Creates `dir` (and its parents) for a command's output; std::runtime_error
+/// "cannot create output directory 'DIR': why" if it cannot.
+void CreateOutputDirectory(const std::string& dir);
 
 /// Streams lane samples to CSV (time first, one column per signal, a header
 /// row with units). Written to PATH.partial and renamed by Commit().
