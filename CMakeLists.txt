@@ -8,6 +8,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, when installed (scripts/install-deps.sh installs it): the four builds
+# of a CI run (release, ASan, TSan, fuzz) and every clean clone of the same
+# commit share one cache. Paths are hashed relative to the source tree
+# (CCACHE_BASEDIR, no working directory in the hash), so a clone elsewhere hits
+# the objects of the last one. STICTION_CCACHE=OFF builds without it.
+option(STICTION_CCACHE "Compile through ccache when it is installed" ON)
+find_program(STICTION_CCACHE_PROGRAM ccache)
+if(STICTION_CCACHE AND STICTION_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+      CCACHE_MAXSIZE=20G ${STICTION_CCACHE_PROGRAM})
+endif()
+
 option(STICTION_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STICTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(STICTION_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)

@@ -8,16 +8,21 @@
 # the refined fit (all seven parameters from presliding + trajectory, started
 # from the sweep):
 #   out/identification/fitted_lugre_trajectory.yaml, fitted_lugre_refined.yaml
-# Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT] [OUT_DIR]
+# Usage: scripts/identify.sh [BUILD_DIR] [TRANSPORT] [OUT_DIR] [FITS]
 #   TRANSPORT inproc (default; the test fixture) or dds-lockstep (the main job:
 #   the data are what the recorder saw on the wire, byte-identical to inproc).
 #   OUT_DIR the fit directory to write (default out/identification; the tests
 #   use BUILD_DIR/test-fits and pass it to the commands as STICTION_FIT_DIR).
+#   FITS all (default) or lanes: only the two fits the lanes read (the test
+#   fixture; the trajectory and refined fits take 20 s in a release build but
+#   minutes under ASan or TSan, and test `identify_all_fits` runs them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
 transport="${2:-inproc}"
 out="${3:-out/identification}"
+fits="${4:-all}"
+case "$fits" in all | lanes) ;; *) echo "identify.sh: FITS must be all or lanes, not '$fits'" >&2; exit 2 ;; esac
 # The nominal joint integrates in 10 sub-steps per period (config/joints/nominal.yaml):
 # its records are fitted with that very discretisation, so the model lanes get
 # the parameters of the plant they run against (the fit's default estimates
@@ -32,6 +37,7 @@ same=(--substeps 10 --no-extrapolation)
   --model lugre "${same[@]}" --out "$out/fitted_lugre.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" \
   --model stribeck --out "$out/fitted_stribeck.yaml"
+[ "$fits" = lanes ] && exit 0
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/trajectory.csv" \
   --model lugre "${same[@]}" --out "$out/fitted_lugre_trajectory.yaml"
 "$bin" --log-level warn fit --data "$out/velocity_sweep.csv" --data "$out/presliding.csv" \

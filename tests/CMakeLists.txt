@@ -5,14 +5,21 @@ include(GoogleTest)
 # directory (`fit:`), made by the identification pipeline itself (excite →
 # fit) into the build tree (tests write nothing into the source tree); every
 # test that loads those scenarios requires this fixture and is told where it is
-# (STICTION_FIT_DIR).
+# (STICTION_FIT_DIR). The fixture makes only the two fits the lanes read
+# (release: 2 s; ASan: 11 s); identify_all_fits runs the whole documented job
+# (release: 22 s; under ASan the two trajectory fits alone ran past 300 s, so
+# the sanitizer presets leave it out: FitFriction.* run the same fits' code).
 set(STICTION_TEST_FIT_DIR "${CMAKE_BINARY_DIR}/test-fits")
 set(STICTION_TEST_FIT_DIR_ENV "STICTION_FIT_DIR=${STICTION_TEST_FIT_DIR}")
 add_test(NAME identify_nominal_joint
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/identify.sh ${CMAKE_BINARY_DIR} inproc
-                 ${STICTION_TEST_FIT_DIR})
+                 ${STICTION_TEST_FIT_DIR} lanes)
 set_tests_properties(identify_nominal_joint PROPERTIES FIXTURES_SETUP fitted_friction
                                                        LABELS unit TIMEOUT 300)
+add_test(NAME identify_all_fits
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/identify.sh ${CMAKE_BINARY_DIR} inproc
+                 ${CMAKE_BINARY_DIR}/test-fits-all all)
+set_tests_properties(identify_all_fits PROPERTIES LABELS unit TIMEOUT 300)
 
 # Helpers every test may use (tests/support): the temporary-directory fixture,
 # the real-time host check.
