@@ -12,7 +12,7 @@ target_link_libraries(stiction_command_gate PRIVATE stiction_warnings)
 
 # One simulated joint of a joint process (plant + gate + counters + its state
 # message): no DDS participant, so its unit tests run without one.
-add_library(stiction_joint_lane src/joint_lane.cc)
+add_library(stiction_joint_lane src/joint_lane.cc src/ros_effort_command.cc)
 add_library(stiction::joint_lane ALIAS stiction_joint_lane)
 target_include_directories(stiction_joint_lane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_joint_lane PUBLIC cxx_std_17)

@@ -387,7 +387,7 @@ class Rogue {
                                               std::make_shared<spdlog::sinks::null_sink_mt>())),
         participant_({domain, participant_profile, ""}, log_),
         reader_(participant_, dds::LaneTopicsFor(kLane, suffix).joint_state,
-                {reader_profile, dds::ReceiveMode::kLatestBox, {}, {}}),
+                {reader_profile, dds::ReceiveMode::kLatestBox, {}, {}, {}}),
         writer_(participant_, dds::LaneTopicsFor(kLane, suffix).torque_command,
                 {writer_profile, {}}) {
     thread_ = std::thread([this] {
@@ -489,7 +489,7 @@ TEST_F(Security, RecorderRoleCanReadButCannotWriteCommands) {
   // ...while its identity is valid: it does read the joint's state.
   dds::Reader<wire::JointStatePubSubType> states(
       recorder, dds::LaneTopicsFor(kLane, suffix_).joint_state,
-      {"secure_recorder_reader", dds::ReceiveMode::kLatestBox, {}, {}});
+      {"secure_recorder_reader", dds::ReceiveMode::kLatestBox, {}, {}, {}});
   const std::string scenario = Scenario(2.0);
   // The joint starts when both the controller and this reader are matched.
   RunLoop(Node(JointArgs(scenario, qos, "secure_joint", 2)),

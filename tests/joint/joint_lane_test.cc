@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "stiction/core/errors.h"
+#include "stiction/joint/ros_effort_command.h"
 
 namespace stiction::joint {
 namespace {
@@ -187,6 +188,43 @@ TEST(JointLane, BadSafetyParametersAreAConfigError) {
   SafetyParams safety;
   safety.rearm_after_commands = 0;
   EXPECT_THROW(JointLane(Scenario(), core::JointParams{}, "j1", kLane, safety), core::ConfigError);
+}
+
+TEST(RosEffortCommand, WrongSizeNotFiniteAndTooOldAreRefusedInThatOrder) {
+  const double two[2] = {0.1, -0.2};
+  const double nan_and_one[2] = {std::numeric_limits<double>::quiet_NaN(), 0.1};
+  const std::int64_t timeout = 20 * kMs;
+  EXPECT_EQ(CheckRosCommand(two, 2, 2, 0, timeout), RosCommandVerdict::kAccept);
+  EXPECT_EQ(CheckRosCommand(two, 2, 2, timeout, timeout), RosCommandVerdict::kAccept);
+  EXPECT_EQ(CheckRosCommand(two, 1, 2, 0, timeout), RosCommandVerdict::kWrongSize);
+  EXPECT_EQ(CheckRosCommand(two, 2, 3, 0, timeout), RosCommandVerdict::kWrongSize);
+  EXPECT_EQ(CheckRosCommand(nan_and_one, 2, 2, 0, timeout), RosCommandVerdict::kNotFinite);
+  EXPECT_EQ(CheckRosCommand(nan_and_one, 1, 2, 0, timeout), RosCommandVerdict::kWrongSize);
+  EXPECT_EQ(CheckRosCommand(two, 2, 2, timeout + 1, timeout), RosCommandVerdict::kTooOld);
+  EXPECT_EQ(CheckRosCommand(nan_and_one, 2, 2, timeout + 1, timeout),
+            RosCommandVerdict::kNotFinite);
+  EXPECT_STREQ(RosCommandVerdictName(RosCommandVerdict::kTooOld), "older than the command timeout");
+}
+
+TEST(JointLane, ACommandRefusedBeforeTheGateIsCountedFlaggedAndBreaksTheReArm) {
+  JointLane lane = MakeLane();
+  lane.StartDisarmed(0);
+  wire::JointState s;
+  for (std::uint64_t k = 0; k < 2; ++k) {  // two of the three on-time commands
+    lane.FillState(s, 0);
+    lane.OfferRealtime(Answer(k, 0.1));
+    lane.CloseWindow(static_cast<std::int64_t>(k) * kMs, false);
+    lane.Step();
+  }
+  lane.FillState(s, 0);
+  lane.Reject();  // e.g. a ROS 2 effort array of the wrong size
+  EXPECT_EQ(lane.CloseWindow(2 * kMs, false), SafetyTransition::kNone);
+  EXPECT_TRUE(lane.gate().safe()) << "the streak starts over";
+  lane.Step();
+  lane.FillState(s, 0);
+  EXPECT_NE(s.fault_flags() & wire::kFaultCommandRejectedLastCycle, 0u);
+  EXPECT_EQ(lane.counters().rejected_commands, 1u);
+  EXPECT_EQ(lane.counters().applied_commands, 2u);
 }
 
 }  // namespace

@@ -58,3 +58,17 @@ target_compile_definitions(multilane_test PRIVATE
 add_dependencies(multilane_test stiction)
 gtest_discover_tests(multilane_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180
                                                           RUN_SERIAL TRUE)
+
+# `stiction joint --interface ros2` (issue 16): driven by `stiction control
+# --interface ros2` beside the native real-time loop, and fed bad ROS 2
+# effort commands. Two real-time processes at a time: the real-time lock.
+add_executable(ros2_joint_test ros2_joint_test.cc)
+target_link_libraries(ros2_joint_test PRIVATE stiction_process_group stiction_core stiction_dds
+                                              stiction_ros2_idl nlohmann_json::nlohmann_json
+                                              GTest::gtest_main stiction_warnings)
+target_compile_definitions(ros2_joint_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(ros2_joint_test stiction)
+gtest_discover_tests(ros2_joint_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 120
+                                                           RESOURCE_LOCK stiction_realtime_pair)

@@ -436,7 +436,7 @@ TEST_F(Faults, WireInputRejection) {
 
   dds::Reader<wire::TorqueCommandPubSubType> commands(
       probe.participant(), topics.torque_command,
-      {"control_loop_reader", dds::ReceiveMode::kLatestBox, {}, {}});
+      {"control_loop_reader", dds::ReceiveMode::kLatestBox, {}, {}, {}});
   dds::Writer<wire::TorqueCommandPubSubType> rogue(probe.participant(), topics.torque_command,
                                                    {"control_loop_writer", {}});
   ASSERT_TRUE(rogue.WaitForReaders(2, seconds(10)));  // the joint and our own reader

@@ -138,7 +138,7 @@ class StateProbe {
                                               std::make_shared<spdlog::sinks::null_sink_mt>())),
         participant_({domain, "control_loop_participant", ""}, log_),
         reader_(participant_, dds::LaneTopicsFor(lane, suffix).joint_state,
-                {"control_loop_reader", dds::ReceiveMode::kLatestBox, {}, {}}) {}
+                {"control_loop_reader", dds::ReceiveMode::kLatestBox, {}, {}, {}}) {}
   bool Latest(wire::JointState& s) { return reader_.latest().Get(s); }
   dds::Participant& participant() { return participant_; }
 

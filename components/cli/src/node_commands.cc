@@ -213,6 +213,12 @@ core::ScenarioParams LoadNodeScenario(const NodeCliOptions& node, bool own_lane_
   return scenario;
 }
 
+nlohmann::json RosCommandsJson(const joint::RosCommandCounters& r) {
+  return {{"received", r.received},        {"accepted", r.accepted},     {"rejected", r.rejected()},
+          {"wrong_size", r.wrong_size},    {"not_finite", r.not_finite}, {"too_old", r.too_old},
+          {"before_state", r.before_state}};
+}
+
 nlohmann::json LaneCountersJson(const joint::JointLaneCounters& c) {
   return {{"cycles", c.cycles},
           {"applied_commands", c.applied_commands},
@@ -258,7 +264,45 @@ void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
     lanes.push_back(entry);
   }
   stats["lanes"] = lanes;
+  stats["interface"] = o.interface == joint::JointInterface::kRos2 ? "ros2" : "stiction";
+  if (o.interface == joint::JointInterface::kRos2) {
+    stats["ros_commands"] = RosCommandsJson(s.ros_commands);
+  }
   WriteFileAtomically(path, stats.dump(2) + "\n");
+}
+
+// `stiction joint --interface ros2`: real time unless --mode says otherwise
+// (then RunJointNode refuses it), joint states at the servo rate unless
+// --ros-rate-hz, the robot-side QoS (ros2_robot.xml) unless --ros-qos /
+// --ros-profile; no --topic-suffix (the robot's topics are named by
+// --ros-topic and --ros-command-topic).
+template <typename State>
+void ApplyRos2JointDefaults(State& st, const core::ScenarioParams& scenario) {
+  if (st.mode_option->count() == 0) st.mode = "realtime";
+  if (st.ros_rate_option->count() == 0) st.ros.rate_hz = 1.0 / scenario.servo_period_s;
+  if (st.ros_qos_option->count() == 0) st.ros_qos_file = DefaultConfigDir() + "/qos/ros2_robot.xml";
+  if (st.ros_profile_option->count() == 0) st.ros_profile = "ros2_robot";
+  if (!st.node.topic_suffix.empty()) {
+    throw core::ConfigError(
+        "--topic-suffix does not apply to --interface ros2 (the robot's topics are named by "
+        "--ros-topic and --ros-command-topic)");
+  }
+  if (st.mode == "lockstep") {
+    throw core::ConfigError(
+        "--interface ros2 runs in real time only (--mode realtime): ROS 2 effort commands carry "
+        "no sequence number for a lockstep joint to wait for");
+  }
+}
+
+// The effort command reader's profile NAME_reader of --ros-qos FILE (already
+// loaded by WithMirrorQos).
+std::string RequireRosReaderProfile(const std::string& file, const std::string& profile) {
+  try {
+    dds::RequireQosProfile(dds::ProfileKind::kDataReader, profile + "_reader", file);
+  } catch (const dds::DdsError& e) {
+    throw core::ConfigError(e.what());
+  }
+  return profile + "_reader";
 }
 
 }  // namespace
@@ -280,6 +324,13 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     std::string ros_qos_file;
     std::string ros_profile{"ros2_mirror"};
     StallCliOptions stall;
+    std::string interface { "stiction" };
+    joint::RosRobotOptions ros_robot;
+    // Given on the command line (--interface ros2 changes their defaults).
+    CLI::Option* mode_option{nullptr};
+    CLI::Option* ros_rate_option{nullptr};
+    CLI::Option* ros_qos_option{nullptr};
+    CLI::Option* ros_profile_option{nullptr};
   };
   auto st = std::make_shared<State>();
   st->ros_qos_file = DefaultConfigDir() + "/qos/ros2_mirror.xml";
@@ -299,15 +350,32 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       "simulated time in lockstep, the system clock (the scheduled tick) in realtime.\n"
       "Example (ROS 2 tools see joints 'shoulder' and 'elbow'):\n"
       "  stiction joint --config config/scenarios/paper.yaml --lanes pd,srwnn \\\n"
-      "    --ros-joint-names shoulder,elbow");
+      "    --ros-joint-names shoulder,elbow\n"
+      "--interface ros2: the joints act as a ros2_control robot instead of speaking stiction's\n"
+      "topics: that JointState at the servo rate (or --ros-rate-hz) is the state, and efforts\n"
+      "come from --ros-command-topic (std_msgs/msg/Float64MultiArray, one per lane in lane\n"
+      "order, as effort_controllers/JointGroupEffortController). Real time only; QoS from\n"
+      "config/qos/ros2_robot.xml. Example:\n"
+      "  stiction joint --interface ros2 --config config/scenarios/paper.yaml --lane pd");
   AddNodeOptions(*cmd, st->node, DefaultConfigDir() + "/qos/control_loop.xml", "control_loop");
-  cmd->add_option("--mode", st->mode, "lockstep | realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))
+  st->mode_option = cmd->add_option("--mode", st->mode,
+                                    "lockstep | realtime (--interface ros2: realtime only, "
+                                    "the default there)")
+                        ->check(CLI::IsMember({"lockstep", "realtime"}))
+                        ->capture_default_str();
+  cmd->add_option("--interface", st->interface,
+                  "stiction (its own topics) | ros2 (a ros2_control robot: sensor_msgs/JointState "
+                  "out, std_msgs/Float64MultiArray efforts in)")
+      ->check(CLI::IsMember({"stiction", "ros2"}))
+      ->capture_default_str();
+  cmd->add_option("--ros-command-topic", st->ros_robot.command_topic,
+                  "ros2: the effort controller's Float64MultiArray topic (DDS name)")
       ->capture_default_str();
   cmd->add_option("--duration", st->duration_s, "simulated seconds (default: the scenario's)")
       ->check(PositiveNumber());
   cmd->add_option("--command-timeout-ms", st->command_timeout_ms,
-                  "real-time: safe state after this long without a valid command")
+                  "real-time: safe state after this long without a valid command (ros2: also "
+                  "rejects a command whose source timestamp is older)")
       ->check(PositiveNumber())
       ->capture_default_str();
   cmd->add_option("--rearm-after", st->rearm_after,
@@ -331,9 +399,11 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
-  cmd->add_option("--ros-rate-hz", st->ros.rate_hz,
-                  "ROS 2 mirror rate [Hz]: every round(servo rate / rate) cycles; 0 turns it off")
-      ->capture_default_str();
+  st->ros_rate_option =
+      cmd->add_option("--ros-rate-hz", st->ros.rate_hz,
+                      "ROS 2 mirror rate [Hz]: every round(servo rate / rate) cycles; 0 turns it "
+                      "off (--interface ros2: default the servo rate, must be > 0)")
+          ->capture_default_str();
   cmd->add_option("--ros-topic", st->ros.topic,
                   "ROS 2 mirror topic (DDS name; ROS 2 adds the rt/ prefix to /joint_states)")
       ->capture_default_str();
@@ -347,64 +417,90 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--ros-readers", st->ros.readers,
                   "start when this many readers of the mirror matched too (default 0)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--ros-qos", st->ros_qos_file, "Fast DDS XML file with the mirror's profile")
-      ->capture_default_str();
-  cmd->add_option("--ros-profile", st->ros_profile,
-                  "mirror profile NAME: selects the data writer profile NAME_writer")
-      ->capture_default_str();
+  st->ros_qos_option =
+      cmd->add_option("--ros-qos", st->ros_qos_file,
+                      "Fast DDS XML file with the mirror's profile (--interface ros2: default "
+                      "qos/ros2_robot.xml)")
+          ->capture_default_str();
+  st->ros_profile_option =
+      cmd->add_option("--ros-profile", st->ros_profile,
+                      "mirror profile NAME: selects the data writer profile NAME_writer "
+                      "(--interface ros2: default ros2_robot, and NAME_reader for the efforts)")
+          ->capture_default_str();
   AddStallOptions(*cmd, st->stall);
 
-  list.push_back({cmd, [st](spdlog::logger& log) {
-                    joint::JointNodeOptions o;
-                    o.record_dir = st->record_dir;
-                    RequireWritableDirectory(o.record_dir, "--record");
-                    o.scenario = LoadNodeScenario(st->node, true, log);
-                    OverrideDuration(o.scenario, st->duration_s);
-                    o.lanes = NodeLanes(o.scenario, st->node, false);
-                    o.topic_suffix = st->node.topic_suffix;
-                    o.domain_id = st->node.domain_id;
-                    o.drop_data_percent = static_cast<std::uint8_t>(st->node.drop_data_percent);
-                    o.mode = st->mode == "lockstep" ? joint::TimingMode::kLockstep
-                                                    : joint::TimingMode::kRealtime;
-                    o.safety.command_timeout_s = st->command_timeout_ms * 1e-3;
-                    o.safety.rearm_after_commands = st->rearm_after;
-                    o.state_readers = st->state_readers;
-                    o.drain_timeout_s = st->drain_timeout_s;
-                    o.startup_timeout_s = st->startup_timeout_s;
-                    o.qos = LoadQosOrConfigError(st->node, true, true);
-                    o.ros = WithMirrorQos(st->ros, o.scenario, st->ros_qos_file, st->ros_profile);
-                    o.inject_stall = st->stall.ToInjection();
-                    ApplyRealtimePriority(st->rt_priority, log);
-                    dds::ShutdownSignal shutdown;
-                    const joint::JointRunSummary s = joint::RunJointNode(
-                        o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
-                    for (const joint::JointLaneSummary& lane : s.lanes) {
-                      const joint::JointLaneCounters& c = lane.counters;
-                      std::printf(
-                          "joint %s: %s; cycles %llu, applied %llu, late %llu, missing %llu, "
-                          "rejected %llu, late wake-ups %llu (max %.0f us), safe-state entries "
-                          "%llu\n",
-                          lane.lane.c_str(), s.stop_reason.c_str(),
-                          static_cast<unsigned long long>(c.cycles),
-                          static_cast<unsigned long long>(c.applied_commands),
-                          static_cast<unsigned long long>(c.late_commands),
-                          static_cast<unsigned long long>(c.missing_commands),
-                          static_cast<unsigned long long>(c.rejected_commands),
-                          static_cast<unsigned long long>(s.late_cycles), s.max_wakeup_lateness_us,
-                          static_cast<unsigned long long>(c.safe_state_entries));
-                    }
-                    std::fflush(stdout);
-                    if (!st->stats_file.empty()) WriteJointStats(st->stats_file, o, s);
-                    if (s.overloaded) {
-                      log.error(
-                          "joint: stopped by overload: this machine could not keep "
-                          "the servo period for {} lane(s) (see the OVERLOAD lines above)",
-                          o.lanes.size());
-                    }
-                    // Stopped by a signal is a clean exit; a lost lockstep peer is not.
-                    if (s.completed || shutdown.requested()) return kExitOk;
-                    return kExitRuntime;
-                  }});
+  list.push_back(
+      {cmd, [st](spdlog::logger& log) {
+         joint::JointNodeOptions o;
+         o.record_dir = st->record_dir;
+         RequireWritableDirectory(o.record_dir, "--record");
+         o.scenario = LoadNodeScenario(st->node, true, log);
+         OverrideDuration(o.scenario, st->duration_s);
+         o.lanes = NodeLanes(o.scenario, st->node, false);
+         o.topic_suffix = st->node.topic_suffix;
+         o.domain_id = st->node.domain_id;
+         o.drop_data_percent = static_cast<std::uint8_t>(st->node.drop_data_percent);
+         const bool ros2 = st->interface == "ros2";
+         if (ros2) ApplyRos2JointDefaults(*st, o.scenario);
+         o.mode =
+             st->mode == "lockstep" ? joint::TimingMode::kLockstep : joint::TimingMode::kRealtime;
+         o.safety.command_timeout_s = st->command_timeout_ms * 1e-3;
+         o.safety.rearm_after_commands = st->rearm_after;
+         o.state_readers = st->state_readers;
+         o.drain_timeout_s = st->drain_timeout_s;
+         o.startup_timeout_s = st->startup_timeout_s;
+         o.qos = LoadQosOrConfigError(st->node, true, true);
+         o.ros = WithMirrorQos(st->ros, o.scenario, st->ros_qos_file, st->ros_profile);
+         if (ros2) {
+           o.interface = joint::JointInterface::kRos2;
+           o.ros_robot = st->ros_robot;
+           o.ros_robot.reader_profile = RequireRosReaderProfile(st->ros_qos_file, st->ros_profile);
+         }
+         o.inject_stall = st->stall.ToInjection();
+         ApplyRealtimePriority(st->rt_priority, log);
+         dds::ShutdownSignal shutdown;
+         const joint::JointRunSummary s =
+             joint::RunJointNode(o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
+         for (const joint::JointLaneSummary& lane : s.lanes) {
+           const joint::JointLaneCounters& c = lane.counters;
+           std::printf(
+               "joint %s: %s; cycles %llu, applied %llu, late %llu, missing %llu, "
+               "rejected %llu, late wake-ups %llu (max %.0f us), safe-state entries "
+               "%llu\n",
+               lane.lane.c_str(), s.stop_reason.c_str(), static_cast<unsigned long long>(c.cycles),
+               static_cast<unsigned long long>(c.applied_commands),
+               static_cast<unsigned long long>(c.late_commands),
+               static_cast<unsigned long long>(c.missing_commands),
+               static_cast<unsigned long long>(c.rejected_commands),
+               static_cast<unsigned long long>(s.late_cycles), s.max_wakeup_lateness_us,
+               static_cast<unsigned long long>(c.safe_state_entries));
+         }
+         if (ros2) {
+           const joint::RosCommandCounters& r = s.ros_commands;
+           std::printf(
+               "ros2: effort commands received %llu, accepted %llu, rejected %llu "
+               "(wrong size %llu, not finite %llu, too old %llu), applied before "
+               "their state %llu\n",
+               static_cast<unsigned long long>(r.received),
+               static_cast<unsigned long long>(r.accepted),
+               static_cast<unsigned long long>(r.rejected()),
+               static_cast<unsigned long long>(r.wrong_size),
+               static_cast<unsigned long long>(r.not_finite),
+               static_cast<unsigned long long>(r.too_old),
+               static_cast<unsigned long long>(r.before_state));
+         }
+         std::fflush(stdout);
+         if (!st->stats_file.empty()) WriteJointStats(st->stats_file, o, s);
+         if (s.overloaded) {
+           log.error(
+               "joint: stopped by overload: this machine could not keep "
+               "the servo period for {} lane(s) (see the OVERLOAD lines above)",
+               o.lanes.size());
+         }
+         // Stopped by a signal is a clean exit; a lost lockstep peer is not.
+         if (s.completed || shutdown.requested()) return kExitOk;
+         return kExitRuntime;
+       }});
 }
 
 // `stiction control --interface ros2`: the lanes of `o` against a

@@ -54,6 +54,12 @@ CommandVerdict CommandGate::Screen(const GateCommand& cmd, std::uint64_t current
   return verdict;
 }
 
+void CommandGate::Reject() {
+  ++counters_.rejected;
+  rejected_this_cycle_ = true;
+  fresh_streak_ = 0;
+}
+
 void CommandGate::Apply(const GateCommand& cmd) {
   held_torque_nm_ = cmd.torque_nm;
   last_answered_ = cmd.answers_sequence;

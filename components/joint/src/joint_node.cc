@@ -2,10 +2,13 @@
 
 #include <dirent.h>
 #include <sched.h>
+#include <std_msgs/msg/Float64MultiArrayPubSubTypes.h>
 #include <stiction/wire/stictionPubSubTypes.h>
 #include <time.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -31,6 +34,14 @@ using wire::JointState;
 using wire::JointStatePubSubType;
 using wire::TorqueCommand;
 using wire::TorqueCommandPubSubType;
+using RosCommandPubSubType = std_msgs::msg::dds_::Float64MultiArray_PubSubType;
+using RosCommandMessage = std_msgs::msg::dds_::Float64MultiArray_;
+
+std::int64_t SystemClockNs() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 // The joint of a lane of the scenario (a robot's joints differ).
 const core::JointParams& JointOfLane(const core::ScenarioParams& scenario,
@@ -88,12 +99,13 @@ class JointProcess {
 
   // Fills and publishes the current state of every lane (and keeps it with
   // --record: the vectors are reserved for the whole run, no allocation), then
-  // the mirror's message of the cycle.
+  // the mirror's message of the cycle (--interface ros2: the only one).
   void PublishAll() {
     const std::int64_t start_ns = dds::SteadyClockNs();
+    published_ns_ = start_ns;
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
       lanes_[i].FillState(states_[i], dds::SteadyClockNs());
-      state_writers_[i]->Write(states_[i]);
+      if (!state_writers_.empty()) state_writers_[i]->Write(states_[i]);
       if (!records_.empty() && records_[i].size() < records_[i].capacity()) {
         records_[i].push_back(states_[i]);
       }
@@ -105,6 +117,46 @@ class JointProcess {
 
   void StepAll() {
     for (JointLane& lane : lanes_) lane.Step();
+  }
+
+  // --interface ros2, on a delivery thread for every effort command: checked
+  // (size, finite, age by its source timestamp), counted, the first of each
+  // kind of refusal logged, and handed to the loop as a fixed-size copy.
+  void OnRosCommand(const RosCommandMessage& m, const eprosima::fastdds::dds::SampleInfo& info) {
+    RosEffortCommand c;
+    c.received_ns = dds::SteadyClockNs();
+    const std::vector<double>& data = m.data();
+    c.size = static_cast<std::uint32_t>(std::min<std::size_t>(data.size(), UINT32_MAX));
+    const std::int64_t age_ns = std::max<std::int64_t>(
+        0, SystemClockNs() - static_cast<std::int64_t>(info.source_timestamp.to_ns()));
+    c.verdict = CheckRosCommand(
+        data.data(), data.size(), lanes_.size(), age_ns,
+        static_cast<std::int64_t>(std::llround(options_.safety.command_timeout_s * 1e9)));
+    for (std::size_t i = 0; i < std::min(data.size(), kMaxRosJoints); ++i) {
+      c.effort_nm[i] = data[i];
+    }
+    ros_received_.fetch_add(1);
+    const std::size_t kind = static_cast<std::size_t>(c.verdict);
+    ros_by_verdict_[kind].fetch_add(1);
+    if (c.verdict != RosCommandVerdict::kAccept && !ros_logged_[kind].exchange(true)) {
+      log_->warn(
+          "ros2: effort command on {} rejected ({}: {} value(s) for {} joint(s), {:.1f} ms "
+          "old); further commands of this kind are counted, not logged",
+          options_.ros_robot.command_topic, RosCommandVerdictName(c.verdict), data.size(),
+          lanes_.size(), static_cast<double>(age_ns) * 1e-6);
+    }
+    ros_box_.Set(c);
+  }
+
+  RosCommandCounters RosCounters() const {
+    RosCommandCounters c;
+    c.received = ros_received_.load();
+    c.accepted = ros_by_verdict_[static_cast<std::size_t>(RosCommandVerdict::kAccept)].load();
+    c.wrong_size = ros_by_verdict_[static_cast<std::size_t>(RosCommandVerdict::kWrongSize)].load();
+    c.not_finite = ros_by_verdict_[static_cast<std::size_t>(RosCommandVerdict::kNotFinite)].load();
+    c.too_old = ros_by_verdict_[static_cast<std::size_t>(RosCommandVerdict::kTooOld)].load();
+    c.before_state = ros_before_state_;
+    return c;
   }
 
   bool finished() const { return lanes_.front().finished(); }
@@ -130,6 +182,17 @@ class JointProcess {
   std::unique_ptr<LockstepDriver> lockstep_;
   std::vector<std::unique_ptr<dds::Reader<TorqueCommandPubSubType>>> command_readers_;
   JointRunSummary summary_;
+  std::int64_t published_ns_{0};  // steady time of the last PublishAll()
+  // --interface ros2: the effort command reader (it goes before the box its
+  // listener fills), what the loop took last, and the counters.
+  dds::LatestBox<RosEffortCommand> ros_box_;
+  RosEffortCommand ros_taken_;
+  std::unique_ptr<dds::Reader<RosCommandPubSubType>> ros_command_reader_;
+  std::uint64_t ros_decimation_{1};
+  std::atomic<std::uint64_t> ros_received_{0};
+  std::array<std::atomic<std::uint64_t>, 4> ros_by_verdict_{};  // by RosCommandVerdict
+  std::array<std::atomic<bool>, 4> ros_logged_{};
+  std::uint64_t ros_before_state_{0};  // the loop's own
 };
 
 // Lockstep, event-driven, every lane in step: the commands answering state k
@@ -302,10 +365,106 @@ class OverloadMonitor {
   std::size_t late_in_window_{0};
 };
 
+// Logs what the end of lane i's answer window of cycle k changed.
+void LogTransition(const JointProcess& p, const JointLane& lane, SafetyTransition transition,
+                   std::uint64_t k, std::int64_t now_ns, bool liveliness_lost) {
+  if (transition == SafetyTransition::kEnteredSafeState) {
+    p.log_->error(
+        "lane {}: SAFE STATE at cycle {}: no valid command for {:.1f} ms{}; applying zero "
+        "torque until {} consecutive fresh commands arrive",
+        lane.lane(), k, static_cast<double>(now_ns - lane.gate().last_valid_ns()) * 1e-6,
+        liveliness_lost ? " (controller liveliness lost)" : "",
+        p.options_.safety.rearm_after_commands);
+  } else if (transition == SafetyTransition::kArmed) {
+    p.log_->warn("lane {}: armed at cycle {} after {} fresh commands", lane.lane(), k,
+                 lane.gate().fresh_streak());
+  }
+}
+
+// stiction's topics: waits (until `window_end_ns`) for every lane's answer to
+// state k, then closes every lane's window.
+void NativeAnswerWindow(JointProcess& p, dds::Waiter& waiter, std::uint64_t k,
+                        std::int64_t window_end_ns) {
+  const std::size_t n = p.lanes_.size();
+  std::size_t on_time = 0;
+  while (true) {
+    for (std::size_t i = 0; i < n; ++i) {
+      JointLane& lane = p.lanes_[i];
+      if (lane.answered_on_time()) continue;
+      TorqueCommand candidate;
+      if (!p.command_readers_[i]->latest().Take(candidate)) continue;
+      CommandVerdict verdict = CommandVerdict::kAccept;
+      if (lane.OfferRealtime(Plain(candidate), &verdict)) ++on_time;
+      p.LogVerdict(i, candidate, verdict);
+    }
+    if (on_time == n) break;
+    const std::int64_t left_ns = window_end_ns - dds::SteadyClockNs();
+    if (left_ns <= 0) break;
+    waiter.Wait(std::chrono::nanoseconds(left_ns));
+  }
+  const std::int64_t now_ns = dds::SteadyClockNs();
+  for (std::size_t i = 0; i < n; ++i) {
+    JointLane& lane = p.lanes_[i];
+    const dds::EndpointCounters& c = p.command_readers_[i]->counters();
+    const bool liveliness_lost = c.not_alive_writers.load() > 0 && c.alive_writers.load() == 0;
+    LogTransition(p, lane, lane.CloseWindow(now_ns, liveliness_lost), k, now_ns, liveliness_lost);
+  }
+}
+
+// --interface ros2. A ROS 2 effort command answers no sequence number: the
+// one taken in cycle k is applied in cycle k (GateCommand::answers_sequence
+// = k), through each lane's gate (torque limit, safe state, re-arm). In a
+// cycle that published a JointState the joint waits (until `window_end_ns`)
+// for a command received after that state was written, and applies the
+// newest one it has then (a command from before the state is counted in
+// RosCommandCounters::before_state); a cycle with no new command is missing.
+// Between published states (--ros-rate-hz below the servo rate) it takes a
+// new command without waiting and holds the last one otherwise: nothing is
+// missing there.
+void RosAnswerWindow(JointProcess& p, dds::Waiter& waiter, std::uint64_t k,
+                     std::int64_t window_end_ns) {
+  const bool state_cycle = k % p.ros_decimation_ == 0;
+  RosEffortCommand& c = p.ros_taken_;
+  bool taken = false;
+  while (true) {
+    if (p.ros_box_.Take(c)) {
+      taken = true;
+      if (!state_cycle || c.received_ns >= p.published_ns_) break;
+    }
+    if (!state_cycle) break;
+    const std::int64_t left_ns = window_end_ns - dds::SteadyClockNs();
+    if (left_ns <= 0) break;
+    waiter.Wait(std::chrono::nanoseconds(left_ns));
+  }
+  if (taken) {
+    if (c.verdict != RosCommandVerdict::kAccept) {
+      for (JointLane& lane : p.lanes_) lane.Reject();
+    } else {
+      if (state_cycle && c.received_ns < p.published_ns_) ++p.ros_before_state_;
+      for (std::size_t i = 0; i < p.lanes_.size(); ++i) {
+        JointLane& lane = p.lanes_[i];
+        CommandVerdict verdict = CommandVerdict::kAccept;
+        lane.OfferRealtime({lane.lane_id(), k, c.effort_nm[i]}, &verdict);
+        if (verdict != CommandVerdict::kAccept && lane.gate().counters().rejected <= 10) {
+          p.log_->warn("lane {}: ROS 2 effort {} rejected ({})", lane.lane(), c.effort_nm[i],
+                       CommandVerdictName(verdict));
+        }
+      }
+    }
+  }
+  if (!state_cycle && !taken) return;  // holds the last command
+  const std::int64_t now_ns = dds::SteadyClockNs();
+  const dds::EndpointCounters& counters = p.ros_command_reader_->counters();
+  const bool liveliness_lost =
+      counters.not_alive_writers.load() > 0 && counters.alive_writers.load() == 0;
+  for (JointLane& lane : p.lanes_) {
+    LogTransition(p, lane, lane.CloseWindow(now_ns, liveliness_lost), k, now_ns, liveliness_lost);
+  }
+}
+
 void RunRealtime(JointProcess& p, dds::Waiter& waiter, dds::ShutdownSignal& shutdown) {
   const JointNodeOptions& o = p.options_;
   JointRunSummary& summary = p.summary_;
-  const std::size_t n = p.lanes_.size();
   const std::int64_t period_ns =
       static_cast<std::int64_t>(std::llround(o.scenario.servo_period_s * 1e9));
   const std::int64_t window_ns = static_cast<std::int64_t>(
@@ -373,40 +532,10 @@ void RunRealtime(JointProcess& p, dds::Waiter& waiter, dds::ShutdownSignal& shut
     }
 
     p.PublishAll();
-
-    // Wait (bounded by the window) for every lane's answer to this state.
-    std::size_t on_time = 0;
-    while (true) {
-      for (std::size_t i = 0; i < n; ++i) {
-        JointLane& lane = p.lanes_[i];
-        if (lane.answered_on_time()) continue;
-        TorqueCommand candidate;
-        if (!p.command_readers_[i]->latest().Take(candidate)) continue;
-        CommandVerdict verdict = CommandVerdict::kAccept;
-        if (lane.OfferRealtime(Plain(candidate), &verdict)) ++on_time;
-        p.LogVerdict(i, candidate, verdict);
-      }
-      if (on_time == n) break;
-      const std::int64_t left_ns = tick_ns + window_ns - dds::SteadyClockNs();
-      if (left_ns <= 0) break;
-      waiter.Wait(std::chrono::nanoseconds(left_ns));
-    }
-    const std::int64_t now_ns = dds::SteadyClockNs();
-    for (std::size_t i = 0; i < n; ++i) {
-      JointLane& lane = p.lanes_[i];
-      const dds::EndpointCounters& c = p.command_readers_[i]->counters();
-      const bool liveliness_lost = c.not_alive_writers.load() > 0 && c.alive_writers.load() == 0;
-      const SafetyTransition transition = lane.CloseWindow(now_ns, liveliness_lost);
-      if (transition == SafetyTransition::kEnteredSafeState) {
-        p.log_->error(
-            "lane {}: SAFE STATE at cycle {}: no valid command for {:.1f} ms{}; applying zero "
-            "torque until {} consecutive fresh commands arrive",
-            lane.lane(), k, static_cast<double>(now_ns - lane.gate().last_valid_ns()) * 1e-6,
-            liveliness_lost ? " (controller liveliness lost)" : "", o.safety.rearm_after_commands);
-      } else if (transition == SafetyTransition::kArmed) {
-        p.log_->warn("lane {}: armed at cycle {} after {} fresh commands", lane.lane(), k,
-                     lane.gate().fresh_streak());
-      }
+    if (p.ros_command_reader_) {
+      RosAnswerWindow(p, waiter, k, tick_ns + window_ns);
+    } else {
+      NativeAnswerWindow(p, waiter, k, tick_ns + window_ns);
     }
     p.StepAll();
   }
@@ -438,16 +567,50 @@ JointLaneCounters JointRunSummary::Total() const {
   return t;
 }
 
+namespace {
+
+std::string RosJointNames(const JointNodeOptions& o) {
+  const std::vector<std::string>& names = o.ros.joint_names.empty() ? o.lanes : o.ros.joint_names;
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+  return all;
+}
+
+// --interface ros2: what the loop needs before anything is created.
+void ValidateRos2(const JointNodeOptions& o) {
+  if (o.mode != TimingMode::kRealtime) {
+    throw core::ConfigError(
+        "--interface ros2 runs in real time only (--mode realtime): ROS 2 effort commands carry "
+        "no sequence number for a lockstep joint to wait for");
+  }
+  if (RosMirrorDecimation(o.scenario.servo_period_s, o.ros.rate_hz) == 0) {
+    throw core::ConfigError(
+        "--ros-rate-hz 0: with --interface ros2 the joint states are the "
+        "interface; give a rate > 0");
+  }
+  if (o.lanes.size() > kMaxRosJoints) {
+    throw core::ConfigError("--interface ros2 takes at most " + std::to_string(kMaxRosJoints) +
+                            " joints per process, not " + std::to_string(o.lanes.size()));
+  }
+  if (o.ros.topic.empty() || o.ros_robot.command_topic.empty()) {
+    throw core::ConfigError("--ros-topic and --ros-command-topic must not be empty");
+  }
+}
+
+}  // namespace
+
 JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSignal& shutdown,
                              std::shared_ptr<spdlog::logger> log) {
   options.scenario.Validate();
   options.safety.Validate();
   if (options.lanes.empty()) throw core::ConfigError("a joint process needs at least one lane");
+  const bool ros2 = options.interface == JointInterface::kRos2;
+  if (ros2) ValidateRos2(options);
   dds::Participant participant(  // outlives every endpoint of `p`
       {options.domain_id, options.qos.participant_profile, "", options.drop_data_percent}, log);
   JointProcess p(options, log);
   const std::string name = p.name();
-  for (const std::string& lane : options.lanes) {
+  for (const std::string& lane : ros2 ? std::vector<std::string>{} : options.lanes) {
     const dds::LaneTopics topics = dds::LaneTopicsFor(lane, options.topic_suffix);
     p.state_writers_.push_back(std::make_unique<dds::Writer<JointStatePubSubType>>(
         participant, topics.joint_state, dds::WriterOptions{options.qos.writer_profile, {}}));
@@ -458,11 +621,26 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
         options.mode == TimingMode::kLockstep ? RosStampClock::kSimulated : RosStampClock::kSystem;
     p.ros_mirror_ = std::make_unique<RosJointStatesMirror>(
         participant, ros, options.scenario.servo_period_s, options.lanes);
-    log->info("{}: ROS 2 mirror on {} at {} Hz", name, p.ros_mirror_->topic(), options.ros.rate_hz);
+    p.ros_decimation_ = RosMirrorDecimation(options.scenario.servo_period_s, options.ros.rate_hz);
+    log->info("{}: ROS 2 {} on {} at {} Hz", name, ros2 ? "joint states" : "mirror",
+              p.ros_mirror_->topic(), options.ros.rate_hz);
   }
   if (options.mode == TimingMode::kLockstep) p.lockstep_ = std::make_unique<LockstepDriver>(p);
   LockstepDriver* lockstep = p.lockstep_.get();
-  for (std::size_t i = 0; i < options.lanes.size(); ++i) {
+  if (ros2) {
+    dds::ReaderOptions ro;
+    ro.profile = options.ros_robot.reader_profile;
+    ro.mode = dds::ReceiveMode::kCallback;
+    JointProcess* process = &p;
+    ro.on_sample_info = [process](const void* sample, const eprosima::fastdds::dds::SampleInfo& i) {
+      process->OnRosCommand(*static_cast<const RosCommandMessage*>(sample), i);
+    };
+    p.ros_command_reader_ = std::make_unique<dds::Reader<RosCommandPubSubType>>(
+        participant, options.ros_robot.command_topic, ro);
+    log->info("{}: ROS 2 effort commands from {} (joints in lane order: {})", name,
+              options.ros_robot.command_topic, RosJointNames(options));
+  }
+  for (std::size_t i = 0; i < (ros2 ? 0 : options.lanes.size()); ++i) {
     const dds::LaneTopics topics = dds::LaneTopicsFor(options.lanes[i], options.topic_suffix);
     dds::ReaderOptions reader_options;
     reader_options.profile = options.qos.reader_profile;
@@ -480,6 +658,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   }
   dds::Waiter waiter;  // declared after `p`: goes before the readers it waits on
   for (auto& reader : p.command_readers_) waiter.AttachReader(*reader);
+  if (p.ros_command_reader_) waiter.AttachReader(*p.ros_command_reader_);
 
   log->info(
       "{}: joint up on domain {} ({} mode, {} cycles of {} ms), waiting for {} state "
@@ -488,7 +667,29 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
       options.scenario.servo_period_s * 1e3, options.state_readers);
   const auto startup_deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(options.startup_timeout_s);
-  while (true) {
+  while (ros2) {
+    if (p.ros_command_reader_->counters().incompatible_qos.load() > 0) {
+      throw dds::DdsError(name +
+                          ": a ROS 2 command writer has incompatible QoS (see the error "
+                          "above); not starting");
+    }
+    const int readers = p.ros_mirror_->MatchedReaders();
+    const int writers = p.ros_command_reader_->MatchedWriters();
+    if (readers >= std::max(options.state_readers, options.ros.readers) && writers >= 1) break;
+    if (shutdown.requested()) {
+      p.summary_.stop_reason = "shutdown requested before start";
+      return p.summary_;
+    }
+    if (std::chrono::steady_clock::now() > startup_deadline) {
+      throw dds::DdsError(name + ": no ROS 2 controller matched within " +
+                          std::to_string(options.startup_timeout_s) + " s (" +
+                          std::to_string(readers) + " reader(s) of " + p.ros_mirror_->topic() +
+                          ", " + std::to_string(writers) + " writer(s) of " +
+                          options.ros_robot.command_topic + ")");
+    }
+    shutdown.WaitFor(std::chrono::milliseconds(20), std::chrono::milliseconds(5));
+  }
+  while (!ros2) {
     std::size_t waiting_for = p.lanes_.size();  // the first lane not matched yet
     for (std::size_t i = 0; i < p.lanes_.size() && waiting_for == p.lanes_.size(); ++i) {
       if (p.state_writers_[i]->MatchedReaders() < options.state_readers ||
@@ -539,6 +740,15 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   for (auto& writer : p.state_writers_) {
     writer->entity().wait_for_acknowledgments(
         eprosima::fastrtps::Duration_t(static_cast<long double>(options.drain_timeout_s)));
+  }
+  if (ros2) {
+    s.ros_commands = p.RosCounters();
+    const RosCommandCounters& r = s.ros_commands;
+    log->info(
+        "ros2: effort commands received {}, accepted {}, rejected {} (wrong size {}, not finite "
+        "{}, too old {}), applied before their state {}",
+        r.received, r.accepted, r.rejected(), r.wrong_size, r.not_finite, r.too_old,
+        r.before_state);
   }
   const dds::InjectedLoss loss = participant.injected_loss();
   s.transport_data_messages = loss.data_messages;

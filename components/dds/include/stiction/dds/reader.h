@@ -47,6 +47,12 @@ struct ReaderOptions {
   /// kCallback mode: called for each valid sample, in order, on the delivery
   /// thread, with the SourceId() of the writer that sent it.
   std::function<void(const void* sample, std::uint64_t source_id)> on_sample;
+  /// kCallback mode, instead of on_sample: called with the sample and its
+  /// SampleInfo (source timestamp, writer); after each batch the reader's
+  /// data_condition() triggers, so a Waiter wakes once the callback has
+  /// stored what it needs (a loop that polls its own box).
+  std::function<void(const void* sample, const eprosima::fastdds::dds::SampleInfo& info)>
+      on_sample_info;
 };
 
 /// A 64-bit identity of the writer that sent a sample (FNV-1a of its
@@ -76,6 +82,12 @@ class LatestSampleListener : public ReaderStatusListener {
     while (reader->take_next_sample(&sample, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
+        if (on_sample_info_) {
+          on_sample_info_(&sample, info);
+          counters_.samples_received.fetch_add(1);
+          got_any = true;
+          continue;
+        }
         if (on_sample_) {
           on_sample_(&sample, SourceId(info));
           counters_.samples_received.fetch_add(1);
@@ -95,11 +107,17 @@ class LatestSampleListener : public ReaderStatusListener {
   void set_on_sample(std::function<void(const void*, std::uint64_t)> f) {
     on_sample_ = std::move(f);
   }
+  void set_on_sample_info(
+      std::function<void(const void*, const eprosima::fastdds::dds::SampleInfo&)> f) {
+    on_sample_info_ = std::move(f);
+  }
+  bool signals() const noexcept { return static_cast<bool>(on_sample_info_); }
   eprosima::fastdds::dds::GuardCondition& new_sample_condition() noexcept { return new_sample_; }
 
  private:
   LatestBox<Sample> box_;
   std::function<void(const void*, std::uint64_t)> on_sample_;  // kCallback mode
+  std::function<void(const void*, const eprosima::fastdds::dds::SampleInfo&)> on_sample_info_;
   eprosima::fastdds::dds::GuardCondition new_sample_;
 };
 
@@ -118,7 +136,10 @@ class Reader {
       : participant_(participant),
         mode_(options.mode),
         listener_(topic_name, participant.logger(), std::move(options.on_event)) {
-    if (mode_ == ReceiveMode::kCallback) listener_.set_on_sample(std::move(options.on_sample));
+    if (mode_ == ReceiveMode::kCallback) {
+      listener_.set_on_sample(std::move(options.on_sample));
+      listener_.set_on_sample_info(std::move(options.on_sample_info));
+    }
     namespace fdds = eprosima::fastdds::dds;
     fdds::Topic& topic = participant_.AcquireTopic(topic_name, fdds::TypeSupport(new PubSubType()));
     topic_ = &topic;
@@ -186,10 +207,11 @@ class Reader {
 
   /// The condition that becomes true when there is something to receive:
   /// the DataReader's StatusCondition (data available) in kPoll mode, the
-  /// listener's GuardCondition (box updated) in kLatestBox mode. Attach it to
+  /// listener's GuardCondition (box updated) in kLatestBox mode and in
+  /// kCallback mode with on_sample_info (after the callback). Attach it to
   /// a Waiter.
   eprosima::fastdds::dds::Condition& data_condition() noexcept {
-    if (mode_ == ReceiveMode::kLatestBox) {
+    if (mode_ == ReceiveMode::kLatestBox || listener_.signals()) {
       return listener_.new_sample_condition();
     }
     return reader_->get_statuscondition();

@@ -68,6 +68,12 @@ class CommandGate {
   /// breaks the run of on-time commands. Nothing is applied either way.
   CommandVerdict Screen(const GateCommand& cmd, std::uint64_t current_sequence);
 
+  /// A command refused before Check() could see it (its wire form was bad:
+  /// a ROS 2 effort array of the wrong size, non-finite, or too old): counted
+  /// and flagged as a rejection, and it breaks the run of on-time commands,
+  /// as a rejection by Screen() does.
+  void Reject();
+
   /// Holds the torque of an accepted command (zero-order hold) and counts it.
   void Apply(const GateCommand& cmd);
 

@@ -54,6 +54,10 @@ class JointLane {
   /// rejected one is counted and flagged, never applied).
   CommandVerdict Screen(const GateCommand& cmd) { return gate_.Screen(cmd, sequence_); }
 
+  /// A command the gate never saw, refused for its wire form (see
+  /// CommandGate::Reject()).
+  void Reject() { gate_.Reject(); }
+
   /// Lockstep: screens `cmd`; an accepted answer to the current state is
   /// held for the next Step() (true), an accepted older one is counted late
   /// and dropped (false), anything else is not applied (false).

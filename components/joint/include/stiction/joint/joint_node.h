@@ -12,6 +12,7 @@
 #include "stiction/dds/lane_topics.h"
 #include "stiction/dds/shutdown_signal.h"
 #include "stiction/joint/joint_lane.h"
+#include "stiction/joint/ros_effort_command.h"
 #include "stiction/joint/ros_joint_states.h"
 
 namespace stiction::joint {
@@ -26,6 +27,25 @@ enum class TimingMode {
   kRealtime,
 };
 const char* TimingModeName(TimingMode mode);
+
+/// Which topics the joint process speaks.
+enum class JointInterface {
+  /// stiction's own: per lane a fixed-size JointState out and a
+  /// TorqueCommand (answering a state's sequence number) in.
+  kStiction,
+  /// A ros2_control robot's: every lane in one sensor_msgs/JointState
+  /// (RosJointStatesMirror, at the servo rate or --ros-rate-hz, stamped with
+  /// the system clock) out, std_msgs/Float64MultiArray efforts (one per
+  /// lane, in lane order) in. Real time only.
+  kRos2,
+};
+
+/// `stiction joint --interface ros2`: the effort command side (the joint
+/// state side is JointNodeOptions::ros).
+struct RosRobotOptions {
+  std::string command_topic{"rt/effort_controller/commands"};
+  std::string reader_profile;  // a loaded <data_reader> profile; empty: defaults
+};
 
 struct JointNodeOptions {
   core::ScenarioParams scenario;  // joints, load, drift, seed, servo period, duration
@@ -66,6 +86,11 @@ struct JointNodeOptions {
   double overload_late_fraction{0.5};
   int overload_window_periods{1000};
   dds::StallInjection inject_stall;  // the loop thread stalls once
+  /// kRos2: no stiction topics; `ros` is the joint-state side (its rate
+  /// must be > 0; the joint starts once state_readers of its readers and a
+  /// command writer matched), `ros_robot` the command side.
+  JointInterface interface { JointInterface::kStiction };
+  RosRobotOptions ros_robot;
 };
 
 /// One lane's part of a run.
@@ -103,6 +128,9 @@ struct JointRunSummary {
   bool overloaded{false};             // stopped: could not keep the period
   bool completed{false};              // ran the whole duration
   std::string stop_reason;
+  /// kRos2: the effort commands received, by verdict (every lane's gate
+  /// also counts each refused one it took as a rejected command).
+  RosCommandCounters ros_commands;
 
   /// Every lane's counters summed (cycles: the largest).
   JointLaneCounters Total() const;
@@ -112,8 +140,8 @@ struct JointRunSummary {
 /// the scenario's duration has been simulated, or shutdown is requested.
 /// Every lane has its own topics, gate, safe state and re-arm: one lane's
 /// lost controller does not stop the others. Throws
-/// core::ConfigError / dds::DdsError before the loop starts; never throws
-/// from inside it.
+/// core::ConfigError / dds::DdsError before the loop starts (kRos2 with
+/// lockstep is a ConfigError); never throws from inside it.
 JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSignal& shutdown,
                              std::shared_ptr<spdlog::logger> log);
 
