@@ -32,6 +32,7 @@ constexpr double kDurationS = 5.0;
 constexpr double kSteadyFromS = 1.0;  // past the arming and the start transient
 
 const std::string kPaper = kConfig + "/scenarios/paper.yaml";
+const std::string kLanes = "pd,srwnn";  // paper.yaml's PD law alone and the default SRWNN
 
 // max |θd − θm| of a joint's --record CSV over t − t0 >= kSteadyFromS, with
 // paper.yaml's θd(t − t0) = 0.05 sin(2π(t − t0)/6) rad. t0: the time the
@@ -66,18 +67,18 @@ double PeakErrorFromRecord(const fs::path& csv, bool from_first_command) {
 
 class Ros2Joint : public NodeTest {};
 
-TEST_F(Ros2Joint, DrivenByRos2ControlTracksWithinNativeRealtimeLoop) {
+TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
   STICTION_REQUIRE_REALTIME_HOST();
   const std::string duration = std::to_string(kDurationS);
   const std::string domain = std::to_string(domain_);
   // The native real-time loop (stiction's own topics) ...
   const fs::path native_dir = dir_ / "native";
   Start("joint-native",
-        {"joint", "--config", kPaper, "--lane", "pd", "--mode", "realtime", "--duration", duration,
-         "--record", native_dir.string(), "--stats", (dir_ / "native_stats.json").string(),
-         "--domain", domain, "--topic-suffix", suffix_});
+        {"joint", "--config", kPaper, "--lanes", kLanes, "--mode", "realtime", "--duration",
+         duration, "--record", native_dir.string(), "--stats",
+         (dir_ / "native_stats.json").string(), "--domain", domain, "--topic-suffix", suffix_});
   Start("control-native",
-        {"control", "--config", kPaper, "--lane", "pd", "--mode", "realtime", "--duration",
+        {"control", "--config", kPaper, "--lanes", kLanes, "--mode", "realtime", "--duration",
          duration, "--idle-exit", "3", "--domain", domain, "--topic-suffix", suffix_});
   auto status = WaitAll(std::chrono::seconds(40));
   ASSERT_EQ(status["joint-native"], 0) << Log("joint-native");
@@ -87,10 +88,10 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksWithinNativeRealtimeLoop) {
   const std::string ros_domain = std::to_string(domain_ + 1);
   const fs::path ros_dir = dir_ / "ros2";
   const fs::path stats = dir_ / "ros2_stats.json";
-  Start("joint-ros2",
-        {"joint", "--interface", "ros2", "--config", kPaper, "--lane", "pd", "--duration", duration,
-         "--record", ros_dir.string(), "--stats", stats.string(), "--domain", ros_domain});
-  Start("control-ros2", {"control", "--interface", "ros2", "--config", kPaper, "--lane", "pd",
+  Start("joint-ros2", {"joint", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
+                       "--duration", duration, "--record", ros_dir.string(), "--stats",
+                       stats.string(), "--domain", ros_domain});
+  Start("control-ros2", {"control", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
                          "--duration", duration, "--idle-exit", "3", "--domain", ros_domain});
   status = WaitAll(std::chrono::seconds(40));
   ASSERT_EQ(status["joint-ros2"], 0) << Log("joint-ros2");
@@ -102,23 +103,41 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksWithinNativeRealtimeLoop) {
   EXPECT_EQ(j.at("cycles"), 5000);
   EXPECT_EQ(j.at("ros_commands").at("rejected"), 0);
   EXPECT_EQ(j.at("rejected_commands"), 0);
-  EXPECT_GT(j.at("applied_commands").get<std::uint64_t>(), 2500u) << "the loop ran";
+  EXPECT_GT(j.at("applied_commands").get<std::uint64_t>(), 2 * 2500u) << "the loop ran";
   EXPECT_NE(Log("control-ros2").find("peak error"), std::string::npos) << Log("control-ros2");
 
-  const double native_peak = PeakErrorFromRecord(native_dir / "pd.joint_state.csv", false);
-  const double ros_peak = PeakErrorFromRecord(ros_dir / "pd.joint_state.csv", true);
   const nlohmann::json n = nlohmann::json::parse(std::ifstream(dir_ / "native_stats.json"));
-  std::printf(
-      "[ measured ] paper.yaml pd, %.0f s real time: native loop peak error %.4e rad (late %llu, "
-      "missing %llu of %llu), ROS 2 interface loop %.4e rad (%.2fx; applied before their state "
-      "%llu, missing %llu of %llu)\n",
-      kDurationS, native_peak, n.at("late_commands").get<unsigned long long>(),
-      n.at("missing_commands").get<unsigned long long>(), n.at("cycles").get<unsigned long long>(),
-      ros_peak, ros_peak / native_peak,
-      j.at("ros_commands").at("before_state").get<unsigned long long>(),
-      j.at("missing_commands").get<unsigned long long>(), j.at("cycles").get<unsigned long long>());
-  EXPECT_GT(native_peak, 0.0);
-  EXPECT_LT(ros_peak, 1.5 * native_peak);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const nlohmann::json& native_lane = n.at("lanes").at(i);
+    const nlohmann::json& ros_lane = j.at("lanes").at(i);
+    const std::string lane = native_lane.at("lane");
+    SCOPED_TRACE(lane);
+    ASSERT_EQ(ros_lane.at("lane"), lane);
+    const double native_peak = PeakErrorFromRecord(native_dir / (lane + ".joint_state.csv"), false);
+    const double ros_peak = PeakErrorFromRecord(ros_dir / (lane + ".joint_state.csv"), true);
+    std::printf(
+        "[ measured ] paper.yaml %s, %.0f s real time: native loop peak error %.4e rad (late "
+        "%llu, missing %llu of %llu, late wake-ups %llu), ROS 2 interface loop %.4e rad (%.2fx; "
+        "missing %llu of %llu, applied before their state %llu, late wake-ups %llu)\n",
+        lane.c_str(), kDurationS, native_peak,
+        native_lane.at("late_commands").get<unsigned long long>(),
+        native_lane.at("missing_commands").get<unsigned long long>(),
+        native_lane.at("cycles").get<unsigned long long>(),
+        n.at("late_cycles").get<unsigned long long>(), ros_peak, ros_peak / native_peak,
+        ros_lane.at("missing_commands").get<unsigned long long>(),
+        ros_lane.at("cycles").get<unsigned long long>(),
+        j.at("ros_commands").at("before_state").get<unsigned long long>(),
+        j.at("late_cycles").get<unsigned long long>());
+    EXPECT_GT(native_peak, 0.0);
+    // The pd lane must hold 1.5x. The srwnn lane is measured, not held: on
+    // this shared 2-core host the ROS 2 loop misses ~10 % of its commands
+    // (its types have sequences: no data-sharing, a transport hand-off in
+    // both processes per message, so more late wake-ups), and srwnn.yaml's
+    // PD part (the paper's kv, at the discrete stability edge) then chatters
+    // in bursts: 1.1x in one run, 17-22x in others (README, "Stand in for a
+    // ros2_control robot").
+    if (lane == "pd") EXPECT_LT(ros_peak, 1.5 * native_peak);
+  }
 }
 
 // A ROS 2 controller this test plays: it answers each JointState with the
@@ -268,7 +287,7 @@ TEST_F(Ros2Joint, RefusesLockstepWithOneLineError) {
   const int status = RunCommand({"joint", "--interface", "ros2", "--mode", "lockstep", "--config",
                                  kPaper, "--lane", "pd", "--domain", std::to_string(domain_)},
                                 "joint", std::chrono::seconds(20));
-  EXPECT_NE(status, 0);
+  EXPECT_EQ(status, 2) << "bad configuration";
   EXPECT_NE(Log("joint").find("--interface ros2 runs in real time only"), std::string::npos)
       << Log("joint");
 }

@@ -280,6 +280,11 @@ template <typename State>
 void ApplyRos2JointDefaults(State& st, const core::ScenarioParams& scenario) {
   if (st.mode_option->count() == 0) st.mode = "realtime";
   if (st.ros_rate_option->count() == 0) st.ros.rate_hz = 1.0 / scenario.servo_period_s;
+  if (st.ros.rate_hz == 0.0) {
+    throw core::ConfigError(
+        "--ros-rate-hz 0: with --interface ros2 the joint states are the interface; give a rate "
+        "> 0");
+  }
   if (st.ros_qos_option->count() == 0) st.ros_qos_file = DefaultConfigDir() + "/qos/ros2_robot.xml";
   if (st.ros_profile_option->count() == 0) st.ros_profile = "ros2_robot";
   if (!st.node.topic_suffix.empty()) {
