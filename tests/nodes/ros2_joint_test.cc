@@ -65,7 +65,15 @@ double PeakErrorFromRecord(const fs::path& csv, bool from_first_command) {
   return peak;
 }
 
-class Ros2Joint : public NodeTest {};
+class Ros2Joint : public NodeTest {
+ protected:
+  // As the other real-time node tests: SCHED_FIFO 50 as root, so that both
+  // loops run above the rest of a shared machine, the same for each.
+  void StartRealtime(const std::string& name, std::vector<std::string> args) {
+    if (geteuid() == 0) args.insert(args.end(), {"--rt-priority", "50"});
+    Start(name, args);
+  }
+};
 
 TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
   STICTION_REQUIRE_REALTIME_HOST();
@@ -73,13 +81,14 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
   const std::string domain = std::to_string(domain_);
   // The native real-time loop (stiction's own topics) ...
   const fs::path native_dir = dir_ / "native";
-  Start("joint-native",
-        {"joint", "--config", kPaper, "--lanes", kLanes, "--mode", "realtime", "--duration",
-         duration, "--record", native_dir.string(), "--stats",
-         (dir_ / "native_stats.json").string(), "--domain", domain, "--topic-suffix", suffix_});
-  Start("control-native",
-        {"control", "--config", kPaper, "--lanes", kLanes, "--mode", "realtime", "--duration",
-         duration, "--idle-exit", "3", "--domain", domain, "--topic-suffix", suffix_});
+  StartRealtime(
+      "joint-native",
+      {"joint", "--config", kPaper, "--lanes", kLanes, "--mode", "realtime", "--duration", duration,
+       "--record", native_dir.string(), "--stats", (dir_ / "native_stats.json").string(),
+       "--domain", domain, "--topic-suffix", suffix_});
+  StartRealtime("control-native", {"control", "--config", kPaper, "--lanes", kLanes, "--mode",
+                                   "realtime", "--duration", duration, "--idle-exit", "3",
+                                   "--domain", domain, "--topic-suffix", suffix_});
   auto status = WaitAll(std::chrono::seconds(40));
   ASSERT_EQ(status["joint-native"], 0) << Log("joint-native");
   ASSERT_EQ(status["control-native"], 0) << Log("control-native");
@@ -88,11 +97,12 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
   const std::string ros_domain = std::to_string(domain_ + 1);
   const fs::path ros_dir = dir_ / "ros2";
   const fs::path stats = dir_ / "ros2_stats.json";
-  Start("joint-ros2", {"joint", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
-                       "--duration", duration, "--record", ros_dir.string(), "--stats",
-                       stats.string(), "--domain", ros_domain});
-  Start("control-ros2", {"control", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
-                         "--duration", duration, "--idle-exit", "3", "--domain", ros_domain});
+  StartRealtime("joint-ros2", {"joint", "--interface", "ros2", "--config", kPaper, "--lanes",
+                               kLanes, "--duration", duration, "--record", ros_dir.string(),
+                               "--stats", stats.string(), "--domain", ros_domain});
+  StartRealtime("control-ros2",
+                {"control", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
+                 "--duration", duration, "--idle-exit", "3", "--domain", ros_domain});
   status = WaitAll(std::chrono::seconds(40));
   ASSERT_EQ(status["joint-ros2"], 0) << Log("joint-ros2");
   ASSERT_EQ(status["control-ros2"], 0) << Log("control-ros2");
@@ -129,13 +139,10 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
         j.at("ros_commands").at("before_state").get<unsigned long long>(),
         j.at("late_cycles").get<unsigned long long>());
     EXPECT_GT(native_peak, 0.0);
-    // The pd lane must hold 1.5x. The srwnn lane is measured, not held: on
-    // this shared 2-core host the ROS 2 loop misses ~10 % of its commands
-    // (its types have sequences: no data-sharing, a transport hand-off in
-    // both processes per message, so more late wake-ups), and srwnn.yaml's
-    // PD part (the paper's kv, at the discrete stability edge) then chatters
-    // in bursts: 1.1x in one run, 17-22x in others (README, "Stand in for a
-    // ros2_control robot").
+    // The pd lane must hold 1.5x. The srwnn lane is measured, not held: its
+    // error is 20x smaller, and a bad spell of this shared host (a 20 ms
+    // stall, a safe-state entry) moves it by up to 3x (0.90x-2.97x in three
+    // runs; README, "Stand in for a ros2_control robot").
     if (lane == "pd") EXPECT_LT(ros_peak, 1.5 * native_peak);
   }
 }
