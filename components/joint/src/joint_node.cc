@@ -183,16 +183,17 @@ class JointProcess {
   std::vector<std::unique_ptr<dds::Reader<TorqueCommandPubSubType>>> command_readers_;
   JointRunSummary summary_;
   std::int64_t published_ns_{0};  // steady time of the last PublishAll()
-  // --interface ros2: the effort command reader (it goes before the box its
-  // listener fills), what the loop took last, and the counters.
+  // --interface ros2: the box the effort listener fills, what the loop took
+  // last, the counters, and the reader (last: it goes first, before anything
+  // its listener touches).
   dds::LatestBox<RosEffortCommand> ros_box_;
   RosEffortCommand ros_taken_;
-  std::unique_ptr<dds::Reader<RosCommandPubSubType>> ros_command_reader_;
   std::uint64_t ros_decimation_{1};
   std::atomic<std::uint64_t> ros_received_{0};
   std::array<std::atomic<std::uint64_t>, 4> ros_by_verdict_{};  // by RosCommandVerdict
   std::array<std::atomic<bool>, 4> ros_logged_{};
   std::uint64_t ros_before_state_{0};  // the loop's own
+  std::unique_ptr<dds::Reader<RosCommandPubSubType>> ros_command_reader_;
 };
 
 // Lockstep, event-driven, every lane in step: the commands answering state k
