@@ -23,6 +23,7 @@ add_library(stiction_core
   src/srwnn.cc
   src/strict_yaml.cc
   src/trajectory.cc
+  src/unmodelled_friction.cc
   src/validate.cc
 )
 add_library(stiction::core ALIAS stiction_core)

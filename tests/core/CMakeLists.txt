@@ -20,6 +20,7 @@ endfunction()
 
 stiction_core_test(friction_test)
 stiction_core_test(joint_test)
+stiction_core_test(unmodelled_friction_test)
 stiction_core_test(trajectory_test)
 stiction_core_test(srwnn_test)
 stiction_core_test(config_test NEEDS_FIT)

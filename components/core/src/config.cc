@@ -18,9 +18,10 @@
 
 namespace stiction::core {
 
-FrictionParams ReadFriction(StrictMap map) {
-  FrictionParams p;
-  p.model = map.Choice("model", kFrictionModelNames);
+namespace {
+
+// The keys of `model` (already read into p.model); the caller finishes the map.
+void ReadFrictionKeys(StrictMap& map, FrictionParams& p) {
   p.coulomb_nm = map.Number("coulomb_nm");
   p.sigma2_nm_s_rad = map.Number("sigma2_nm_s_rad");
   if (p.model == FrictionModelType::kCoulombViscous) {
@@ -33,6 +34,30 @@ FrictionParams ReadFriction(StrictMap map) {
     p.sigma0_nm_rad = map.Number("sigma0_nm_rad");
     p.sigma1_nm_s_rad = map.Number("sigma1_nm_s_rad");
   }
+}
+
+// The simulated joint's friction beyond the model's keys
+// (unmodelled_friction.h), all optional, from the joint's `friction:` map.
+UnmodelledFrictionParams ReadUnmodelledFriction(StrictMap& map) {
+  UnmodelledFrictionParams u;
+  if (map.Has("negative_direction")) {
+    StrictMap n = map.PresentSection("negative_direction");
+    NegativeDirectionLevels levels;
+    levels.coulomb_nm = n.Number("coulomb_nm");
+    levels.static_nm = n.Number("static_nm");
+    levels.stribeck_velocity_rad_s = n.Number("stribeck_velocity_rad_s");
+    n.Finish();
+    u.negative_direction = levels;
+  }
+  return u;
+}
+
+}  // namespace
+
+FrictionParams ReadFriction(StrictMap map) {
+  FrictionParams p;
+  p.model = map.Choice("model", kFrictionModelNames);
+  ReadFrictionKeys(map, p);
   map.Finish();
   return p;
 }
@@ -55,7 +80,13 @@ JointParams ReadJoint(StrictMap map) {
   p.gravity_nm = map.Number("gravity_nm", 0.0);
   p.torque_limit_nm = map.Number("torque_limit_nm");
   p.integration_substeps = static_cast<int>(map.Integer("integration_substeps", 10));
-  p.friction = ReadFriction(map.Section("friction"));
+  {
+    StrictMap friction = map.Section("friction");
+    p.friction.model = friction.Choice("model", kFrictionModelNames);
+    ReadFrictionKeys(friction, p.friction);
+    p.unmodelled_friction = ReadUnmodelledFriction(friction);
+    friction.Finish();
+  }
   if (map.Has("encoder")) {
     p.encoder = ReadEncoder(map.PresentSection("encoder"));
   }

@@ -64,6 +64,7 @@ void JointParams::Validate(const std::string& prefix) const {
                               std::to_string(integration_substeps) + " must be in [1, 10000]");
   }
   friction.Validate(JoinKey(prefix, "friction"));
+  unmodelled_friction.Validate(JoinKey(prefix, "friction"), friction);
   encoder.Validate(JoinKey(prefix, "encoder"));
 }
 
@@ -80,7 +81,7 @@ JointPlant::JointPlant(const JointParams& joint, const LoadParams& load,
   }
   std::stable_sort(drift_.begin(), drift_.end(),
                    [](const DriftEvent& a, const DriftEvent& b) { return a.start_s < b.start_s; });
-  friction_ = MakeFrictionModel(joint_.friction);
+  friction_ = MakeJointFrictionModel(joint_.friction, joint_.unmodelled_friction);
   Reset();
 }
 
@@ -157,7 +158,9 @@ void JointPlant::Step(double commanded_torque_nm, double servo_period_s) {
   double theta = state_.position_rad;
   double v = state_.velocity_rad_s;
   JointServoPeriod(coefficients, load_now, applied, servo_period_s, joint_.integration_substeps,
-                   theta, v, [this](double a, double b, double velocity, double h_s) {
+                   theta, v, [this, &theta](double a, double b, double velocity, double h_s) {
+                     // θ at the start of the sub-step: JointServoPeriod updates it in place.
+                     friction_->set_position_rad(theta);
                      return friction_->SolveSubstep(a, b, velocity, h_s);
                    });
   const double load = LoadTorque(load_now, v);

@@ -56,9 +56,14 @@ class FrictionModel {
   /// experiments, observers) and returns the friction at the end [N·m].
   virtual double StepAtVelocity(double velocity_rad_s, double h_s) = 0;
 
+  /// The joint position at the start of the coming sub-step or step [rad],
+  /// for position-dependent friction (unmodelled_friction.h); the plant sets
+  /// it before every sub-step. The other models ignore it.
+  virtual void set_position_rad(double /*position_rad*/) {}
+
   /// Friction torque of the last sub-step [N·m].
   virtual double friction_nm() const = 0;
-  /// LuGre bristle deflection z [rad]; 0 for static models.
+  /// LuGre bristle deflection z [rad]; 0 for models without one.
   virtual double bristle_state_rad() const { return 0.0; }
   virtual void Reset() = 0;
 

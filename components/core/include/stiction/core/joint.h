@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "stiction/core/friction.h"
+#include "stiction/core/unmodelled_friction.h"
 
 namespace stiction::core {
 
@@ -64,6 +65,9 @@ struct JointParams {
   double torque_limit_nm{10.0};  // |τ| applied is limited to this
   int integration_substeps{10};  // plant sub-steps per servo period
   FrictionParams friction;
+  /// Simulated-joint friction beyond `friction`'s equations (the mismatch
+  /// joints); read from the same `friction:` section of a joint file.
+  UnmodelledFrictionParams unmodelled_friction;
   EncoderParams encoder;
   void Validate(const std::string& prefix = "") const;
 };

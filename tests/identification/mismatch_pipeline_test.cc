@@ -1,0 +1,143 @@
+// The identification pipeline on the mismatch joints of config/joints/
+// (issue 18; unmodelled_friction.h): excite → fit LuGre → model lane, next to
+// the pd and srwnn lanes, on a joint whose friction the fitted model cannot
+// represent. The fit must say, through its residual, that the model is worse
+// than on the nominal joint; every lane must stay stable. Nothing is asserted
+// about which lane wins (README, "Joints the fitted model cannot represent").
+#include <gtest/gtest.h>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stiction/cli/identify_commands.h"
+#include "stiction/cli/subcommand.h"
+#include "stiction/core/compensator.h"
+#include "stiction/core/config.h"
+#include "stiction/core/model_compensator.h"
+#include "stiction/core/scenario.h"
+
+namespace stiction::cli {
+namespace {
+
+const std::string kConfig = STICTION_CONFIG_DIR;
+
+// Residual RMS of each fit stage, by stage name, as the fitted file reports it.
+using StageResiduals = std::map<std::string, double>;
+
+class MismatchPipeline : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                     ("stiction_mismatch_test_" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*dir_);
+    nominal_ = new StageResiduals(ExciteAndFit("nominal"));
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+    delete nominal_;
+  }
+  static spdlog::logger& Log() {
+    static spdlog::logger logger("test", std::make_shared<spdlog::sinks::null_sink_mt>());
+    return logger;
+  }
+  static std::string Dir(const std::string& joint) { return (*dir_ / joint).string(); }
+  static std::string JointFile(const std::string& joint) {
+    return kConfig + "/joints/" + joint + ".yaml";
+  }
+
+  // excite (sweep, presliding) and fit LuGre on config/joints/<joint>.yaml,
+  // as the README's commands do; returns the fitted file's stage residuals.
+  static StageResiduals ExciteAndFit(const std::string& joint) {
+    ExciteOptions excite;
+    excite.joint_file = JointFile(joint);
+    excite.out_dir = Dir(joint);
+    for (const char* experiment : {"velocity-sweep", "presliding"}) {
+      excite.experiment = experiment;
+      RunExcite(excite, Log());
+    }
+    FitCommandOptions fit;
+    fit.data_files = {Dir(joint) + "/velocity_sweep.csv", Dir(joint) + "/presliding.csv"};
+    fit.model = "lugre";
+    fit.out_file = Dir(joint) + "/fitted_lugre.yaml";
+    EXPECT_EQ(RunFit(fit, Log()), kExitOk) << joint;
+    StageResiduals residuals;
+    for (const YAML::Node& stage : YAML::LoadFile(fit.out_file)["fit"]["stages"]) {
+      residuals[stage["name"].as<std::string>()] = stage["residual_rms"].as<double>();
+    }
+    return residuals;
+  }
+
+  // The paper's trajectory on `joint` with `compensator`.
+  static core::LaneMetrics RunPaperLane(const std::string& joint,
+                                        const core::CompensatorParams& compensator) {
+    std::vector<core::LeftOutLane> left_out;
+    const core::ScenarioParams paper =
+        core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
+    core::LaneSpec lane = paper.lanes.front();
+    lane.name = "lane";
+    lane.compensator = compensator;
+    lane.compensator_file.clear();
+    lane.joint = core::LoadJointFile(JointFile(joint));
+    return core::RunLane(paper, lane).metrics;
+  }
+
+  // The whole check for one mismatch joint: the fit's residual grows by at
+  // least `min_ratio` in the stage the mismatch shows in, and the pd, model
+  // and srwnn lanes on the paper's trajectory stay stable.
+  static void CheckJoint(const std::string& joint, const std::string& stage, double min_ratio) {
+    const StageResiduals mismatch = ExciteAndFit(joint);
+    ASSERT_EQ(mismatch.size(), nominal_->size());
+    for (const auto& [name, rms] : mismatch) {
+      std::printf("%s: stage %s residual RMS %.4g (nominal %.4g, ratio %.3g)\n", joint.c_str(),
+                  name.c_str(), rms, nominal_->at(name), rms / nominal_->at(name));
+    }
+    ASSERT_TRUE(mismatch.count(stage)) << stage;
+    EXPECT_GT(mismatch.at(stage), min_ratio * nominal_->at(stage)) << joint << " stage " << stage;
+
+    const std::string compensator_file = Dir(joint) + "/model_lugre.yaml";
+    std::ofstream(compensator_file) << "type: model\n"
+                                       "feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"
+                                       "inertia_kg_m2: 0.02\n"
+                                       "observer: lugre\n"
+                                       "friction_file: fitted_lugre.yaml\n";
+    const std::map<std::string, core::CompensatorParams> lanes = {
+        {"pd", core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{})},
+        {"model", core::LoadCompensatorFile(compensator_file)},
+        {"srwnn", core::LoadCompensatorFile(kConfig + "/compensators/srwnn.yaml")},
+    };
+    for (const auto& [name, compensator] : lanes) {
+      const core::LaneMetrics m = RunPaperLane(joint, compensator);
+      std::printf("%s: lane %s peak error %.4g rad, peak torque %.4g N·m\n", joint.c_str(),
+                  name.c_str(), m.peak_error_rad, m.peak_torque_nm);
+      // Stable: finite, and the error stays below the trajectory's amplitude
+      // (0.05 rad) and the torque below the drive's limit.
+      EXPECT_TRUE(std::isfinite(m.peak_error_rad) && std::isfinite(m.rms_error_rad)) << name;
+      EXPECT_LT(m.peak_error_rad, 0.05) << name;
+      EXPECT_LT(m.peak_torque_nm, 10.0) << name;
+      EXPECT_EQ(m.saturated_cycles, 0u) << name;
+      EXPECT_EQ(m.rejected_inputs, 0u) << name;
+    }
+  }
+
+  static std::filesystem::path* dir_;
+  static StageResiduals* nominal_;
+};
+std::filesystem::path* MismatchPipeline::dir_ = nullptr;
+StageResiduals* MismatchPipeline::nominal_ = nullptr;
+
+TEST_F(MismatchPipeline, AsymmetricJointFitsWorseAndEveryLaneStaysStable) {
+  CheckJoint("asymmetric", "static", 2.0);
+}
+
+}  // namespace
+}  // namespace stiction::cli
