@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
@@ -124,6 +126,112 @@ TEST(AsymmetricFriction, BadLevelsNameTheFileAndField) {
                 .find("friction.negative_direction needs friction model lugre, not stribeck"),
             std::string::npos);
   EXPECT_EQ(JointFileError(std::string(kJointHead)), "");
+}
+
+// Friction [N·m] of the plant held near `velocity_rad_s` by a stiff velocity
+// loop, sampled every servo period with the position, after 1 s of settling.
+struct RippleSample {
+  double position_rad;
+  double friction_nm;
+};
+std::vector<RippleSample> FrictionAtConstantVelocity(const JointParams& joint,
+                                                     double velocity_rad_s, double duration_s) {
+  JointPlant plant(joint, LoadParams{}, {}, 1);
+  std::vector<RippleSample> samples;
+  const int steps = static_cast<int>(duration_s / kServoPeriodS);
+  for (int k = 0; k < steps; ++k) {
+    const JointState& s = plant.state();
+    // Feedforward of the friction last seen plus velocity feedback: |v − v_ref| stays small.
+    plant.Step(s.friction_nm + 20.0 * (velocity_rad_s - s.velocity_rad_s), kServoPeriodS);
+    if (k * kServoPeriodS >= 1.0) samples.push_back({s.position_rad, s.friction_nm});
+  }
+  return samples;
+}
+
+TEST(FrictionRipple, FrictionRepeatsWithTheMeshPeriodInPosition) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/ripple.yaml");
+  ASSERT_TRUE(joint.unmodelled_friction.ripple);
+  const FrictionRipple& ripple = *joint.unmodelled_friction.ripple;
+  const double velocity = 0.2;  // 40 vs: g(v) = Fc to 1e-16
+  const std::vector<RippleSample> samples = FrictionAtConstantVelocity(joint, velocity, 4.0);
+  ASSERT_GT(samples.size(), 2000u);
+  double max_error = 0.0;
+  double lowest = 1e9;
+  double highest = -1e9;
+  for (const RippleSample& s : samples) {
+    // Sliding: F = ρ(θ)·Fc + σ2·v, up to the bristles' lag behind ρ.
+    const double expected = ripple.Scale(s.position_rad) * 0.85 + 0.3 * velocity;
+    max_error = std::max(max_error, std::abs(s.friction_nm - expected));
+    lowest = std::min(lowest, s.friction_nm);
+    highest = std::max(highest, s.friction_nm);
+  }
+  EXPECT_LT(max_error, 0.02);
+  // Peak to peak about (max ρ − min ρ)·Fc: the ripple is really there.
+  EXPECT_GT(highest - lowest, 0.3 * 0.85);
+  // F over θ has its fundamental at the mesh period 2π/n: project F − mean
+  // on cos/sin of m·θ over the whole mesh periods covered, m = n, 2n, 1.5n.
+  const double n = ripple.mesh_order;
+  const double mesh_period_rad = 2.0 * M_PI / n;
+  const double span_rad =
+      std::floor((samples.back().position_rad - samples.front().position_rad) / mesh_period_rad) *
+      mesh_period_rad;
+  ASSERT_GE(span_rad, 2.0 * mesh_period_rad);
+  std::vector<RippleSample> whole;
+  double mean = 0.0;
+  for (const RippleSample& x : samples) {
+    if (x.position_rad - samples.front().position_rad >= span_rad) break;
+    whole.push_back(x);
+    mean += x.friction_nm;
+  }
+  mean /= static_cast<double>(whole.size());
+  const auto amplitude_at = [&](double m) {
+    double c = 0.0;
+    double s = 0.0;
+    for (const RippleSample& x : whole) {
+      c += (x.friction_nm - mean) * std::cos(m * x.position_rad);
+      s += (x.friction_nm - mean) * std::sin(m * x.position_rad);
+    }
+    return 2.0 * std::hypot(c, s) / static_cast<double>(whole.size());
+  };
+  EXPECT_NEAR(amplitude_at(n), 0.15 * 0.85, 0.01);
+  EXPECT_NEAR(amplitude_at(2.0 * n), 0.05 * 0.85, 0.01);
+  EXPECT_LT(amplitude_at(1.5 * n), 0.01);
+}
+
+TEST(FrictionRipple, BreakAwayLevelFollowsThePosition) {
+  JointParams joint = LoadJointFile(kConfig + "/joints/ripple.yaml");
+  const FrictionRipple ripple = *joint.unmodelled_friction.ripple;
+  // The plant starts at θ = 0, where ρ = 1 + 0.15 + 0.05 cos 0.7: it breaks
+  // away at ρ(0) times the nominal joint's level under the same ramp (and
+  // creeps only a hundredth of a mesh period before it does).
+  const double rho0 = ripple.Scale(0.0);
+  const JointParams nominal = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  EXPECT_NEAR(BreakAwayTorque(joint, 0.5), rho0 * BreakAwayTorque(nominal, 0.5), 0.02);
+  // With the fundamental's phase shifted by π (as if started half a mesh
+  // period on), ρ(0) = 1 − 0.15 + 0.05 cos 0.7 and the joint breaks away lower.
+  joint.unmodelled_friction.ripple->harmonics[0].phase_rad = M_PI;
+  const double rho_shifted = joint.unmodelled_friction.ripple->Scale(0.0);
+  EXPECT_NEAR(BreakAwayTorque(joint, 0.5), rho_shifted * BreakAwayTorque(nominal, 0.5), 0.02);
+  EXPECT_LT(rho_shifted, rho0 - 0.25);
+}
+
+TEST(FrictionRipple, BadValuesNameTheFileAndField) {
+  const std::string head = kJointHead;
+  EXPECT_NE(
+      JointFileError(head + "  ripple: {mesh_order: 50, harmonics: [{order: 1, amplitude: 0.7},"
+                            " {order: 2, amplitude: 0.4}]}\n")
+          .find(":11: friction.ripple.harmonics: the amplitudes sum to 1.1, must be < 1"),
+      std::string::npos);
+  EXPECT_NE(JointFileError(head + "  ripple: {mesh_order: 0, harmonics: [{amplitude: 0.1}]}\n")
+                .find("friction.ripple.mesh_order = 0 must be in [1, 100000]"),
+            std::string::npos);
+  EXPECT_NE(JointFileError(head + "  ripple: {mesh_order: 5, harmonics: [{amplitude: -0.1}]}\n")
+                .find("friction.ripple.harmonics[0].amplitude = -0.1 must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(
+      JointFileError(head + "  ripple: {mesh_order: 5, harmonics: [{amplitude: 0.1, tooth: 3}]}\n")
+          .find("friction.ripple.harmonics[0].tooth"),
+      std::string::npos);
 }
 
 }  // namespace

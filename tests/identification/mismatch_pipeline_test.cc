@@ -139,5 +139,9 @@ TEST_F(MismatchPipeline, AsymmetricJointFitsWorseAndEveryLaneStaysStable) {
   CheckJoint("asymmetric", "static", 2.0);
 }
 
+TEST_F(MismatchPipeline, RippleJointFitsWorseAndEveryLaneStaysStable) {
+  CheckJoint("ripple", "dynamic", 2.0);
+}
+
 }  // namespace
 }  // namespace stiction::cli

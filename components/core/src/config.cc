@@ -49,6 +49,37 @@ UnmodelledFrictionParams ReadUnmodelledFriction(StrictMap& map) {
     n.Finish();
     u.negative_direction = levels;
   }
+  if (map.Has("ripple")) {
+    StrictMap r = map.PresentSection("ripple");
+    FrictionRipple ripple;
+    const YAML::Node order_node = r.Required("mesh_order");
+    const std::int64_t order = r.Integer("mesh_order", 0);
+    if (order < 1 || order > 100000) {
+      r.context().Fail(LineOf(order_node), r.Key("mesh_order") + " = " + std::to_string(order) +
+                                               " must be in [1, 100000]");
+    }
+    ripple.mesh_order = static_cast<int>(order);
+    const YAML::Node list = r.Required("harmonics");
+    if (!list.IsSequence()) r.context().Fail(LineOf(list), r.Key("harmonics") + " must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      StrictMap item(list[i], r.context(), r.Key("harmonics[" + std::to_string(i) + "]"),
+                     LineOf(list[i]));
+      RippleHarmonic h;
+      const std::int64_t k = item.Integer("order", 1);
+      if (k < 1 || k > 1000) {
+        item.context().Fail(
+            item.context().line_of_key[item.Key("order")],
+            item.Key("order") + " = " + std::to_string(k) + " must be in [1, 1000]");
+      }
+      h.order = static_cast<int>(k);
+      h.amplitude = item.Number("amplitude");
+      h.phase_rad = item.Number("phase_rad", 0.0);
+      item.Finish();
+      ripple.harmonics.push_back(h);
+    }
+    r.Finish();
+    u.ripple = ripple;
+  }
   return u;
 }
 

@@ -18,6 +18,44 @@ void NegativeDirectionLevels::Validate(const std::string& prefix) const {
   RequirePositive(JoinKey(prefix, "stribeck_velocity_rad_s"), stribeck_velocity_rad_s);
 }
 
+double FrictionRipple::Scale(double position_rad) const {
+  double scale = 1.0;
+  for (const RippleHarmonic& h : harmonics) {
+    scale += h.amplitude * std::cos(h.order * mesh_order * position_rad + h.phase_rad);
+  }
+  return scale;
+}
+
+void FrictionRipple::Validate(const std::string& prefix) const {
+  if (mesh_order < 1) {
+    throw ValidationError(
+        JoinKey(prefix, "mesh_order"),
+        JoinKey(prefix, "mesh_order") + " = " + std::to_string(mesh_order) + " must be >= 1");
+  }
+  if (harmonics.empty()) {
+    throw ValidationError(JoinKey(prefix, "harmonics"),
+                          JoinKey(prefix, "harmonics") + " must list at least one harmonic");
+  }
+  double amplitude_sum = 0.0;
+  for (std::size_t i = 0; i < harmonics.size(); ++i) {
+    const std::string key = prefix + ".harmonics[" + std::to_string(i) + "]";
+    if (harmonics[i].order < 1) {
+      throw ValidationError(
+          JoinKey(key, "order"),
+          JoinKey(key, "order") + " = " + std::to_string(harmonics[i].order) + " must be >= 1");
+    }
+    RequireNonNegative(JoinKey(key, "amplitude"), harmonics[i].amplitude);
+    RequireFinite(JoinKey(key, "phase_rad"), harmonics[i].phase_rad);
+    amplitude_sum += harmonics[i].amplitude;
+  }
+  if (!(amplitude_sum < 1.0)) {
+    // ρ(θ) ≥ 1 − Σ a_k must stay > 0: g(v) divides in the bristle dynamics.
+    throw ValidationError(JoinKey(prefix, "harmonics"),
+                          JoinKey(prefix, "harmonics") + ": the amplitudes sum to " +
+                              FormatValue(amplitude_sum) + ", must be < 1 (friction stays > 0)");
+  }
+}
+
 namespace {
 
 // The behaviours need the LuGre bristle state they modify.
@@ -37,12 +75,18 @@ void UnmodelledFrictionParams::Validate(const std::string& prefix,
     RequireLuGre(key, friction);
     negative_direction->Validate(key);
   }
+  if (ripple) {
+    const std::string key = JoinKey(prefix, "ripple");
+    RequireLuGre(key, friction);
+    ripple->Validate(key);
+  }
 }
 
 namespace {
 
 // LuGre with the coefficients of each sub-step taken from the unmodelled
-// behaviours: g(v)'s levels from the direction of motion (asymmetry). The
+// behaviours: g(v)'s levels from the direction of motion (asymmetry), scaled
+// by the ripple ρ(θ) at the position of the start of the sub-step. The
 // solve is LuGreImplicitSubstep's (friction_equations.h) with those
 // coefficients, so it keeps its stability: the relaxation rate σ0|v|/g(v) is
 // taken at the start of the sub-step and g stays > 0.
@@ -65,11 +109,13 @@ class UnmodelledLuGreModel final : public FrictionModel {
     return friction_nm_;
   }
 
+  void set_position_rad(double position_rad) override { position_rad_ = position_rad; }
   double friction_nm() const override { return friction_nm_; }
   double bristle_state_rad() const override { return z_; }
   void Reset() override {
     z_ = 0.0;
     friction_nm_ = 0.0;
+    position_rad_ = 0.0;
   }
 
  private:
@@ -84,14 +130,20 @@ class UnmodelledLuGreModel final : public FrictionModel {
       c.stribeck_velocity = n.stribeck_velocity_rad_s * ScaleOf(params_.stribeck_velocity_rad_s,
                                                                 nominal_.stribeck_velocity_rad_s);
     }
+    if (unmodelled_.ripple) {
+      const double scale = unmodelled_.ripple->Scale(position_rad_);
+      c.coulomb *= scale;
+      c.static_level *= scale;
+    }
     return c;
   }
   static double ScaleOf(double now, double nominal) { return nominal > 0.0 ? now / nominal : 1.0; }
 
   const FrictionParams nominal_{params_};  // the parameters drift scales from
   UnmodelledFrictionParams unmodelled_;
-  double z_{0.0};            // bristle deflection [rad]
-  double friction_nm_{0.0};  // [N·m]
+  double z_{0.0};             // bristle deflection [rad]
+  double friction_nm_{0.0};   // [N·m]
+  double position_rad_{0.0};  // θ at the start of the sub-step [rad]
 };
 
 }  // namespace

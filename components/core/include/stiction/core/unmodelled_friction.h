@@ -34,12 +34,41 @@ struct NegativeDirectionLevels {
   void Validate(const std::string& prefix) const;
 };
 
+/// One harmonic of the friction ripple: a_k·cos(k·n·θ + φ_k).
+struct RippleHarmonic {
+  int order{1};           // k (multiple of the mesh order n)
+  double amplitude{0.0};  // a_k, relative to the friction level [-]
+  double phase_rad{0.0};  // φ_k [rad]
+};
+
+/// Position-dependent friction ripple of gear meshing: the mesh's normal load,
+/// and with it the Coulomb and static levels, vary with the tooth position,
+///
+///   Fc(θ) = ρ(θ)·Fc,  Fs(θ) = ρ(θ)·Fs,  ρ(θ) = 1 + Σ_k a_k cos(k·n·θ + φ_k)
+///
+/// with n the mesh order (tooth engagements per joint revolution); σ0, σ1, σ2
+/// do not change. Friction that repeats with position at the gear's harmonics
+/// is what Armstrong-Hélouvry, Dupont, Canudas de Wit 1994 (Automatica
+/// 30(7), Sec. 2, "position dependence") report on geared robot joints; the
+/// Fourier form in θ is this project's. It multiplies friction and so
+/// vanishes at rest with no load: it is not cogging, the conservative
+/// torque of a motor's magnets, which adds τ_cog(θ) whatever the velocity
+/// and belongs with K(θ), not with friction.
+struct FrictionRipple {
+  int mesh_order{1};  // n: ripple periods per joint revolution
+  std::vector<RippleHarmonic> harmonics;
+  /// ρ(θ) [-].
+  double Scale(double position_rad) const;
+  void Validate(const std::string& prefix) const;
+};
+
 /// What the simulated joint's friction does beyond the fitted model's
 /// equations. Empty: the plain model of FrictionParams.
 struct UnmodelledFrictionParams {
   std::optional<NegativeDirectionLevels> negative_direction;
+  std::optional<FrictionRipple> ripple;
 
-  bool empty() const { return !negative_direction; }
+  bool empty() const { return !negative_direction && !ripple; }
   /// `friction` is the section these modify; throws ValidationError naming
   /// `prefix.<field>` (prefix: "friction" of the joint).
   void Validate(const std::string& prefix, const FrictionParams& friction) const;
