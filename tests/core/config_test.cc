@@ -347,8 +347,9 @@ TEST_F(Config, RejectsBadValueInInlineJoint) {
 
 TEST_F(Config, RejectsUnknownFrictionModel) {
   const std::string path = Write("j.yaml", Replace(kJoint, "model: lugre", "model: dahl"));
-  EXPECT_EQ(JointError(path),
-            path + ":4: friction.model = 'dahl' must be one of: lugre, stribeck, coulomb-viscous");
+  EXPECT_EQ(
+      JointError(path),
+      path + ":4: friction.model = 'dahl' must be one of: lugre, stribeck, coulomb-viscous, gms");
 }
 
 TEST_F(Config, RejectsUnknownTrajectoryType) {

@@ -47,20 +47,26 @@ double SlidingFriction(const JointParams& joint, double velocity_rad_s) {
   return friction;
 }
 
-// The ConfigError message of loading `text` as a joint file ("" if it loads).
-std::string JointFileError(const std::string& text) {
+// The ConfigError message of `load`ing a file holding `text` ("" if it loads).
+template <typename Load>
+std::string FileError(const std::string& text, Load load) {
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /
       ("stiction_unmodelled_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << text;
   std::string message;
   try {
-    LoadJointFile(path.string());
+    load(path.string());
   } catch (const ConfigError& e) {
     message = e.what();
   }
   std::filesystem::remove(path);
   return message;
+}
+
+// The same for a joint file.
+std::string JointFileError(const std::string& text) {
+  return FileError(text, [](const std::string& path) { LoadJointFile(path); });
 }
 
 const char* const kJointHead =
@@ -231,6 +237,133 @@ TEST(FrictionRipple, BadValuesNameTheFileAndField) {
   EXPECT_NE(
       JointFileError(head + "  ripple: {mesh_order: 5, harmonics: [{amplitude: 0.1, tooth: 3}]}\n")
           .find("friction.ripple.harmonics[0].tooth"),
+      std::string::npos);
+}
+
+// Friction [N·m] along a displacement path x(t) [rad] imposed at slow speed
+// (presliding): returns F at each listed turning point, in order, driving
+// the model straight from one to the next at `speed_rad_s`.
+std::vector<double> FrictionAtTurningPoints(FrictionModel& model,
+                                            const std::vector<double>& points_rad,
+                                            double speed_rad_s = 1e-4, double h_s = 1e-4) {
+  model.Reset();
+  std::vector<double> forces;
+  double x = 0.0;
+  double force = 0.0;
+  for (const double target : points_rad) {
+    const double step = speed_rad_s * h_s;
+    const long n = std::lround(std::abs(target - x) / step);
+    const double v = target > x ? speed_rad_s : -speed_rad_s;
+    for (long k = 0; k < n; ++k) force = model.StepAtVelocity(v, h_s);
+    x = target;
+    forces.push_back(force);
+  }
+  return forces;
+}
+
+TEST(GeneralizedMaxwellSlip, InnerLoopClosesAtItsTurningPointWhereLuGreDrifts) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  ASSERT_TRUE(joint.unmodelled_friction.gms);
+  std::unique_ptr<FrictionModel> gms =
+      MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
+  const JointParams nominal = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  std::unique_ptr<FrictionModel> lugre = MakeFrictionModel(nominal.friction);
+  // 0 → A = 0.8 mrad → B = 0.3 mrad → A → C = 1.6 mrad; and 0 → C directly.
+  const std::vector<double> loop = {0.8e-3, 0.3e-3, 0.8e-3, 1.6e-3};
+  const std::vector<double> g = FrictionAtTurningPoints(*gms, loop);
+  const std::vector<double> l = FrictionAtTurningPoints(*lugre, loop);
+  // Return-point memory: back at A, GMS is where it left A (up to one
+  // element's damping d_i·v: the element that slipped on to A the first
+  // time arrives at its limit exactly at A the second).
+  EXPECT_NEAR(g[2], g[0], 2.0 * 1e-4);
+  // Wiping out: past A it continues as if the inner loop never happened.
+  EXPECT_NEAR(g[3], FrictionAtTurningPoints(*gms, {1.6e-3})[0], 1e-9);
+  // Hysteresis: the unloading branch is below the loading one (B < A).
+  EXPECT_LT(g[1], g[0] - 0.2);
+  // LuGre's single bristle state does not close the loop: it comes back to A
+  // lower by a tenth of Fs or more.
+  EXPECT_GT(l[0] - l[2], 0.1) << "lugre at A " << l[0] << " then " << l[2];
+}
+
+TEST(GeneralizedMaxwellSlip, VirginCurveIsTheSumOfSaturatingElements) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  std::unique_ptr<FrictionModel> gms =
+      MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
+  const double speed = 1e-4;  // s(v) = Fs to 1e-4
+  const double level = 0.85 + (1.2 - 0.85) * std::exp(-1e-4);
+  for (const double x : {0.1e-3, 0.5e-3, 1.0e-3, 2.0e-3, 3.0e-3}) {
+    double expected = 0.3 * speed + 2.0 * speed * 0.0;  // σ2 v; damping below
+    double sticking_stiffness = 0.0;
+    for (const MaxwellSlipElement& e : joint.unmodelled_friction.gms->elements) {
+      const double limit = e.weight * level / e.stiffness_nm_rad;
+      expected += e.stiffness_nm_rad * std::min(x, limit);
+      if (x < limit) sticking_stiffness += e.stiffness_nm_rad;
+    }
+    expected += 2.0 * sticking_stiffness / 2000.0 * speed;  // d_i·v of sticking elements
+    EXPECT_NEAR(FrictionAtTurningPoints(*gms, {x}, speed)[0], expected, 2e-3) << "x = " << x;
+  }
+}
+
+TEST(GeneralizedMaxwellSlip, JointBreaksAwayByFsAndSlidesOnTheStribeckCurve) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  // Gross sliding (2 vs) starts once the elements, α_i·s(v) each, no longer
+  // hold the torque: at most Fs = Σ α_i·Fs, and a little before it, because
+  // the softest element lets presliding run at rate/k_4 = 2.5 mrad/s, where
+  // the slipping elements' Stribeck drop already pulls the joint on.
+  for (const double rate : {0.5, -0.5}) {
+    const double break_away = std::abs(BreakAwayTorque(joint, rate, 0.02));
+    EXPECT_LE(break_away, 1.2 + 1e-3) << "rate " << rate;
+    EXPECT_GE(break_away, 0.8 * 1.2) << "rate " << rate;
+  }
+  EXPECT_NEAR(BreakAwayTorque(joint, 0.5, 0.02), -BreakAwayTorque(joint, -0.5, 0.02), 1e-3);
+  EXPECT_NEAR(SlidingFriction(joint, 0.2), 0.85 + 0.3 * 0.2, 1e-6);
+  EXPECT_NEAR(SlidingFriction(joint, -0.01), -(0.85 + 0.35 * std::exp(-1.0) + 0.3 * 0.01), 1e-6);
+}
+
+TEST(GeneralizedMaxwellSlip, SubstepSatisfiesTheMomentumBalanceAtAnyStep) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  for (const double h : {1e-5, 1e-4, 1e-3, 1e-2}) {
+    std::unique_ptr<FrictionModel> gms =
+        MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
+    const double a = 0.02 / h;
+    double v = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const double torque = 1.5 * std::sin(k * 0.01);
+      const double b = a * v + torque;
+      const double v_next = gms->SolveSubstep(a, b, v, h);
+      ASSERT_TRUE(std::isfinite(v_next));
+      EXPECT_NEAR(a * v_next, b - gms->friction_nm(), 1e-9 * (1.0 + std::abs(b))) << "h " << h;
+      v = v_next;
+    }
+  }
+}
+
+TEST(GeneralizedMaxwellSlip, BadValuesNameTheFileAndField) {
+  const std::string head =
+      "inertia_kg_m2: 0.02\n"
+      "torque_limit_nm: 10.0\n"
+      "friction:\n"
+      "  model: gms\n"
+      "  sigma2_nm_s_rad: 0.3\n"
+      "  coulomb_nm: 0.85\n"
+      "  static_nm: 1.2\n"
+      "  stribeck_velocity_rad_s: 0.01\n"
+      "  element_damping_nm_s_rad: 2.0\n"
+      "  slip_attraction_nm_s: 20.0\n";
+  EXPECT_NE(JointFileError(head + "  elements: [{stiffness_nm_rad: 1000.0, weight: 0.5},"
+                                  " {stiffness_nm_rad: 500.0, weight: 0.4}]\n")
+                .find("friction.elements: the weights sum to 0.9, must sum to 1"),
+            std::string::npos);
+  EXPECT_NE(JointFileError(head + "  elements: [{stiffness_nm_rad: -1.0, weight: 1.0}]\n")
+                .find(":11: friction.elements[0].stiffness_nm_rad = -1 must be > 0"),
+            std::string::npos);
+  EXPECT_NE(JointFileError(head).find("friction.elements"), std::string::npos);
+  EXPECT_EQ(JointFileError(head + "  elements: [{stiffness_nm_rad: 1000.0, weight: 1.0}]\n"), "");
+  // A fitted friction file (or a model compensator's friction) never takes gms.
+  EXPECT_NE(
+      FileError("friction:\n  model: gms\n  sigma2_nm_s_rad: 0.3\n  coulomb_nm: 0.85\n",
+                [](const std::string& path) { LoadFrictionFile(path); })
+          .find(":2: friction.model = 'gms' must be one of: lugre, stribeck, coulomb-viscous"),
       std::string::npos);
 }
 

@@ -143,5 +143,9 @@ TEST_F(MismatchPipeline, RippleJointFitsWorseAndEveryLaneStaysStable) {
   CheckJoint("ripple", "dynamic", 2.0);
 }
 
+TEST_F(MismatchPipeline, GmsJointFitsWorseAndEveryLaneStaysStable) {
+  CheckJoint("gms", "dynamic", 2.0);
+}
+
 }  // namespace
 }  // namespace stiction::cli

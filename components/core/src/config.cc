@@ -113,9 +113,41 @@ JointParams ReadJoint(StrictMap map) {
   p.integration_substeps = static_cast<int>(map.Integer("integration_substeps", 10));
   {
     StrictMap friction = map.Section("friction");
-    p.friction.model = friction.Choice("model", kFrictionModelNames);
+    // Joint files also take `model: gms` (unmodelled_friction.h).
+    const JointFrictionModelType model = friction.Choice("model", kJointFrictionModelNames);
+    switch (model) {
+      case JointFrictionModelType::kLuGre:
+        p.friction.model = FrictionModelType::kLuGre;
+        break;
+      case JointFrictionModelType::kStribeck:
+      case JointFrictionModelType::kGms:
+        p.friction.model = FrictionModelType::kStribeck;
+        break;
+      case JointFrictionModelType::kCoulombViscous:
+        p.friction.model = FrictionModelType::kCoulombViscous;
+        break;
+    }
     ReadFrictionKeys(friction, p.friction);
     p.unmodelled_friction = ReadUnmodelledFriction(friction);
+    if (model == JointFrictionModelType::kGms) {
+      MaxwellSlipParams gms;
+      const YAML::Node list = friction.Required("elements");
+      if (!list.IsSequence()) {
+        friction.context().Fail(LineOf(list), friction.Key("elements") + " must be a list");
+      }
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        StrictMap item(list[i], friction.context(),
+                       friction.Key("elements[" + std::to_string(i) + "]"), LineOf(list[i]));
+        MaxwellSlipElement e;
+        e.stiffness_nm_rad = item.Number("stiffness_nm_rad");
+        e.weight = item.Number("weight");
+        item.Finish();
+        gms.elements.push_back(e);
+      }
+      gms.element_damping_nm_s_rad = friction.Number("element_damping_nm_s_rad");
+      gms.slip_attraction_nm_s = friction.Number("slip_attraction_nm_s");
+      p.unmodelled_friction.gms = gms;
+    }
     friction.Finish();
   }
   if (map.Has("encoder")) {

@@ -1,5 +1,6 @@
 #include "stiction/core/unmodelled_friction.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stiction/core/errors.h"
@@ -56,6 +57,27 @@ void FrictionRipple::Validate(const std::string& prefix) const {
   }
 }
 
+void MaxwellSlipParams::Validate(const std::string& prefix) const {
+  if (elements.empty()) {
+    throw ValidationError(JoinKey(prefix, "elements"),
+                          JoinKey(prefix, "elements") + " must list at least one element");
+  }
+  double weight_sum = 0.0;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const std::string key = prefix + ".elements[" + std::to_string(i) + "]";
+    RequirePositive(JoinKey(key, "stiffness_nm_rad"), elements[i].stiffness_nm_rad);
+    RequirePositive(JoinKey(key, "weight"), elements[i].weight);
+    weight_sum += elements[i].weight;
+  }
+  if (!(std::abs(weight_sum - 1.0) <= 1e-9)) {
+    throw ValidationError(JoinKey(prefix, "elements"),
+                          JoinKey(prefix, "elements") + ": the weights sum to " +
+                              FormatValue(weight_sum) + ", must sum to 1");
+  }
+  RequireNonNegative(JoinKey(prefix, "element_damping_nm_s_rad"), element_damping_nm_s_rad);
+  RequirePositive(JoinKey(prefix, "slip_attraction_nm_s"), slip_attraction_nm_s);
+}
+
 namespace {
 
 // The behaviours need the LuGre bristle state they modify.
@@ -79,6 +101,14 @@ void UnmodelledFrictionParams::Validate(const std::string& prefix,
     const std::string key = JoinKey(prefix, "ripple");
     RequireLuGre(key, friction);
     ripple->Validate(key);
+  }
+  if (gms) {
+    // The reader makes `model: gms` a Stribeck curve with elements.
+    if (friction.model != FrictionModelType::kStribeck) {
+      throw ValidationError(JoinKey(prefix, "model"),
+                            JoinKey(prefix, "model") + ": gms elements need the stribeck curve");
+    }
+    gms->Validate(prefix);
   }
 }
 
@@ -146,6 +176,140 @@ class UnmodelledLuGreModel final : public FrictionModel {
   double position_rad_{0.0};  // θ at the start of the sub-step [rad]
 };
 
+// GMS (see MaxwellSlipParams), each element a deflection δ_i (F_i = k_i δ_i)
+// and a state: sticking, or slipping in direction d_i = ±1. Per sub-step,
+// with s = s(v) at its start (as LuGre takes its relaxation rate there):
+//   slipping: δ_i⁺ = (δ_i + h·d_i·C·α_i/k_i) / (1 + h·C/s), backward Euler of
+//             dF_i/dt = d_i·C·(α_i − F_i/s), independent of the new velocity w;
+//   sticking: δ_i⁺ = clamp(δ_i + h·w, ±α_i s/k_i), plus damping d_i (δ_i⁺ − δ_i)/h.
+// Every F_i(w) is then non-decreasing and piecewise linear in w, so the
+// momentum balance φ(w) = (a + σ2)·w + Σ F_i(w) − b = 0 has exactly one root,
+// found between the breakpoints w = (±α_i s/k_i − δ_i)/h. Stable for any h.
+// After it, a sticking element that reached its limit slips in the direction
+// of w; a slipping element whose direction w reverses sticks (the switches
+// lag one sub-step, as the relaxation rate does).
+class MaxwellSlipModel final : public FrictionModel {
+ public:
+  MaxwellSlipModel(const FrictionParams& params, const MaxwellSlipParams& gms)
+      : FrictionModel(params),
+        gms_(gms),
+        deflection_rad_(gms.elements.size(), 0.0),
+        slip_direction_(gms.elements.size(), 0) {
+    for (const MaxwellSlipElement& e : gms_.elements) total_stiffness_ += e.stiffness_nm_rad;
+    breakpoints_.reserve(2 * gms_.elements.size());
+  }
+
+  double SolveSubstep(double a, double b, double velocity_rad_s, double h_s) override {
+    const double level = StribeckLevel(coefficients_, velocity_rad_s);
+    const double slope = a + coefficients_.sigma2;
+    const auto residual = [&](double w) { return slope * w + ElementForce(w, level, h_s) - b; };
+    breakpoints_.clear();
+    for (std::size_t i = 0; i < deflection_rad_.size(); ++i) {
+      if (slip_direction_[i] != 0) continue;  // no w in a slipping element's force
+      const double limit = Limit(i, level);
+      breakpoints_.push_back((-limit - deflection_rad_[i]) / h_s);
+      breakpoints_.push_back((limit - deflection_rad_[i]) / h_s);
+    }
+    double w = 0.0;
+    if (breakpoints_.empty()) {
+      w = -residual(0.0) / slope;  // every element slipping: φ is linear
+    } else {
+      const auto [min_it, max_it] = std::minmax_element(breakpoints_.begin(), breakpoints_.end());
+      const double lower = *min_it;
+      const double upper = *max_it;
+      const double r_lower = residual(lower);
+      const double r_upper = residual(upper);
+      if (r_lower >= 0.0) {
+        w = lower - r_lower / slope;  // below every breakpoint φ has slope a + σ2
+      } else if (r_upper <= 0.0) {
+        w = upper - r_upper / slope;
+      } else {
+        // Bracket the root between consecutive breakpoints; φ is linear there.
+        double lo = lower;
+        double r_lo = r_lower;
+        double hi = upper;
+        double r_hi = r_upper;
+        for (const double p : breakpoints_) {
+          if (p <= lo || p >= hi) continue;
+          const double r = residual(p);
+          if (r <= 0.0) {
+            lo = p;
+            r_lo = r;
+          } else {
+            hi = p;
+            r_hi = r;
+          }
+        }
+        w = r_hi > r_lo ? lo - r_lo * (hi - lo) / (r_hi - r_lo) : lo;
+      }
+    }
+    Commit(w, level, h_s);
+    return w;
+  }
+
+  double StepAtVelocity(double velocity_rad_s, double h_s) override {
+    Commit(velocity_rad_s, StribeckLevel(coefficients_, velocity_rad_s), h_s);
+    return friction_nm_;
+  }
+
+  double friction_nm() const override { return friction_nm_; }
+  void Reset() override {
+    std::fill(deflection_rad_.begin(), deflection_rad_.end(), 0.0);
+    std::fill(slip_direction_.begin(), slip_direction_.end(), 0);
+    friction_nm_ = 0.0;
+  }
+
+ private:
+  // Element i's deflection limit α_i s / k_i [rad] at sliding level s [N·m].
+  double Limit(std::size_t i, double level) const {
+    return gms_.elements[i].weight * level / gms_.elements[i].stiffness_nm_rad;
+  }
+  double Damping(std::size_t i) const {
+    return gms_.element_damping_nm_s_rad * gms_.elements[i].stiffness_nm_rad / total_stiffness_;
+  }
+  double NextDeflection(std::size_t i, double w, double level, double h_s) const {
+    const MaxwellSlipElement& e = gms_.elements[i];
+    if (slip_direction_[i] != 0) {
+      const double c = gms_.slip_attraction_nm_s;
+      return (deflection_rad_[i] + h_s * slip_direction_[i] * c * e.weight / e.stiffness_nm_rad) /
+             (1.0 + h_s * c / level);
+    }
+    const double limit = Limit(i, level);
+    return std::clamp(deflection_rad_[i] + h_s * w, -limit, limit);
+  }
+  // Σ F_i at new velocity w [N·m].
+  double ElementForce(double w, double level, double h_s) const {
+    double force = 0.0;
+    for (std::size_t i = 0; i < deflection_rad_.size(); ++i) {
+      const double next = NextDeflection(i, w, level, h_s);
+      force += gms_.elements[i].stiffness_nm_rad * next;
+      if (slip_direction_[i] == 0) force += Damping(i) * (next - deflection_rad_[i]) / h_s;
+    }
+    return force;
+  }
+  void Commit(double w, double level, double h_s) {
+    friction_nm_ = ElementForce(w, level, h_s) + coefficients_.sigma2 * w;
+    for (std::size_t i = 0; i < deflection_rad_.size(); ++i) {
+      const double next = NextDeflection(i, w, level, h_s);
+      if (slip_direction_[i] == 0) {
+        const double limit = Limit(i, level);
+        if (next >= limit && w > 0.0) slip_direction_[i] = 1;
+        if (next <= -limit && w < 0.0) slip_direction_[i] = -1;
+      } else if (slip_direction_[i] * w <= 0.0) {
+        slip_direction_[i] = 0;  // the motion reversed (or stopped): the element sticks
+      }
+      deflection_rad_[i] = next;
+    }
+  }
+
+  MaxwellSlipParams gms_;
+  double total_stiffness_{0.0};         // Σ k_i [N·m/rad]
+  std::vector<double> deflection_rad_;  // δ_i [rad]
+  std::vector<int> slip_direction_;     // d_i: 0 sticking, ±1 slipping that way
+  std::vector<double> breakpoints_;     // scratch, sized once (no allocation per step)
+  double friction_nm_{0.0};             // [N·m]
+};
+
 }  // namespace
 
 std::unique_ptr<FrictionModel> MakeJointFrictionModel(const FrictionParams& friction,
@@ -153,6 +317,7 @@ std::unique_ptr<FrictionModel> MakeJointFrictionModel(const FrictionParams& fric
   friction.Validate();
   unmodelled.Validate("friction", friction);
   if (unmodelled.empty()) return MakeFrictionModel(friction);
+  if (unmodelled.gms) return std::make_unique<MaxwellSlipModel>(friction, *unmodelled.gms);
   return std::make_unique<UnmodelledLuGreModel>(friction, unmodelled);
 }
 

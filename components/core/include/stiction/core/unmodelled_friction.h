@@ -62,13 +62,54 @@ struct FrictionRipple {
   void Validate(const std::string& prefix) const;
 };
 
+/// One elementary slip element of the Generalized Maxwell-Slip model.
+struct MaxwellSlipElement {
+  double stiffness_nm_rad{1000.0};  // k_i [N·m/rad]
+  double weight{0.25};              // α_i: its share of s(v); Σ α_i = 1 [-]
+};
+
+/// Generalized Maxwell-Slip friction (GMS; Al-Bender, Lampaert, Swevers 2005,
+/// IEEE TAC 50(11)): N elementary spring–slider elements in parallel, each
+/// with its own stiffness k_i and its share α_i of the sliding level s(v),
+///
+///   F = Σ_i F_i + σ2·v,  s(v) = Fc + (Fs − Fc)·exp(−(v/vs)²)
+///   stick:  dF_i/dt = k_i·v, until |F_i| reaches α_i·s(v); then it slips
+///   slip:   dF_i/dt = sgn(v)·C·(α_i − F_i/s(v)), until v changes sign
+///
+/// (the paper's two state equations; C the attraction rate). The element
+/// damping d_i·dδ_i/dt of a sticking element, d_i = element_damping·k_i/Σk
+/// (LuGre's σ1, shared in proportion to the stiffness), is this project's
+/// addition: undamped, presliding rings at √(Σk/M). The result is presliding
+/// hysteresis with non-local memory (return-point memory, wiping out of
+/// inner loops), which LuGre's single state cannot reproduce; sliding settles
+/// on the Stribeck curve, which the fits can. Fc, Fs, vs, σ2 are the friction
+/// section's.
+struct MaxwellSlipParams {
+  std::vector<MaxwellSlipElement> elements;
+  double element_damping_nm_s_rad{2.0};  // Σ d_i [N·m·s/rad]
+  double slip_attraction_nm_s{20.0};     // C: slipping F_i follow α_i s(v) at C/s(v) [N·m/s]
+  void Validate(const std::string& prefix) const;
+};
+
+/// A joint file's `friction.model`: the fitted models' names and `gms`,
+/// which exists for simulated joints only (its sliding curve is the Stribeck
+/// one: FrictionParams.model = stribeck, with UnmodelledFrictionParams.gms).
+enum class JointFrictionModelType { kLuGre, kStribeck, kCoulombViscous, kGms };
+inline constexpr EnumName<JointFrictionModelType> kJointFrictionModelNames[] = {
+    {JointFrictionModelType::kLuGre, "lugre"},
+    {JointFrictionModelType::kStribeck, "stribeck"},
+    {JointFrictionModelType::kCoulombViscous, "coulomb-viscous"},
+    {JointFrictionModelType::kGms, "gms"},
+};
+
 /// What the simulated joint's friction does beyond the fitted model's
 /// equations. Empty: the plain model of FrictionParams.
 struct UnmodelledFrictionParams {
   std::optional<NegativeDirectionLevels> negative_direction;
   std::optional<FrictionRipple> ripple;
+  std::optional<MaxwellSlipParams> gms;  // replaces the model's presliding
 
-  bool empty() const { return !negative_direction && !ripple; }
+  bool empty() const { return !negative_direction && !ripple && !gms; }
   /// `friction` is the section these modify; throws ValidationError naming
   /// `prefix.<field>` (prefix: "friction" of the joint).
   void Validate(const std::string& prefix, const FrictionParams& friction) const;
