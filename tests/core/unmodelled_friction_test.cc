@@ -367,5 +367,82 @@ TEST(GeneralizedMaxwellSlip, BadValuesNameTheFileAndField) {
       std::string::npos);
 }
 
+TEST(FrictionTemperature, WarmsUpWithTheThermalTimeConstant) {
+  JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  ASSERT_TRUE(joint.unmodelled_friction.thermal);
+  FrictionThermalParams& thermal = *joint.unmodelled_friction.thermal;
+  // Without the temperature's effect on friction the power is constant and
+  // ΔT is exactly first order: (1 − e⁻¹)·R·P at t = τ, R·P at 10 τ.
+  thermal.coulomb_per_k = 0.0;
+  thermal.viscous_per_k = 0.0;
+  std::unique_ptr<FrictionModel> model =
+      MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
+  const double velocity = 1.0;
+  const double power = (0.85 + 0.3 * velocity) * velocity;  // [W]
+  const double h = 1e-3;
+  const int per_tau = static_cast<int>(thermal.time_constant_s / h);
+  for (int k = 0; k < per_tau; ++k) model->StepAtVelocity(velocity, h);
+  EXPECT_NEAR(model->temperature_rise_k(), (1.0 - std::exp(-1.0)) * 15.0 * power, 0.01);
+  for (int k = 0; k < 9 * per_tau; ++k) model->StepAtVelocity(velocity, h);
+  EXPECT_NEAR(model->temperature_rise_k(), 15.0 * power, 0.01);
+  model->Reset();
+  EXPECT_EQ(model->temperature_rise_k(), 0.0);
+}
+
+TEST(FrictionTemperature, WarmJointSettlesBelowTheColdPowersRiseWithLowerFriction) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  std::unique_ptr<FrictionModel> model =
+      MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
+  const double velocity = 1.0;
+  const double cold = model->StepAtVelocity(velocity, 1e-3);
+  // The steady rise solves ΔT = R·P(ΔT), P = (Fc e^{−α_c ΔT} + σ2 v e^{−α_v ΔT})·v.
+  const auto power = [&](double rise) {
+    return (0.85 * std::exp(-0.004 * rise) + 0.3 * velocity * std::exp(-0.03 * rise)) * velocity;
+  };
+  double steady = 0.0;
+  for (int i = 0; i < 200; ++i) steady = 15.0 * power(steady);
+  double warm = 0.0;
+  for (int k = 0; k < 2400000; ++k) warm = model->StepAtVelocity(velocity, 1e-3);  // 10 τ
+  EXPECT_NEAR(model->temperature_rise_k(), steady, 0.05);
+  EXPECT_LT(steady, 15.0 * cold * velocity - 1.0);  // bounded below the cold power's rise
+  EXPECT_NEAR(warm, power(steady) / velocity, 1e-3);
+  EXPECT_LT(warm, cold - 0.1);
+  // Standing still, it cools back to ambient.
+  for (int k = 0; k < 2400000; ++k) model->StepAtVelocity(0.0, 1e-3);
+  EXPECT_LT(model->temperature_rise_k(), 1e-3 * steady);
+}
+
+TEST(FrictionTemperature, PlantWarmsOverMinutesAtSpeed) {
+  const JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  const std::vector<RippleSample> run = FrictionAtConstantVelocity(joint, 0.5, 300.0);
+  // Sampled from 1 s on, every servo period: friction at 0.5 rad/s falls at
+  // every half minute (it would not without the thermal state), by about
+  // (1 − e^{−270/240})·R·P·(α_c Fc + α_v σ2 v) ≈ 0.03 N·m from 30 s to 300 s.
+  double previous = run[29000].friction_nm;
+  for (std::size_t k = 59000; k < run.size(); k += 30000) {
+    EXPECT_LT(run[k].friction_nm, previous)
+        << "at " << 1.0 + static_cast<double>(k) * kServoPeriodS << " s";
+    previous = run[k].friction_nm;
+  }
+  EXPECT_LT(run.back().friction_nm, run[29000].friction_nm - 0.02);
+  EXPECT_GT(run.back().friction_nm, run[29000].friction_nm - 0.06);
+}
+
+TEST(FrictionTemperature, BadValuesNameTheFileAndField) {
+  const std::string head = kJointHead;
+  EXPECT_NE(JointFileError(head + "  thermal: {thermal_resistance_k_w: 15.0, time_constant_s: 0.0,"
+                                  " coulomb_per_k: 0.004, viscous_per_k: 0.03}\n")
+                .find(":11: friction.thermal.time_constant_s = 0 must be > 0"),
+            std::string::npos);
+  EXPECT_NE(JointFileError(head + "  thermal: {thermal_resistance_k_w: 15.0, time_constant_s: 240,"
+                                  " coulomb_per_k: -0.004, viscous_per_k: 0.03}\n")
+                .find("friction.thermal.coulomb_per_k = -0.004 must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(JointFileError(head + "  thermal: {thermal_resistance_k_w: 15.0, time_constant_s: 240,"
+                                  " coulomb_per_k: 0.004}\n")
+                .find("friction.thermal.viscous_per_k"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace stiction::core

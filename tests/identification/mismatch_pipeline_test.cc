@@ -147,5 +147,9 @@ TEST_F(MismatchPipeline, GmsJointFitsWorseAndEveryLaneStaysStable) {
   CheckJoint("gms", "dynamic", 2.0);
 }
 
+TEST_F(MismatchPipeline, ThermalJointFitsWorseAndEveryLaneStaysStable) {
+  CheckJoint("thermal", "static", 2.0);
+}
+
 }  // namespace
 }  // namespace stiction::cli

@@ -80,6 +80,16 @@ UnmodelledFrictionParams ReadUnmodelledFriction(StrictMap& map) {
     r.Finish();
     u.ripple = ripple;
   }
+  if (map.Has("thermal")) {
+    StrictMap t = map.PresentSection("thermal");
+    FrictionThermalParams thermal;
+    thermal.thermal_resistance_k_w = t.Number("thermal_resistance_k_w");
+    thermal.time_constant_s = t.Number("time_constant_s");
+    thermal.coulomb_per_k = t.Number("coulomb_per_k");
+    thermal.viscous_per_k = t.Number("viscous_per_k");
+    t.Finish();
+    u.thermal = thermal;
+  }
   return u;
 }
 

@@ -57,6 +57,13 @@ void FrictionRipple::Validate(const std::string& prefix) const {
   }
 }
 
+void FrictionThermalParams::Validate(const std::string& prefix) const {
+  RequirePositive(JoinKey(prefix, "thermal_resistance_k_w"), thermal_resistance_k_w);
+  RequirePositive(JoinKey(prefix, "time_constant_s"), time_constant_s);
+  RequireNonNegative(JoinKey(prefix, "coulomb_per_k"), coulomb_per_k);
+  RequireNonNegative(JoinKey(prefix, "viscous_per_k"), viscous_per_k);
+}
+
 void MaxwellSlipParams::Validate(const std::string& prefix) const {
   if (elements.empty()) {
     throw ValidationError(JoinKey(prefix, "elements"),
@@ -102,6 +109,11 @@ void UnmodelledFrictionParams::Validate(const std::string& prefix,
     RequireLuGre(key, friction);
     ripple->Validate(key);
   }
+  if (thermal) {
+    const std::string key = JoinKey(prefix, "thermal");
+    RequireLuGre(key, friction);
+    thermal->Validate(key);
+  }
   if (gms) {
     // The reader makes `model: gms` a Stribeck curve with elements.
     if (friction.model != FrictionModelType::kStribeck) {
@@ -116,7 +128,10 @@ namespace {
 
 // LuGre with the coefficients of each sub-step taken from the unmodelled
 // behaviours: g(v)'s levels from the direction of motion (asymmetry), scaled
-// by the ripple ρ(θ) at the position of the start of the sub-step. The
+// by the ripple ρ(θ) at the position of the start of the sub-step, and all
+// three by the temperature rise ΔT of the thermal state, which the friction
+// power F·v⁺ of each sub-step then advances exactly (held over the sub-step):
+// ΔT⁺ = ΔT·e + R_th·P·(1 − e), e = exp(−h/τ_th). The
 // solve is LuGreImplicitSubstep's (friction_equations.h) with those
 // coefficients, so it keeps its stability: the relaxation rate σ0|v|/g(v) is
 // taken at the start of the sub-step and g stays > 0.
@@ -127,7 +142,9 @@ class UnmodelledLuGreModel final : public FrictionModel {
 
   double SolveSubstep(double a, double b, double velocity_rad_s, double h_s) override {
     const FrictionCoefficients<double> c = CoefficientsNow(velocity_rad_s);
-    return LuGreImplicitSubstep(c, a, b, velocity_rad_s, h_s, z_, friction_nm_);
+    const double v_next = LuGreImplicitSubstep(c, a, b, velocity_rad_s, h_s, z_, friction_nm_);
+    Heat(friction_nm_ * v_next, h_s);
+    return v_next;
   }
 
   double StepAtVelocity(double velocity_rad_s, double h_s) override {
@@ -136,9 +153,11 @@ class UnmodelledLuGreModel final : public FrictionModel {
     const double z_rate = (z_next - z_) / h_s;
     z_ = z_next;
     friction_nm_ = LuGreFriction(c, velocity_rad_s, z_, z_rate);
+    Heat(friction_nm_ * velocity_rad_s, h_s);
     return friction_nm_;
   }
 
+  double temperature_rise_k() const override { return temperature_rise_k_; }
   void set_position_rad(double position_rad) override { position_rad_ = position_rad; }
   double friction_nm() const override { return friction_nm_; }
   double bristle_state_rad() const override { return z_; }
@@ -146,6 +165,7 @@ class UnmodelledLuGreModel final : public FrictionModel {
     z_ = 0.0;
     friction_nm_ = 0.0;
     position_rad_ = 0.0;
+    temperature_rise_k_ = 0.0;
   }
 
  private:
@@ -160,6 +180,13 @@ class UnmodelledLuGreModel final : public FrictionModel {
       c.stribeck_velocity = n.stribeck_velocity_rad_s * ScaleOf(params_.stribeck_velocity_rad_s,
                                                                 nominal_.stribeck_velocity_rad_s);
     }
+    if (unmodelled_.thermal) {
+      const FrictionThermalParams& t = *unmodelled_.thermal;
+      const double level_scale = std::exp(-t.coulomb_per_k * temperature_rise_k_);
+      c.coulomb *= level_scale;
+      c.static_level *= level_scale;
+      c.sigma2 *= std::exp(-t.viscous_per_k * temperature_rise_k_);
+    }
     if (unmodelled_.ripple) {
       const double scale = unmodelled_.ripple->Scale(position_rad_);
       c.coulomb *= scale;
@@ -167,13 +194,22 @@ class UnmodelledLuGreModel final : public FrictionModel {
     }
     return c;
   }
+  // Advances ΔT over h_s [s] with the friction power power_w [W] held.
+  void Heat(double power_w, double h_s) {
+    if (!unmodelled_.thermal) return;
+    const FrictionThermalParams& t = *unmodelled_.thermal;
+    const double decay = std::exp(-h_s / t.time_constant_s);
+    temperature_rise_k_ =
+        temperature_rise_k_ * decay + t.thermal_resistance_k_w * power_w * (1.0 - decay);
+  }
   static double ScaleOf(double now, double nominal) { return nominal > 0.0 ? now / nominal : 1.0; }
 
   const FrictionParams nominal_{params_};  // the parameters drift scales from
   UnmodelledFrictionParams unmodelled_;
-  double z_{0.0};             // bristle deflection [rad]
-  double friction_nm_{0.0};   // [N·m]
-  double position_rad_{0.0};  // θ at the start of the sub-step [rad]
+  double z_{0.0};                   // bristle deflection [rad]
+  double friction_nm_{0.0};         // [N·m]
+  double position_rad_{0.0};        // θ at the start of the sub-step [rad]
+  double temperature_rise_k_{0.0};  // ΔT above ambient [K]
 };
 
 // GMS (see MaxwellSlipParams), each element a deflection δ_i (F_i = k_i δ_i)

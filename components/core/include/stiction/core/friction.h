@@ -65,6 +65,9 @@ class FrictionModel {
   virtual double friction_nm() const = 0;
   /// LuGre bristle deflection z [rad]; 0 for models without one.
   virtual double bristle_state_rad() const { return 0.0; }
+  /// Temperature rise above ambient ΔT [K] of a model with a thermal state
+  /// (unmodelled_friction.h); 0 for the others.
+  virtual double temperature_rise_k() const { return 0.0; }
   virtual void Reset() = 0;
 
   /// Replaces the parameters, keeping the state (friction drift during a run).

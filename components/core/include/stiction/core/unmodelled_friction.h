@@ -62,6 +62,29 @@ struct FrictionRipple {
   void Validate(const std::string& prefix) const;
 };
 
+/// Temperature dependence: a first-order (one-capacity) thermal state of the
+/// joint, the rise ΔT above ambient, heated by the friction power and cooled
+/// to ambient through one thermal resistance,
+///
+///   τ_th·dΔT/dt = R_th·P − ΔT,  P = F·v,  τ_th = R_th·C_th
+///   Fc, Fs ← Fc, Fs·exp(−α_c·ΔT),  σ2 ← σ2·exp(−α_v·ΔT)
+///
+/// The viscous term follows the lubricant's viscosity, exponential in
+/// temperature (Reynolds 1886, μ = μ0·exp(−β(T − T0))); the Coulomb and
+/// static levels fall more weakly, as measured on robot joints by Bittencourt
+/// and Gunnarsson 2012 (ASME J. Dyn. Sys. Meas. Control 134(5)), whose
+/// friction falls with temperature at every speed. The joint starts at
+/// ambient (ΔT = 0) and, at a steady power, ΔT settles below R_th·P_cold:
+/// warming lowers P. F·v includes the bristles' reversible spring power,
+/// which averages out over τ_th.
+struct FrictionThermalParams {
+  double thermal_resistance_k_w{15.0};  // R_th: steady rise per watt [K/W]
+  double time_constant_s{240.0};        // τ_th = R_th·C_th [s]
+  double coulomb_per_k{0.004};          // α_c [1/K]
+  double viscous_per_k{0.03};           // α_v [1/K]
+  void Validate(const std::string& prefix) const;
+};
+
 /// One elementary slip element of the Generalized Maxwell-Slip model.
 struct MaxwellSlipElement {
   double stiffness_nm_rad{1000.0};  // k_i [N·m/rad]
@@ -108,8 +131,9 @@ struct UnmodelledFrictionParams {
   std::optional<NegativeDirectionLevels> negative_direction;
   std::optional<FrictionRipple> ripple;
   std::optional<MaxwellSlipParams> gms;  // replaces the model's presliding
+  std::optional<FrictionThermalParams> thermal;
 
-  bool empty() const { return !negative_direction && !ripple && !gms; }
+  bool empty() const { return !negative_direction && !ripple && !gms && !thermal; }
   /// `friction` is the section these modify; throws ValidationError naming
   /// `prefix.<field>` (prefix: "friction" of the joint).
   void Validate(const std::string& prefix, const FrictionParams& friction) const;
