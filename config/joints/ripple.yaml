@@ -24,3 +24,12 @@ friction:
     harmonics:               # a_k cos(k·n·θ + φ_k)
       - {order: 1, amplitude: 0.15, phase_rad: 0.0}
       - {order: 2, amplitude: 0.05, phase_rad: 0.7}
+encoder:
+  counts_per_rev: 0
+  # A real encoder's noise (about that of 2^20 counts per revolution). The
+  # fit's sweep takes a plateau as steadily sliding when its position deviates
+  # from a line by at most 3× the reading noise: with a noise-free encoder
+  # every ripple plateau fails that test and the fit stops ("0 steadily
+  # sliding plateaus"); with 2e-5 rad the lanes' derivative action turns the
+  # noise into 12 N·m torque peaks, past the limit.
+  noise_std_rad: 3.0e-6

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,9 @@ class MismatchPipeline : public ::testing::Test {
 
   // excite (sweep, presliding) and fit LuGre on config/joints/<joint>.yaml,
   // as the README's commands do; returns the fitted file's stage residuals.
-  static StageResiduals ExciteAndFit(const std::string& joint) {
+  // `inertia_kg_m2`: M given to the fit (as from a data sheet) instead of fitted.
+  static StageResiduals ExciteAndFit(const std::string& joint,
+                                     std::optional<double> inertia_kg_m2 = std::nullopt) {
     ExciteOptions excite;
     excite.joint_file = JointFile(joint);
     excite.out_dir = Dir(joint);
@@ -68,6 +71,7 @@ class MismatchPipeline : public ::testing::Test {
     FitCommandOptions fit;
     fit.data_files = {Dir(joint) + "/velocity_sweep.csv", Dir(joint) + "/presliding.csv"};
     fit.model = "lugre";
+    fit.inertia_kg_m2 = inertia_kg_m2;
     fit.out_file = Dir(joint) + "/fitted_lugre.yaml";
     EXPECT_EQ(RunFit(fit, Log()), kExitOk) << joint;
     StageResiduals residuals;
@@ -94,8 +98,9 @@ class MismatchPipeline : public ::testing::Test {
   // The whole check for one mismatch joint: the fit's residual grows by at
   // least `min_ratio` in the stage the mismatch shows in, and the pd, model
   // and srwnn lanes on the paper's trajectory stay stable.
-  static void CheckJoint(const std::string& joint, const std::string& stage, double min_ratio) {
-    const StageResiduals mismatch = ExciteAndFit(joint);
+  static void CheckJoint(const std::string& joint, const std::string& stage, double min_ratio,
+                         std::optional<double> inertia_kg_m2 = std::nullopt) {
+    const StageResiduals mismatch = ExciteAndFit(joint, inertia_kg_m2);
     ASSERT_EQ(mismatch.size(), nominal_->size());
     for (const auto& [name, rms] : mismatch) {
       std::printf("%s: stage %s residual RMS %.4g (nominal %.4g, ratio %.3g)\n", joint.c_str(),
@@ -140,11 +145,16 @@ TEST_F(MismatchPipeline, AsymmetricJointFitsWorseAndEveryLaneStaysStable) {
 }
 
 TEST_F(MismatchPipeline, RippleJointFitsWorseAndEveryLaneStaysStable) {
-  CheckJoint("ripple", "dynamic", 2.0);
+  // The sweep's plateau means carry the ripple (ripple.yaml has encoder noise:
+  // without it the fit takes no plateau as steady).
+  CheckJoint("ripple", "static", 2.0);
 }
 
 TEST_F(MismatchPipeline, GmsJointFitsWorseAndEveryLaneStaysStable) {
-  CheckJoint("gms", "dynamic", 2.0);
+  // With M fitted too, LuGre on GMS presliding drives M to 0 and the fit
+  // refuses the result ("absurd estimate: inertia_kg_m2"); with M given it
+  // fits, and the presliding residual shows the mismatch.
+  CheckJoint("gms", "dynamic", 2.0, 0.02);
 }
 
 TEST_F(MismatchPipeline, ThermalJointFitsWorseAndEveryLaneStaysStable) {

@@ -127,14 +127,14 @@ void UnmodelledFrictionParams::Validate(const std::string& prefix,
 namespace {
 
 // LuGre with the coefficients of each sub-step taken from the unmodelled
-// behaviours: g(v)'s levels from the direction of motion (asymmetry), scaled
-// by the ripple ρ(θ) at the position of the start of the sub-step, and all
-// three by the temperature rise ΔT of the thermal state, which the friction
-// power F·v⁺ of each sub-step then advances exactly (held over the sub-step):
-// ΔT⁺ = ΔT·e + R_th·P·(1 − e), e = exp(−h/τ_th). The
-// solve is LuGreImplicitSubstep's (friction_equations.h) with those
-// coefficients, so it keeps its stability: the relaxation rate σ0|v|/g(v) is
-// taken at the start of the sub-step and g stays > 0.
+// behaviours, at the start of the sub-step: g(v)'s levels from the direction
+// of motion (asymmetry); Fc, Fs and σ2 scaled by the temperature rise ΔT
+// (thermal); Fc, Fs scaled by the ripple ρ(θ). The friction power F·v⁺ of the
+// sub-step then advances ΔT exactly for the power held over it:
+// ΔT⁺ = ΔT·e + R_th·P·(1 − e), e = exp(−h/τ_th). The solve is
+// LuGreImplicitSubstep's (friction_equations.h) with those coefficients, so it
+// keeps its stability: the relaxation rate σ0|v|/g(v) is taken at the start of
+// the sub-step, and g stays > 0 (ρ > 0 and the exponentials are).
 class UnmodelledLuGreModel final : public FrictionModel {
  public:
   UnmodelledLuGreModel(const FrictionParams& params, const UnmodelledFrictionParams& unmodelled)
