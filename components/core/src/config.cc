@@ -18,9 +18,10 @@
 
 namespace stiction::core {
 
-FrictionParams ReadFriction(StrictMap map) {
-  FrictionParams p;
-  p.model = map.Choice("model", kFrictionModelNames);
+namespace {
+
+// The keys of `model` (already read into p.model); the caller finishes the map.
+void ReadFrictionKeys(StrictMap& map, FrictionParams& p) {
   p.coulomb_nm = map.Number("coulomb_nm");
   p.sigma2_nm_s_rad = map.Number("sigma2_nm_s_rad");
   if (p.model == FrictionModelType::kCoulombViscous) {
@@ -33,6 +34,71 @@ FrictionParams ReadFriction(StrictMap map) {
     p.sigma0_nm_rad = map.Number("sigma0_nm_rad");
     p.sigma1_nm_s_rad = map.Number("sigma1_nm_s_rad");
   }
+}
+
+// The simulated joint's friction beyond the model's keys
+// (unmodelled_friction.h), all optional, from the joint's `friction:` map.
+UnmodelledFrictionParams ReadUnmodelledFriction(StrictMap& map) {
+  UnmodelledFrictionParams u;
+  if (map.Has("negative_direction")) {
+    StrictMap n = map.PresentSection("negative_direction");
+    NegativeDirectionLevels levels;
+    levels.coulomb_nm = n.Number("coulomb_nm");
+    levels.static_nm = n.Number("static_nm");
+    levels.stribeck_velocity_rad_s = n.Number("stribeck_velocity_rad_s");
+    n.Finish();
+    u.negative_direction = levels;
+  }
+  if (map.Has("ripple")) {
+    StrictMap r = map.PresentSection("ripple");
+    FrictionRipple ripple;
+    const YAML::Node order_node = r.Required("mesh_order");
+    const std::int64_t order = r.Integer("mesh_order", 0);
+    if (order < 1 || order > 100000) {
+      r.context().Fail(LineOf(order_node), r.Key("mesh_order") + " = " + std::to_string(order) +
+                                               " must be in [1, 100000]");
+    }
+    ripple.mesh_order = static_cast<int>(order);
+    const YAML::Node list = r.Required("harmonics");
+    if (!list.IsSequence()) r.context().Fail(LineOf(list), r.Key("harmonics") + " must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      StrictMap item(list[i], r.context(), r.Key("harmonics[" + std::to_string(i) + "]"),
+                     LineOf(list[i]));
+      RippleHarmonic h;
+      const std::int64_t k = item.Integer("order", 1);
+      if (k < 1 || k > 1000) {
+        item.context().Fail(
+            item.context().line_of_key[item.Key("order")],
+            item.Key("order") + " = " + std::to_string(k) + " must be in [1, 1000]");
+      }
+      h.order = static_cast<int>(k);
+      h.amplitude = item.Number("amplitude");
+      h.phase_rad = item.Number("phase_rad", 0.0);
+      item.Finish();
+      ripple.harmonics.push_back(h);
+    }
+    r.Finish();
+    u.ripple = ripple;
+  }
+  if (map.Has("thermal")) {
+    StrictMap t = map.PresentSection("thermal");
+    FrictionThermalParams thermal;
+    thermal.thermal_resistance_k_w = t.Number("thermal_resistance_k_w");
+    thermal.time_constant_s = t.Number("time_constant_s");
+    thermal.coulomb_per_k = t.Number("coulomb_per_k");
+    thermal.viscous_per_k = t.Number("viscous_per_k");
+    t.Finish();
+    u.thermal = thermal;
+  }
+  return u;
+}
+
+}  // namespace
+
+FrictionParams ReadFriction(StrictMap map) {
+  FrictionParams p;
+  p.model = map.Choice("model", kFrictionModelNames);
+  ReadFrictionKeys(map, p);
   map.Finish();
   return p;
 }
@@ -55,7 +121,45 @@ JointParams ReadJoint(StrictMap map) {
   p.gravity_nm = map.Number("gravity_nm", 0.0);
   p.torque_limit_nm = map.Number("torque_limit_nm");
   p.integration_substeps = static_cast<int>(map.Integer("integration_substeps", 10));
-  p.friction = ReadFriction(map.Section("friction"));
+  {
+    StrictMap friction = map.Section("friction");
+    // Joint files also take `model: gms` (unmodelled_friction.h).
+    const JointFrictionModelType model = friction.Choice("model", kJointFrictionModelNames);
+    switch (model) {
+      case JointFrictionModelType::kLuGre:
+        p.friction.model = FrictionModelType::kLuGre;
+        break;
+      case JointFrictionModelType::kStribeck:
+      case JointFrictionModelType::kGms:
+        p.friction.model = FrictionModelType::kStribeck;
+        break;
+      case JointFrictionModelType::kCoulombViscous:
+        p.friction.model = FrictionModelType::kCoulombViscous;
+        break;
+    }
+    ReadFrictionKeys(friction, p.friction);
+    p.unmodelled_friction = ReadUnmodelledFriction(friction);
+    if (model == JointFrictionModelType::kGms) {
+      MaxwellSlipParams gms;
+      const YAML::Node list = friction.Required("elements");
+      if (!list.IsSequence()) {
+        friction.context().Fail(LineOf(list), friction.Key("elements") + " must be a list");
+      }
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        StrictMap item(list[i], friction.context(),
+                       friction.Key("elements[" + std::to_string(i) + "]"), LineOf(list[i]));
+        MaxwellSlipElement e;
+        e.stiffness_nm_rad = item.Number("stiffness_nm_rad");
+        e.weight = item.Number("weight");
+        item.Finish();
+        gms.elements.push_back(e);
+      }
+      gms.element_damping_nm_s_rad = friction.Number("element_damping_nm_s_rad");
+      gms.slip_attraction_nm_s = friction.Number("slip_attraction_nm_s");
+      p.unmodelled_friction.gms = gms;
+    }
+    friction.Finish();
+  }
   if (map.Has("encoder")) {
     p.encoder = ReadEncoder(map.PresentSection("encoder"));
   }
