@@ -410,13 +410,18 @@ std::vector<std::string> ProcessesOnDomain(std::uint32_t domain) {
   return found;
 }
 
-// More real-time lanes than the cores hold (6 lanes and a recorder: about
-// 5.7 cores of work on 2): the joints notice they cannot keep the period,
-// leave SCHED_FIFO, then stop; compare reports the overload and ends by
-// itself within its timeout plus 10 s, with no process left behind.
+// More real-time lanes than the cores hold (kLanes lanes, a joint and a
+// controller process each, and a recorder on 2 cores): the joints notice they
+// cannot keep the period, leave SCHED_FIFO, then stop; compare reports the
+// overload and ends by itself within its timeout plus 10 s, with no process
+// left behind. 6 lanes were not always enough: in session 8's second
+// clean-clone CI run all 6 pairs kept their period on a quick host (no
+// overload, exit 0, the recorder saw 239–1026 of 18001 states of each lane).
+constexpr int kOverloadLanes = 12;
 TEST_F(Recovery, OverloadedRunEndsByItselfAndSaysSo) {
   std::string lanes;
-  for (int i = 0; i < 6; ++i) lanes += Lane("pd" + std::to_string(i), "pd_robust.yaml");
+  for (int i = 0; i < kOverloadLanes; ++i)
+    lanes += Lane("pd" + std::to_string(i), "pd_robust.yaml");
   const std::vector<LaneDef> names = {{"overload", ""}};
   const std::string scenario = ScenarioAt(names, lanes);
   constexpr int kTimeoutS = 40;
@@ -431,9 +436,9 @@ TEST_F(Recovery, OverloadedRunEndsByItselfAndSaysSo) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
-      "[ measured ] overloaded run (6 lanes + recorder, 2 cores): ended after %.1f s, "
+      "[ measured ] overloaded run (%d lanes + recorder, 2 cores): ended after %.1f s, "
       "exit %d\n",
-      wall_s, status);
+      kOverloadLanes, wall_s, status);
   EXPECT_NE(status, -1) << "compare still running after its timeout + 10 s";
   EXPECT_EQ(status, 1) << Log("compare");
   EXPECT_NE(Log("compare").find("overload"), std::string::npos) << Log("compare");
