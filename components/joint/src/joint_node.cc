@@ -190,9 +190,9 @@ class JointProcess {
   RosEffortCommand ros_taken_;
   std::uint64_t ros_decimation_{1};
   std::atomic<std::uint64_t> ros_received_{0};
-  std::array<std::atomic<std::uint64_t>, 4> ros_by_verdict_{};  // by RosCommandVerdict
-  std::array<std::atomic<bool>, 4> ros_logged_{};
-  std::uint64_t ros_before_state_{0};  // the loop's own
+  std::array<std::atomic<std::uint64_t>, kRosCommandVerdicts> ros_by_verdict_{};
+  std::array<std::atomic<bool>, kRosCommandVerdicts> ros_logged_{};  // by RosCommandVerdict
+  std::uint64_t ros_before_state_{0};                                // the loop's own
   std::unique_ptr<dds::Reader<RosCommandPubSubType>> ros_command_reader_;
 };
 

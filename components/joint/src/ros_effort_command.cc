@@ -4,6 +4,9 @@
 
 namespace stiction::joint {
 
+static_assert(static_cast<std::size_t>(RosCommandVerdict::kTooOld) + 1 == kRosCommandVerdicts,
+              "kRosCommandVerdicts counts every RosCommandVerdict");
+
 const char* RosCommandVerdictName(RosCommandVerdict verdict) {
   switch (verdict) {
     case RosCommandVerdict::kAccept:

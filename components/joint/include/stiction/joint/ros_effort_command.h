@@ -20,6 +20,8 @@ enum class RosCommandVerdict {
   kNotFinite,  // some effort is NaN or ±inf
   kTooOld,     // its source timestamp is older than the command timeout
 };
+/// How many RosCommandVerdict values there are (per-verdict counter arrays).
+inline constexpr std::size_t kRosCommandVerdicts = 4;
 /// "accepted", "wrong size", "not finite", "older than the command timeout".
 const char* RosCommandVerdictName(RosCommandVerdict verdict);
 
