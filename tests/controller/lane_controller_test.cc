@@ -16,6 +16,9 @@
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/srwnn.h"
+#include "stiction/core/model_compensator.h"
+#include <functional>
+#include <vector>
 
 namespace stiction::controller {
 namespace {
@@ -281,6 +284,133 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
     EXPECT_EQ(lane.counters().not_applied, std::string(flag) == "torque_saturated" ? 0u : 1000u)
         << flag;
   }
+}
+
+}  // namespace
+}  // namespace stiction::controller
+
+namespace stiction::controller {
+namespace {
+
+std::unique_ptr<core::Compensator> ModelWithTheJointsOwnFriction() {
+  core::ModelCompensatorParams p;  // model_lugre.yaml's gains, the nominal joint's friction
+  p.feedback.kv_nm_s_rad = 40.0;
+  p.feedback.lambda_per_s = 5.0;
+  p.inertia_kg_m2 = 0.02;
+  p.friction = core::JointParams{}.friction;
+  return std::make_unique<core::ModelCompensator>(p);
+}
+
+using MakeCompensator = std::function<std::unique_ptr<core::Compensator>()>;
+
+struct LateRun {
+  double peak_error_rad{0.0};       // |θd − θ| from the first late cycle for 1.5 s
+  double peak_torque_nm{0.0};       // |τ| commanded in the same window
+  double peak_error_clean_rad{0.0};  // the same window of a run without late commands
+};
+
+// Real time, as the joint applies commands: for `cycles` cycles from t =
+// `from_s` every answer lands `delay` periods late (the joint applies the one
+// answering state k − delay and flags command_late), or with `delay` = 0 the
+// joint holds the torque it applied before and flags command_missing.
+LateRun RunLate(const MakeCompensator& make, const RecoveryParams& recovery, double from_s,
+                int cycles, int delay) {
+  LateRun r;
+  for (const bool late_pass : {false, true}) {
+    core::JointPlant plant(core::JointParams{}, {}, {}, 1);
+    LaneController lane(make(), PaperSine(), kTs, 9000, kLimit, recovery);
+    const core::Trajectory trajectory(PaperSine());
+    const auto k0 = static_cast<std::uint64_t>(std::llround(from_s / kTs));
+    const std::uint64_t k1 = late_pass ? k0 + static_cast<std::uint64_t>(cycles) : k0;
+    std::vector<double> answers;
+    double applied = 0.0;
+    double peak_error = 0.0;
+    for (std::uint64_t k = 0; k < 9000; ++k) {
+      const double t = static_cast<double>(k) * kTs;
+      const bool late = k >= k0 && k < k1;
+      LaneStateSample s = State(k, plant.MeasurePosition());
+      // The state after a late cycle says what happened to the previous command.
+      const bool previous_late = k > k0 && k <= k1;
+      s.command_late = previous_late && delay > 0;
+      s.command_missing = previous_late && delay == 0;
+      s.torque_saturated = plant.state().torque_saturated;
+      const LaneAnswer a = lane.Update(s);
+      answers.push_back(a.torque_nm);
+      if (!late) {
+        applied = a.torque_nm;
+      } else if (delay > 0) {
+        applied = answers[answers.size() - 1 - static_cast<std::size_t>(delay)];
+      }
+      if (t >= from_s && t < from_s + 1.5) {
+        peak_error = std::max(peak_error, std::abs(trajectory.At(t).position_rad -
+                                                   plant.state().position_rad));
+        if (late_pass) r.peak_torque_nm = std::max(r.peak_torque_nm, std::abs(a.torque_nm));
+      }
+      plant.Step(applied, kTs);
+    }
+    (late_pass ? r.peak_error_rad : r.peak_error_clean_rad) = peak_error;
+  }
+  return r;
+}
+
+std::vector<std::pair<std::string, MakeCompensator>> PaperLanesWithAFeedforward() {
+  return {{"pd", [] { return Pd(); }},
+          {"model", [] { return ModelWithTheJointsOwnFriction(); }},
+          {"srwnn-tuned", [] { return ShippedCompensator("srwnn_tuned.yaml"); }}};
+}
+
+// One period of extra loop delay, held for a second across the velocity
+// reversal at t = 4.5 s (a controller whose answers keep missing the window
+// by a little): with kv at its shipped value every lane oscillates at the
+// torque limit (the mode off: delay_gain_scale = 1); in the delay-degraded
+// mode every lane stays well inside it and tracks.
+TEST(LaneController, ASustainedLatePeriodIsStableInTheDegradedMode) {
+  RecoveryParams off;
+  off.delay_gain_scale = 1.0;
+  for (const auto& [name, make] : PaperLanesWithAFeedforward()) {
+    SCOPED_TRACE(name);
+    for (const int delay : {1, 2}) {
+      const LateRun without = RunLate(make, off, 4.4, 1000, delay);
+      const LateRun with = RunLate(make, RecoveryParams{}, 4.4, 1000, delay);
+      std::printf(
+          "[ measured ] %s, commands %d period(s) late for 1 s from 4.4 s: kv as shipped "
+          "peak |e| %.3e rad, peak |τ| %.2f N·m; degraded mode peak |e| %.3e rad, peak |τ| %.2f "
+          "N·m; no late commands %.3e rad\n",
+          name.c_str(), delay, without.peak_error_rad, without.peak_torque_nm,
+          with.peak_error_rad, with.peak_torque_nm, with.peak_error_clean_rad);
+      EXPECT_GE(without.peak_torque_nm, 0.99 * kLimit) << "the shipped gain held the delay";
+      EXPECT_LT(with.peak_torque_nm, 0.3 * kLimit);
+    }
+  }
+}
+
+// Bursts of late or missing commands (a joint catching up after a late
+// wake-up races through cycles without waiting for answers; seen over DDS:
+// 2–19 in a row) at and after the reversal: bounded torque, and no lasting
+// damage once the answers land on time again.
+TEST(LaneController, BurstsOfLateOrMissingCommandsAtAReversalStayBounded) {
+  for (const auto& [name, make] : PaperLanesWithAFeedforward()) {
+    SCOPED_TRACE(name);
+    for (const double at : {4.5, 4.55}) {
+      for (const int delay : {0, 1, 2}) {
+        const LateRun r = RunLate(make, RecoveryParams{}, at, 19, delay);
+        std::printf(
+            "[ measured ] %s, 19 commands %s from %.2f s: peak |e| %.3e rad (none %.3e), peak "
+            "|τ| %.2f N·m\n",
+            name.c_str(), delay == 0 ? "missing" : delay == 1 ? "1 period late" : "2 periods late",
+            at, r.peak_error_rad, r.peak_error_clean_rad, r.peak_torque_nm);
+        EXPECT_LT(r.peak_torque_nm, 0.3 * kLimit);
+      }
+    }
+  }
+}
+
+TEST(RecoveryParams, DelayGainScaleIsAFractionOfKv) {
+  RecoveryParams p;
+  p.delay_gain_scale = 1.5;
+  EXPECT_THROW(p.Validate(), core::ValidationError);
+  p.delay_gain_scale = 0.0;
+  EXPECT_THROW(p.Validate(), core::ValidationError);
 }
 
 }  // namespace

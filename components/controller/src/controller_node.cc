@@ -171,6 +171,7 @@ class AnsweringLane {
     s.clamped_commands = lc.clamped;
     s.not_applied_states = lc.not_applied;
     s.held_states = lc.held;
+    s.degraded_answers = lc.degraded;
     s.safe_state_reentries = lc.reentries;
     s.rejected_inputs = controller_.compensator().rejected_inputs();
     s.joint_losses = joint_losses_;
@@ -377,10 +378,11 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
     log->info(
         "lane {}: controller stopped ({}): answered {}, repeated {}, skipped {}, ignored "
         "{}, rejected inputs {}, joint lost {} time(s), restarted {} time(s), limited to the "
-        "torque limit {}, not applied {}, held {} (safe-state entries seen {})",
+        "torque limit {}, not applied {}, held {} (safe-state entries seen {}), kv lowered for "
+        "late commands {}",
         s.lane, summary.stop_reason, s.answered_states, s.repeated_answers, s.skipped_states,
         s.ignored_states, s.rejected_inputs, s.joint_losses, s.joint_restarts, s.clamped_commands,
-        s.not_applied_states, s.held_states, s.safe_state_reentries);
+        s.not_applied_states, s.held_states, s.safe_state_reentries, s.degraded_answers);
   }
   return summary;
 }

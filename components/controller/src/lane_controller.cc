@@ -10,6 +10,26 @@ namespace stiction::controller {
 void RecoveryParams::Validate(const std::string& prefix) const {
   core::RequirePositive(core::JoinKey(prefix, "time_constant_s"), time_constant_s);
   core::RequirePositive(core::JoinKey(prefix, "max_rate_rad_s"), max_rate_rad_s);
+  core::RequirePositive(core::JoinKey(prefix, "delay_gain_scale"), delay_gain_scale);
+  if (delay_gain_scale > 1.0) {
+    throw core::ValidationError(core::JoinKey(prefix, "delay_gain_scale"),
+                                core::JoinKey(prefix, "delay_gain_scale") + " = " +
+                                    std::to_string(delay_gain_scale) + " must be <= 1");
+  }
+  core::RequireNonNegative(core::JoinKey(prefix, "delay_hold_s"), delay_hold_s);
+  core::RequirePositive(core::JoinKey(prefix, "delay_ramp_s"), delay_ramp_s);
+}
+
+double LaneController::GainScale(bool delayed, double dt_s) {
+  if (delayed) {
+    since_delay_s_ = 0.0;
+    return recovery_.delay_gain_scale;
+  }
+  since_delay_s_ += dt_s;
+  const double ramp = (since_delay_s_ - recovery_.delay_hold_s) / recovery_.delay_ramp_s;
+  if (!(ramp < 1.0)) return 1.0;  // (and before any late state: since = ∞)
+  const double g = recovery_.delay_gain_scale;
+  return ramp <= 0.0 ? g : g + (1.0 - g) * ramp;
 }
 
 LaneController::LaneController(std::unique_ptr<core::Compensator> compensator,
@@ -40,6 +60,8 @@ void LaneController::StartRun(std::uint64_t source_id) {
   was_safe_ = false;
   offset_rad_ = 0.0;
   offset_rate_rad_s_ = 0.0;
+  since_delay_s_ = std::numeric_limits<double>::infinity();
+  gain_scale_ = 1.0;
 }
 
 core::Setpoint LaneController::Reference(const core::Setpoint& desired, const LaneStateSample& s,
@@ -150,6 +172,9 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   input.previous.applied = applied;
   input.previous.saturated = s.torque_saturated || clamped_last_;
   input.reference_reseeded = entering_safe && std::isfinite(s.measured_position_rad);
+  gain_scale_ = GainScale(held, dt_s);
+  if (gain_scale_ < 1.0) ++counters_.degraded;
+  input.feedback_gain_scale = gain_scale_;
   answer.output = compensator_->Update(input, dt_s);
 
   // Anti-windup at the limit: the joint applies at most the limit anyway, so

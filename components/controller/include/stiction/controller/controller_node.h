@@ -63,6 +63,7 @@ struct ControllerLaneSummary {
   std::uint64_t clamped_commands{0};      // commands limited to the joint's torque limit
   std::uint64_t not_applied_states{0};    // states saying the previous command was not applied
   std::uint64_t held_states{0};           // ... that the joint held an older one (missing, late)
+  std::uint64_t degraded_answers{0};      // answered with kv lowered (delay-degraded mode)
   std::uint64_t safe_state_reentries{0};  // times the joint's states went into the safe state
   bool completed{false};                  // saw the joint's final state
 };

@@ -50,9 +50,26 @@ struct LaneStateSample {
 /// ẍ = −2ẋ/τ − x/τ², never faster than max_rate_rad_s, so the PD-type term
 /// brings the joint back to θd along a smooth path instead of with a torque
 /// step kv·(ė + Λe).
+///
+/// Delay-degraded mode. In real time a command that misses its answer window
+/// is applied one or more periods late (or the joint holds the one before),
+/// so the loop's delay grows by a period. The shipped gains have no margin
+/// for that: kv·Ts/M = 40·0.001/0.02 = 2 on the nominal joint, and one extra
+/// period of delay held for 100 cycles drives pd, model and srwnn-tuned alike
+/// into an oscillation at the torque limit (LaneController.
+/// ASustainedLatePeriodIsStableInTheDegradedMode measures it; kv = 10,
+/// kv·Ts/M = 0.5, holds a sustained delay of 1 and 2 periods, kv = 20 does
+/// not). So while the joint's states say commands land late or are missing,
+/// and for `delay_hold_s` after the last such state, the PD-type gain is
+/// kv·delay_gain_scale; then it returns to kv along a ramp of `delay_ramp_s`.
+/// Feedforward, network and robust terms are unchanged; in lockstep no state
+/// is ever late, so the gain is exactly kv there.
 struct RecoveryParams {
   double time_constant_s{0.15};  // τ [s]
   double max_rate_rad_s{0.2};    // bound on |d(θr − θd)/dt| [rad/s]
+  double delay_gain_scale{0.25};  // kv factor in the delay-degraded mode, in (0, 1]
+  double delay_hold_s{0.02};      // degraded for this long after the last late state [s]
+  double delay_ramp_s{0.05};      // then back to kv over this long [s]
   /// Throws core::ValidationError naming `prefix.<field>`.
   void Validate(const std::string& prefix = "recovery") const;
 };
@@ -85,6 +102,7 @@ struct LaneControllerCounters {
   std::uint64_t not_applied{0};  // states saying the previous output was not applied
   std::uint64_t held{0};         // ... or that the joint held an older command (missing, late)
   std::uint64_t reentries{0};    // safe state → applying again
+  std::uint64_t degraded{0};     // answers computed with kv lowered (delay-degraded mode)
 };
 
 class LaneController {
@@ -108,10 +126,13 @@ class LaneController {
   bool recovering() const { return recovering_; }
   /// x = θr − θd [rad].
   double reference_offset_rad() const { return offset_rad_; }
+  /// The factor on kv of the last answer (1 outside the delay-degraded mode).
+  double feedback_gain_scale() const { return gain_scale_; }
 
  private:
   core::Setpoint Reference(const core::Setpoint& desired, const LaneStateSample& s, double dt_s);
   void StartRun(std::uint64_t source_id);
+  double GainScale(bool delayed, double dt_s);
 
   std::unique_ptr<core::Compensator> compensator_;
   core::Trajectory trajectory_;
@@ -131,6 +152,8 @@ class LaneController {
   bool was_safe_{false};
   double offset_rad_{0.0};
   double offset_rate_rad_s_{0.0};
+  double since_delay_s_{std::numeric_limits<double>::infinity()};  // since the last late state
+  double gain_scale_{1.0};
   LaneAnswer last_;
   LaneControllerCounters counters_;
 };

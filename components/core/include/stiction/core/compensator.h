@@ -37,6 +37,11 @@ struct ControlInput {
   /// (the lane controller's safe-state entry, DESIGN.md "Recovery"): ė is not
   /// differenced across it (the error filter restarts, ė = 0 this cycle).
   bool reference_reseeded{false};
+  /// Factor on the PD-type gain kv for this cycle (the lane controller's
+  /// delay-degraded mode, DESIGN.md "Recovery"): 1 normally; below 1 while
+  /// the joint reports that commands land late or not at all, which adds a
+  /// period of loop delay the shipped gains have no margin for.
+  double feedback_gain_scale{1.0};
 };
 
 /// What it computes.
