@@ -411,6 +411,28 @@ TEST(RecoveryParams, DelayGainScaleIsAFractionOfKv) {
   EXPECT_THROW(p.Validate(), core::ValidationError);
   p.delay_gain_scale = 0.0;
   EXPECT_THROW(p.Validate(), core::ValidationError);
+  p = RecoveryParams{};
+  p.delay_trigger_states = 9;
+  EXPECT_THROW(p.Validate(), core::ValidationError);
+}
+
+// One late command now and then (a busy host) leaves kv as it is; three in
+// the last eight states lower it.
+TEST(LaneController, AnIsolatedLateCommandLeavesKvAlone) {
+  LaneController lane = Make(Pd());
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    LaneStateSample s = State(k, 0.0);
+    s.command_late = k % 4 == 1;  // every fourth: 2 of any 8
+    lane.Update(s);
+    EXPECT_EQ(lane.feedback_gain_scale(), 1.0) << k;
+  }
+  for (std::uint64_t k = 40; k < 43; ++k) {
+    LaneStateSample s = State(k, 0.0);
+    s.command_missing = true;
+    lane.Update(s);
+  }
+  EXPECT_EQ(lane.feedback_gain_scale(), RecoveryParams{}.delay_gain_scale);
+  EXPECT_GT(lane.counters().degraded, 0u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "stiction/controller/lane_controller.h"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 
 #include "stiction/core/validate.h"
@@ -18,9 +19,17 @@ void RecoveryParams::Validate(const std::string& prefix) const {
   }
   core::RequireNonNegative(core::JoinKey(prefix, "delay_hold_s"), delay_hold_s);
   core::RequirePositive(core::JoinKey(prefix, "delay_ramp_s"), delay_ramp_s);
+  if (delay_trigger_states < 1 || delay_trigger_states > 8) {
+    throw core::ValidationError(core::JoinKey(prefix, "delay_trigger_states"),
+                                core::JoinKey(prefix, "delay_trigger_states") + " = " +
+                                    std::to_string(delay_trigger_states) + " must be in [1, 8]");
+  }
 }
 
-double LaneController::GainScale(bool delayed, double dt_s) {
+double LaneController::GainScale(bool late, double dt_s) {
+  late_history_ = static_cast<std::uint8_t>((late_history_ << 1U) | (late ? 1U : 0U));
+  const bool delayed = late && std::bitset<8>(late_history_).count() >=
+                                   static_cast<std::size_t>(recovery_.delay_trigger_states);
   if (delayed) {
     since_delay_s_ = 0.0;
     return recovery_.delay_gain_scale;
@@ -61,6 +70,7 @@ void LaneController::StartRun(std::uint64_t source_id) {
   offset_rad_ = 0.0;
   offset_rate_rad_s_ = 0.0;
   since_delay_s_ = std::numeric_limits<double>::infinity();
+  late_history_ = 0;
   gain_scale_ = 1.0;
 }
 

@@ -59,9 +59,15 @@ struct LaneStateSample {
 /// into an oscillation at the torque limit (LaneController.
 /// ASustainedLatePeriodIsStableInTheDegradedMode measures it; kv = 10,
 /// kv·Ts/M = 0.5, holds a sustained delay of 1 and 2 periods, kv = 20 does
-/// not). So while the joint's states say commands land late or are missing,
-/// and for `delay_hold_s` after the last such state, the PD-type gain is
-/// kv·delay_gain_scale; then it returns to kv along a ramp of `delay_ramp_s`.
+/// not). A delay that lasts is what does harm: 20 cycles one period late
+/// leave pd as it was and cost the model lane 6.8× its peak, 100 cycles put
+/// every lane at the limit; a single late command does nothing measurable. So
+/// once at least `delay_trigger_states` of the last 8 states say commands
+/// landed late or were missing, and for `delay_hold_s` after the last such
+/// state, the PD-type gain is kv·delay_gain_scale; then it returns to kv along
+/// a ramp of `delay_ramp_s`. (An isolated late command, common on a busy
+/// host, leaves kv alone: the lanes that lean on kv, pd and srwnn-tuned, track
+/// more loosely with kv/4.)
 /// Feedforward, network and robust terms are unchanged; in lockstep no state
 /// is ever late, so the gain is exactly kv there.
 struct RecoveryParams {
@@ -70,6 +76,7 @@ struct RecoveryParams {
   double delay_gain_scale{0.25};  // kv factor in the delay-degraded mode, in (0, 1]
   double delay_hold_s{0.02};      // degraded for this long after the last late state [s]
   double delay_ramp_s{0.05};      // then back to kv over this long [s]
+  int delay_trigger_states{3};    // late/missing states among the last 8 that start it, 1..8
   /// Throws core::ValidationError naming `prefix.<field>`.
   void Validate(const std::string& prefix = "recovery") const;
 };
@@ -152,7 +159,8 @@ class LaneController {
   bool was_safe_{false};
   double offset_rad_{0.0};
   double offset_rate_rad_s_{0.0};
-  double since_delay_s_{std::numeric_limits<double>::infinity()};  // since the last late state
+  double since_delay_s_{std::numeric_limits<double>::infinity()};  // since degraded
+  std::uint8_t late_history_{0};  // bit i: the state i answers ago said late or missing
   double gain_scale_{1.0};
   LaneAnswer last_;
   LaneControllerCounters counters_;
