@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,13 +35,30 @@ const std::string kConfig = STICTION_CONFIG_DIR;
 // Residual RMS of each fit stage, by stage name, as the fitted file reports it.
 using StageResiduals = std::map<std::string, double>;
 
+// What `stiction fit --model lugre,stribeck` wrote: the chosen model's
+// residuals, the model it chose, and the whole file (with its comments).
+struct FitOutcome {
+  StageResiduals residuals;
+  std::string model;  // friction.model of the fitted file
+  std::string text;
+};
+
+// The model-selection table's row for `model` in the fitted file's comments
+// ("# | lugre | 7 | ..."), or "" if there is none.
+std::string SelectionRow(const std::string& text, const std::string& model) {
+  const std::string head = "# | " + model + " |";
+  const std::size_t at = text.find(head);
+  if (at == std::string::npos) return "";
+  return text.substr(at, text.find('\n', at) - at);
+}
+
 class MismatchPipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
                                      ("stiction_mismatch_test_" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
-    nominal_ = new StageResiduals(ExciteAndFit("nominal"));
+    nominal_ = new FitOutcome(ExciteAndFit("nominal"));
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);
@@ -56,11 +74,13 @@ class MismatchPipeline : public ::testing::Test {
     return kConfig + "/joints/" + joint + ".yaml";
   }
 
-  // excite (sweep, presliding) and fit LuGre on config/joints/<joint>.yaml,
-  // as the README's commands do; returns the fitted file's stage residuals.
+  // excite (sweep, presliding) and fit LuGre and Stribeck on
+  // config/joints/<joint>.yaml, as the README's commands do; the fit chooses
+  // between them (identification::RecommendModel) and writes the chosen one.
+  // Checks that both candidates are in the file's model-selection comments.
   // `inertia_kg_m2`: M given to the fit (as from a data sheet) instead of fitted.
-  static StageResiduals ExciteAndFit(const std::string& joint,
-                                     std::optional<double> inertia_kg_m2 = std::nullopt) {
+  static FitOutcome ExciteAndFit(const std::string& joint,
+                                 std::optional<double> inertia_kg_m2 = std::nullopt) {
     ExciteOptions excite;
     excite.joint_file = JointFile(joint);
     excite.out_dir = Dir(joint);
@@ -70,15 +90,31 @@ class MismatchPipeline : public ::testing::Test {
     }
     FitCommandOptions fit;
     fit.data_files = {Dir(joint) + "/velocity_sweep.csv", Dir(joint) + "/presliding.csv"};
-    fit.model = "lugre";
+    fit.model = "lugre,stribeck";
     fit.inertia_kg_m2 = inertia_kg_m2;
-    fit.out_file = Dir(joint) + "/fitted_lugre.yaml";
+    fit.out_file = Dir(joint) + "/fitted.yaml";
     EXPECT_EQ(RunFit(fit, Log()), kExitOk) << joint;
-    StageResiduals residuals;
-    for (const YAML::Node& stage : YAML::LoadFile(fit.out_file)["fit"]["stages"]) {
-      residuals[stage["name"].as<std::string>()] = stage["residual_rms"].as<double>();
+    FitOutcome outcome;
+    const YAML::Node file = YAML::LoadFile(fit.out_file);
+    for (const YAML::Node& stage : file["fit"]["stages"]) {
+      outcome.residuals[stage["name"].as<std::string>()] = stage["residual_rms"].as<double>();
     }
-    return residuals;
+    outcome.model = file["friction"]["model"].as<std::string>();
+    std::ifstream in(fit.out_file);
+    outcome.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // Both fits are reported, with their information criteria, and one is chosen.
+    for (const char* model : {"lugre", "stribeck"}) {
+      const std::string row = SelectionRow(outcome.text, model);
+      std::printf("[ measured ] %s: %s\n", joint.c_str(), row.c_str());
+      EXPECT_FALSE(row.empty()) << joint << ": no " << model << " row in\n" << outcome.text;
+      EXPECT_EQ(row.find("not fitted"), std::string::npos) << joint << ": " << row;
+      EXPECT_EQ(row.find("not usable"), std::string::npos) << joint << ": " << row;
+    }
+    const std::size_t pick = outcome.text.find("\n# recommended: " + outcome.model);
+    EXPECT_NE(pick, std::string::npos) << joint << ": no choice of " << outcome.model << " in\n"
+                                       << outcome.text;
+    std::printf("[ measured ] %s: chose %s\n", joint.c_str(), outcome.model.c_str());
+    return outcome;
   }
 
   // The paper's trajectory on `joint` with `compensator`.
@@ -100,21 +136,24 @@ class MismatchPipeline : public ::testing::Test {
   // and srwnn lanes on the paper's trajectory stay stable.
   static void CheckJoint(const std::string& joint, const std::string& stage, double min_ratio,
                          std::optional<double> inertia_kg_m2 = std::nullopt) {
-    const StageResiduals mismatch = ExciteAndFit(joint, inertia_kg_m2);
-    ASSERT_EQ(mismatch.size(), nominal_->size());
+    const FitOutcome fitted = ExciteAndFit(joint, inertia_kg_m2);
+    const StageResiduals& mismatch = fitted.residuals;
+    const StageResiduals& nominal = nominal_->residuals;
+    ASSERT_EQ(mismatch.size(), nominal.size());
     for (const auto& [name, rms] : mismatch) {
-      std::printf("%s: stage %s residual RMS %.4g (nominal %.4g, ratio %.3g)\n", joint.c_str(),
-                  name.c_str(), rms, nominal_->at(name), rms / nominal_->at(name));
+      std::printf("[ measured ] %s: stage %s residual RMS %.4g (nominal %.4g, ratio %.3g)\n",
+                  joint.c_str(), name.c_str(), rms, nominal.at(name), rms / nominal.at(name));
     }
     ASSERT_TRUE(mismatch.count(stage)) << stage;
-    EXPECT_GT(mismatch.at(stage), min_ratio * nominal_->at(stage)) << joint << " stage " << stage;
+    EXPECT_GT(mismatch.at(stage), min_ratio * nominal.at(stage)) << joint << " stage " << stage;
 
-    const std::string compensator_file = Dir(joint) + "/model_lugre.yaml";
-    std::ofstream(compensator_file) << "type: model\n"
-                                       "feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"
-                                       "inertia_kg_m2: 0.02\n"
-                                       "observer: lugre\n"
-                                       "friction_file: fitted_lugre.yaml\n";
+    const std::string compensator_file = Dir(joint) + "/model.yaml";
+    std::ofstream(compensator_file)
+        << "type: model\n"
+           "feedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n"
+           "inertia_kg_m2: 0.02\n"
+        << "observer: " << (fitted.model == "lugre" ? "lugre" : "static") << "\n"
+        << "friction_file: fitted.yaml\n";
     const std::map<std::string, core::CompensatorParams> lanes = {
         {"pd", core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{})},
         {"model", core::LoadCompensatorFile(compensator_file)},
@@ -135,10 +174,10 @@ class MismatchPipeline : public ::testing::Test {
   }
 
   static std::filesystem::path* dir_;
-  static StageResiduals* nominal_;
+  static FitOutcome* nominal_;
 };
 std::filesystem::path* MismatchPipeline::dir_ = nullptr;
-StageResiduals* MismatchPipeline::nominal_ = nullptr;
+FitOutcome* MismatchPipeline::nominal_ = nullptr;
 
 TEST_F(MismatchPipeline, AsymmetricJointFitsWorseAndEveryLaneStaysStable) {
   CheckJoint("asymmetric", "static", 2.0);

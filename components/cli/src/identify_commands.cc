@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -82,6 +83,18 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   PrintWritten(
       csv_path, scenario,
       "recorded on the wire (dds-lockstep, domain " + std::to_string(options.domain_id) + ")");
+}
+
+// `text` with "# " before each line.
+std::string CommentLines(const std::string& text) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    out += "# " + text.substr(begin, end - begin) + "\n";
+    begin = end + 1;
+  }
+  return out;
 }
 
 core::FrictionModelType ModelType(const std::string& name) {
@@ -274,6 +287,9 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
   identification::FitResult result;
+  // Comment lines appended to the fitted file: what the fit printed about the
+  // choice of model, so that the file says why it holds this model.
+  std::string notes;
   if (models.size() == 1) {
     result = identification::FitFriction(recordings, fit);
   } else {
@@ -290,7 +306,10 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
       }
       candidates.push_back(std::move(c));
     }
-    std::fputs(identification::ModelSelectionTable(candidates).c_str(), stdout);
+    const std::string table = identification::ModelSelectionTable(candidates);
+    std::fputs(table.c_str(), stdout);
+    notes += "# Model selection (stiction fit --model " + options.model + "), on the same data:\n" +
+             CommentLines(table);
     bool any = false;
     for (const identification::Candidate& c : candidates)
       any = any || (c.fitted && c.result.usable);
@@ -300,6 +319,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     }
     const identification::Recommendation pick = identification::RecommendModel(candidates);
     std::printf("\nrecommended: %s\n\n", pick.reason.c_str());
+    notes += "# recommended: " + pick.reason + "\n";
     result = candidates[pick.index].result;
     fit.model = candidates[pick.index].model;
   }
@@ -315,7 +335,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     log.warn("{}: not identifiable from this data{}", p.name,
              experiment.empty() ? "" : "; " + experiment + " would identify it");
   }
-  WriteFileAtomically(options.out_file, identification::FittedYaml(result));
+  WriteFileAtomically(options.out_file, identification::FittedYaml(result) + notes);
   log.info("wrote {}", options.out_file);
   if (!options.joint_out.empty()) {
     identification::TwinOptions twin;
