@@ -7,6 +7,7 @@ add_library(stiction_identification
   src/excitation_plan.cc
   src/experiments.cc
   src/fit.cc
+  src/fit_adequacy.cc
   src/fit_views.cc
   src/model_selection.cc
   src/recording.cc

@@ -17,9 +17,10 @@ stiction_identification_test(twin_test)
 stiction_identification_test(joint_terms_test)
 stiction_identification_test(continuous_time_test)
 stiction_identification_test(model_selection_test)
+stiction_identification_test(fit_adequacy_test)
 stiction_identification_test(excitation_plan_test stiction_cli)  # excite --plan writes the files
 stiction_identification_test(pipeline_test stiction_cli)  # the excite and fit commands
-stiction_identification_test(mismatch_pipeline_test stiction_cli)  # the same on config/joints/ mismatch joints
+stiction_identification_test(mismatch_pipeline_test stiction_cli GTest::gmock)  # the same on config/joints/ mismatch joints
 
 # excite over DDS (recorder + joint + controller processes), label integration.
 add_executable(excite_over_dds_test excite_over_dds_test.cc)

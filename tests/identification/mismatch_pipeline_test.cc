@@ -4,6 +4,7 @@
 // represent. The fit must say, through its residual, that the model is worse
 // than on the nominal joint; every lane must stay stable. Nothing is asserted
 // about which lane wins (README, "Joints the fitted model cannot represent").
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
@@ -30,6 +31,9 @@
 namespace stiction::cli {
 namespace {
 
+using ::testing::HasSubstr;
+using ::testing::Not;
+
 const std::string kConfig = STICTION_CONFIG_DIR;
 
 // Residual RMS of each fit stage, by stage name, as the fitted file reports it.
@@ -42,6 +46,16 @@ struct FitOutcome {
   std::string model;  // friction.model of the fitted file
   std::string text;
 };
+
+// What the fitted file's report says (identification::FitAdequacyText).
+enum class Verdict { kExplains, kDoesNotExplain, kNotAsserted };
+
+// The report's lines in the fitted file's comments (after "Does the model
+// explain the data?").
+std::string AdequacyReport(const std::string& text) {
+  const std::size_t at = text.find("# Does the model explain the data?\n");
+  return at == std::string::npos ? "" : text.substr(at);
+}
 
 // The model-selection table's row for `model` in the fitted file's comments
 // ("# | lugre | 7 | ..."), or "" if there is none.
@@ -114,6 +128,9 @@ class MismatchPipeline : public ::testing::Test {
     EXPECT_NE(pick, std::string::npos) << joint << ": no choice of " << outcome.model << " in\n"
                                        << outcome.text;
     std::printf("[ measured ] %s: chose %s\n", joint.c_str(), outcome.model.c_str());
+    const std::string report = AdequacyReport(outcome.text);
+    EXPECT_FALSE(report.empty()) << joint << ": no adequacy report in\n" << outcome.text;
+    std::printf("[ measured ] %s: %s", joint.c_str(), report.c_str());
     return outcome;
   }
 
@@ -134,8 +151,10 @@ class MismatchPipeline : public ::testing::Test {
   // The whole check for one mismatch joint: the fit's residual grows by at
   // least `min_ratio` in the stage the mismatch shows in, and the pd, model
   // and srwnn lanes on the paper's trajectory stay stable.
+  // And the fit's report says whether the model explains the data (`verdict`).
   static void CheckJoint(const std::string& joint, const std::string& stage, double min_ratio,
-                         std::optional<double> inertia_kg_m2 = std::nullopt) {
+                         Verdict verdict, std::optional<double> inertia_kg_m2 = std::nullopt,
+                         const std::string& static_line_says = "") {
     const FitOutcome fitted = ExciteAndFit(joint, inertia_kg_m2);
     const StageResiduals& mismatch = fitted.residuals;
     const StageResiduals& nominal = nominal_->residuals;
@@ -146,6 +165,17 @@ class MismatchPipeline : public ::testing::Test {
     }
     ASSERT_TRUE(mismatch.count(stage)) << stage;
     EXPECT_GT(mismatch.at(stage), min_ratio * nominal.at(stage)) << joint << " stage " << stage;
+    const std::string report = AdequacyReport(fitted.text);
+    if (verdict == Verdict::kDoesNotExplain) {
+      EXPECT_THAT(report, HasSubstr("# the fitted " + fitted.model +
+                                    " model does NOT explain the data (stage " + stage));
+    } else if (verdict == Verdict::kExplains) {
+      EXPECT_THAT(report, HasSubstr("# the fitted " + fitted.model + " model explains the data"));
+    }
+    const std::size_t static_line = report.find("#   static: ");
+    ASSERT_NE(static_line, std::string::npos) << report;
+    EXPECT_THAT(report.substr(static_line, report.find('\n', static_line) - static_line),
+                HasSubstr(static_line_says));
 
     const std::string compensator_file = Dir(joint) + "/model.yaml";
     std::ofstream(compensator_file)
@@ -179,25 +209,37 @@ class MismatchPipeline : public ::testing::Test {
 std::filesystem::path* MismatchPipeline::dir_ = nullptr;
 FitOutcome* MismatchPipeline::nominal_ = nullptr;
 
+TEST_F(MismatchPipeline, NominalJointFitSaysTheModelExplainsTheData) {
+  const std::string report = AdequacyReport(nominal_->text);
+  EXPECT_THAT(report, HasSubstr("# the fitted lugre model explains the data"));
+  EXPECT_THAT(report, Not(HasSubstr("NOT")));
+}
+
 TEST_F(MismatchPipeline, AsymmetricJointFitsWorseAndEveryLaneStaysStable) {
-  CheckJoint("asymmetric", "static", 2.0);
+  // The sweep's fit takes the direction offset as a load; the presliding run,
+  // which goes both ways, cannot be simulated (49 % of its excursion).
+  CheckJoint("asymmetric", "dynamic", 2.0, Verdict::kDoesNotExplain);
 }
 
 TEST_F(MismatchPipeline, RippleJointFitsWorseAndEveryLaneStaysStable) {
   // The sweep's plateau means carry the ripple (ripple.yaml has encoder noise:
   // without it the fit takes no plateau as steady).
-  CheckJoint("ripple", "static", 2.0);
+  CheckJoint("ripple", "static", 2.0, Verdict::kDoesNotExplain);
 }
 
 TEST_F(MismatchPipeline, GmsJointFitsWorseAndEveryLaneStaysStable) {
   // With M fitted too, LuGre on GMS presliding drives M to 0 and the fit
   // refuses the result ("absurd estimate: inertia_kg_m2"); with M given it
   // fits, and the presliding residual shows the mismatch.
-  CheckJoint("gms", "dynamic", 2.0, 0.02);
+  CheckJoint("gms", "dynamic", 2.0, Verdict::kDoesNotExplain, 0.02);
 }
 
 TEST_F(MismatchPipeline, ThermalJointFitsWorseAndEveryLaneStaysStable) {
-  CheckJoint("thermal", "static", 2.0);
+  // The sweep's warm-up leaves a residual far above the noise floor, but
+  // under 1 % of Fc: the report says a systematic error remains and that the
+  // model explains the map (not asserted: the criterion's fraction decides).
+  CheckJoint("thermal", "static", 2.0, Verdict::kNotAsserted, std::nullopt,
+             "a systematic error remains");
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "stiction/identification/excitation_plan.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
+#include "stiction/identification/fit_adequacy.h"
 #include "stiction/identification/model_selection.h"
 #include "stiction/identification/recording.h"
 #include "stiction/identification/twin.h"
@@ -329,6 +330,17 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     log.error("fit not usable, {} not written: {}", options.out_file, result.failure);
     return kExitRuntime;
   }
+  // Whether the model explains the data: each stage's residual against the
+  // data's noise floor and scale (identification/fit_adequacy.h).
+  const identification::FitAdequacy adequacy = identification::AssessFit(result, recordings, fit);
+  const std::string verdict = identification::FitAdequacyText(adequacy, fit.model);
+  std::printf("\n%s\n", verdict.c_str());
+  std::fflush(stdout);
+  if (!adequacy.explained) {
+    log.warn("the fitted {} model does not explain the data (see the report above and in {})",
+             core::FrictionModelName(fit.model), options.out_file);
+  }
+  notes += "# Does the model explain the data?\n" + CommentLines(verdict);
   for (const identification::ParameterEstimate& p : result.parameters) {
     if (p.identifiable) continue;
     const std::string experiment = identification::ExperimentThatIdentifies(p.name);
