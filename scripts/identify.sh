@@ -15,14 +15,21 @@
 #   use BUILD_DIR/test-fits and pass it to the commands as STICTION_FIT_DIR).
 #   FITS all (default) or lanes: only the two fits the lanes read (the test
 #   fixture; the trajectory and refined fits take 20 s in a release build but
-#   minutes under ASan or TSan, and test `identify_all_fits` runs them).
+#   minutes under ASan or TSan, and test `identify_all_fits` runs them); or
+#   mismatch: only the fits of the mismatch joints' model lanes
+#   (config/compensators/model_<joint>.yaml): for each of asymmetric, ripple,
+#   gms, thermal, the sweep and presliding experiments on config/joints/<joint>.yaml
+#   into OUT_DIR/<joint>/, then `fit --model lugre,stribeck` (the fit chooses,
+#   and its report says whether the model explains the data) into
+#   OUT_DIR/fitted_<joint>.yaml. gms is fitted with M given (0.02 kg·m², the
+#   joint's data sheet): with M free the fit drives M to 0 and refuses itself.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
 transport="${2:-inproc}"
 out="${3:-out/identification}"
 fits="${4:-all}"
-case "$fits" in all | lanes) ;; *) echo "identify.sh: FITS must be all or lanes, not '$fits'" >&2; exit 2 ;; esac
+case "$fits" in all | lanes | mismatch) ;; *) echo "identify.sh: FITS must be all, lanes or mismatch, not '$fits'" >&2; exit 2 ;; esac
 # The nominal joint integrates in 10 sub-steps per period (config/joints/nominal.yaml):
 # its records are fitted with that very discretisation, so the model lanes get
 # the parameters of the plant they run against (the fit's default estimates
@@ -30,6 +37,19 @@ case "$fits" in all | lanes) ;; *) echo "identify.sh: FITS must be all or lanes,
 # that is sigma1 +8 %, and a noise-free trajectory's prediction error does not
 # tolerate the mismatch: see README, "Identification: excite → fit").
 same=(--substeps 10 --no-extrapolation)
+if [ "$fits" = mismatch ]; then
+  for joint in asymmetric ripple gms thermal; do
+    given=()
+    [ "$joint" = gms ] && given=(--inertia-kg-m2 0.02)
+    for experiment in velocity-sweep presliding; do
+      "$bin" --log-level warn excite --experiment "$experiment" --joint "config/joints/$joint.yaml" \
+        --transport "$transport" --domain $(( $$ % 200 )) --out "$out/$joint"
+    done
+    "$bin" --log-level warn fit --data "$out/$joint/velocity_sweep.csv" --data "$out/$joint/presliding.csv" \
+      --model lugre,stribeck "${same[@]}" "${given[@]}" --out "$out/fitted_$joint.yaml"
+  done
+  exit 0
+fi
 # Over DDS: a domain id of our own (pid-based, 0..199) so parallel runs do not meet.
 "$bin" --log-level warn excite --experiment all --transport "$transport" \
   --domain $(( $$ % 200 )) --out "$out"

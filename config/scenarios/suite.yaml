@@ -9,6 +9,11 @@
 #   sweep:     optional, in process only; runs the scenario once per (period, amplitude) of its
 #              sine trajectory, named <name>-T<period>s-A<amplitude>. Each period
 #              gives its own duration (steady-state window: one period on).
+#   tune:      optional, in process and without sweep: lanes to tune first with
+#              `stiction tune`'s search (its defaults: peak error, peak torque
+#              <= 1.5x pd's, gain margin >= 2; on noise seed + 1), each then run
+#              next to its shipped lane as tuned-<lane> (its file is written to
+#              the run's directory). A lane left out is not tuned.
 # All files are loaded and validated before anything runs. A model lane whose
 # fitted friction file does not exist yet (in the fit directory: --fit-dir,
 # else $STICTION_FIT_DIR, else out/identification; made by scripts/identify.sh
@@ -27,6 +32,18 @@ suite:
         - {period_s: 2.0, duration_s: 12.0}
         - {period_s: 6.0, duration_s: 30.0}
         - {period_s: 20.0, duration_s: 60.0}
+  - scenario: mismatch_asymmetric.yaml
+    tune: [pd, model, srwnn]
+    note: "asymmetric friction (config/joints/asymmetric.yaml); the model lane is fitted on this joint (scripts/identify.sh ... mismatch), tuned-* lanes tuned here by stiction tune"
+  - scenario: mismatch_ripple.yaml
+    tune: [pd, model, srwnn]
+    note: "gear-mesh friction ripple (config/joints/ripple.yaml, encoder noise 3e-6 rad); model fitted on this joint, tuned-* lanes tuned here"
+  - scenario: mismatch_gms.yaml
+    tune: [pd, model, srwnn]
+    note: "Generalized Maxwell-Slip friction (config/joints/gms.yaml); model fitted on this joint with M given, tuned-* lanes tuned here"
+  - scenario: mismatch_thermal.yaml
+    tune: [pd, model, srwnn]
+    note: "friction that falls as the joint warms (config/joints/thermal.yaml); model fitted on this joint, tuned-* lanes tuned here"
   - scenario: transport.yaml
     transport: dds-realtime
     drop_data_percent: 1

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -52,8 +53,9 @@ std::string Fixed(const nlohmann::json& v, int digits, const std::string& suffix
   return buffer + suffix;
 }
 
-// A small suite in a copy of config/: two plain scenarios and a sweep of two
-// runs, in process. The copy has no out/identification, so model lanes are
+// A small suite in a copy of config/: two plain scenarios, a sweep of two
+// runs and a mismatch joint whose lanes the suite tunes first, in process. The
+// copy has no out/identification, so model lanes (and so tuned-model) are
 // left out.
 const char* const kSmallSuite =
     "suite:\n"
@@ -64,7 +66,9 @@ const char* const kSmallSuite =
     "    sweep:\n"
     "      amplitudes_rad: [0.005, 0.5]\n"
     "      periods:\n"
-    "        - {period_s: 2.0, duration_s: 12.0}\n";
+    "        - {period_s: 2.0, duration_s: 12.0}\n"
+    "  - scenario: mismatch_gms.yaml\n"
+    "    tune: [pd, model, srwnn]\n";
 
 class SuiteTest : public ::testing::Test {
  protected:
@@ -102,14 +106,16 @@ fs::path* SuiteTest::dir_ = nullptr;
 RunResult* SuiteTest::run_ = nullptr;
 
 const std::vector<std::string> kRuns = {"paper", "load", "speed-sweep-T2s-A0.005",
-                                        "speed-sweep-T2s-A0.5"};
+                                        "speed-sweep-T2s-A0.5", "mismatch-gms"};
 
 TEST_F(SuiteTest, SucceedsAndPrintsTheTable) {
   ASSERT_EQ(run_->exit_code, 0) << run_->err;
   EXPECT_THAT(run_->out, StartsWith("| scenario | transport | pd |"));
   // paper's lanes without the model lane: pd, pd-coulomb, srwnn, srwnn-paper, srwnn-tuned.
-  EXPECT_THAT(run_->err, HasSubstr("suite 1/4 paper: lane 1/5 'pd' — about"));
-  EXPECT_THAT(run_->err, HasSubstr("suite 4/4 speed-sweep-T2s-A0.5"));
+  EXPECT_THAT(run_->err, HasSubstr("suite 1/5 paper: lane 1/5 'pd' — about"));
+  EXPECT_THAT(run_->err, HasSubstr("suite 4/5 speed-sweep-T2s-A0.5"));
+  // mismatch-gms: pd, srwnn and the two tuned lanes.
+  EXPECT_THAT(run_->err, HasSubstr("suite 5/5 mismatch-gms: lane 4/4 'tuned-srwnn'"));
 }
 
 TEST_F(SuiteTest, WritesEveryFileItPromises) {
@@ -199,14 +205,18 @@ TEST_F(SuiteTest, MarkdownNumbersAgreeWithJson) {
     const std::vector<std::string> md = Lines(ReadFile(Out() / run / "report.md"));
     for (const nlohmann::json& lane : r.at("lanes")) {
       const std::string name = lane.at("name");
-      const std::vector<std::string> expected = {name,
-                                                 lane.at("compensator"),
-                                                 Sci(lane.at("peak_error_rad")),
-                                                 Sci(lane.at("rms_error_rad")),
-                                                 Fixed(lane.at("improvement_over_pd"), 1, "×"),
-                                                 Fixed(lane.at("peak_torque_nm"), 3),
-                                                 Fixed(lane.at("rms_torque_nm"), 3),
-                                                 Fixed(lane.at("max_weight_norm"), 3)};
+      const std::vector<std::string> expected = {
+          name,
+          lane.at("tuned").is_null()
+              ? lane.at("compensator").get<std::string>()
+              : lane.at("compensator").get<std::string>() + ", tuned (" +
+                    lane.at("tuned").at("objective").get<std::string>() + ")",
+          Sci(lane.at("peak_error_rad")),
+          Sci(lane.at("rms_error_rad")),
+          Fixed(lane.at("improvement_over_pd"), 1, "×"),
+          Fixed(lane.at("peak_torque_nm"), 3),
+          Fixed(lane.at("rms_torque_nm"), 3),
+          Fixed(lane.at("max_weight_norm"), 3)};
       const auto row = std::find_if(md.begin(), md.end(), [&](const std::string& l) {
         return l.rfind("| " + name + " |", 0) == 0;
       });
@@ -224,8 +234,9 @@ TEST_F(SuiteTest, MarkdownNumbersAgreeWithJson) {
     }
   }
   // paper: pd, pd-coulomb, srwnn, srwnn-paper, srwnn-tuned; the two sweep
-  // runs: pd, srwnn, srwnn-paper, srwnn-tuned; load: pd, srwnn, srwnn-tuned.
-  EXPECT_EQ(suite_rows, 5u + 2u * 4u + 3u);
+  // runs: pd, srwnn, srwnn-paper, srwnn-tuned; load: pd, srwnn, srwnn-tuned;
+  // mismatch-gms: pd, srwnn, tuned-pd, tuned-srwnn.
+  EXPECT_EQ(suite_rows, 5u + 2u * 4u + 3u + 4u);
 
   const nlohmann::json suite = Json(Out() / "suite.json");
   ASSERT_EQ(suite.at("runs").size(), kRuns.size());
@@ -251,6 +262,47 @@ TEST_F(SuiteTest, ModelLaneWithoutFittedFileIsLeftOutAndSaidSo) {
   EXPECT_FALSE(fs::exists(Out() / "load" / "model.csv"));
   EXPECT_THAT(run_->err, HasSubstr("load: lane 'model' left out"));
   EXPECT_THAT(ReadFile(Out() / "suite.md"), HasSubstr("load: lane `model` left out"));
+}
+
+// A `tune:` entry: each lane tuned by stiction tune's search runs beside its
+// shipped lane, marked tuned in report.json and suite.md, its file written;
+// the model lane without a fit is left out and so is its tuned twin.
+TEST_F(SuiteTest, TunedLanesRunBesideTheShippedOnesAndAreMarkedTuned) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  const nlohmann::json suite = Json(Out() / "suite.json");
+  const nlohmann::json& gms = suite.at("runs")[4];
+  ASSERT_EQ(gms.at("name"), "mismatch-gms");
+  std::vector<std::string> skipped;
+  for (const nlohmann::json& skip : gms.at("skipped_lanes")) skipped.push_back(skip.at("lane"));
+  EXPECT_EQ(skipped, (std::vector<std::string>{"model", "tuned-model"}));
+  std::map<std::string, nlohmann::json> lanes;
+  for (const nlohmann::json& lane : gms.at("report").at("lanes")) lanes[lane.at("name")] = lane;
+  ASSERT_EQ(lanes.size(), 4u);
+  for (const char* shipped : {"pd", "srwnn"}) {
+    SCOPED_TRACE(shipped);
+    const nlohmann::json& as_shipped = lanes.at(shipped);
+    const nlohmann::json& tuned = lanes.at(std::string("tuned-") + shipped);
+    EXPECT_TRUE(as_shipped.at("tuned").is_null());
+    ASSERT_TRUE(tuned.at("tuned").is_object());
+    EXPECT_EQ(tuned.at("tuned").at("by"), "stiction tune");
+    EXPECT_EQ(tuned.at("compensator"), as_shipped.at("compensator"));
+    // gms.yaml has a noise-free encoder: the tuning seed's run is the compared
+    // one, and the search never returns worse than the lane as shipped.
+    EXPECT_LE(tuned.at("peak_error_rad").get<double>(),
+              as_shipped.at("peak_error_rad").get<double>());
+    std::printf("[ measured ] mismatch-gms (x0.25): %s %.3e rad, tuned %.3e rad\n", shipped,
+                as_shipped.at("peak_error_rad").get<double>(),
+                tuned.at("peak_error_rad").get<double>());
+    const std::string file =
+        ReadFile(Out() / "mismatch-gms" / ("tuned-" + std::string(shipped) + ".yaml"));
+    EXPECT_THAT(file, HasSubstr("tuned:\n  by: stiction tune\n"));
+  }
+  EXPECT_THAT(run_->out, HasSubstr("| tuned-pd | tuned-srwnn |"));
+  EXPECT_THAT(ReadFile(Out() / "suite.md"),
+              HasSubstr("| mismatch-gms | tuned-srwnn | srwnn, tuned (peak) |"));
+  EXPECT_THAT(ReadFile(Out() / "suite.md"),
+              HasSubstr("mismatch-gms: lane `tuned-model` left out: lane 'model' is left out, so "
+                        "not tuned"));
 }
 
 TEST_F(SuiteTest, FigureScriptIsKeptAndReplotsFromTheCsvs) {
@@ -357,6 +409,24 @@ TEST_F(SuiteErrorTest, RecorderKeyOnAnInProcessEntryIsAnError) {
   ExpectOneErrorLineAndNothingWritten(run);
   EXPECT_THAT(run.err, HasSubstr(suite.string() + ":4: suite[1].recorder applies to a dds "
                                                   "transport only"));
+}
+
+TEST_F(SuiteErrorTest, TuningALaneTheScenarioDoesNotHaveIsAnError) {
+  const fs::path suite = Scenarios() / "suite.yaml";
+  Replace(suite, "    tune: [pd, model, srwnn]\n", "    tune: [pd, nope]\n");
+  const RunResult run = RunSuite();
+  ExpectOneErrorLineAndNothingWritten(run);
+  EXPECT_THAT(run.err, HasSubstr(suite.string() + ":11: tune: lane 'nope' is not in scenario"));
+}
+
+TEST_F(SuiteErrorTest, TuneOnASweepEntryIsAnError) {
+  const fs::path suite = Scenarios() / "suite.yaml";
+  Replace(suite, "  - scenario: speed_sweep.yaml\n",
+          "  - scenario: speed_sweep.yaml\n    tune: [pd]\n");
+  const RunResult run = RunSuite();
+  ExpectOneErrorLineAndNothingWritten(run);
+  EXPECT_THAT(run.err, HasSubstr(suite.string() + ":6: suite[2].tune applies to an in-process "
+                                                  "entry without sweep"));
 }
 
 TEST_F(SuiteErrorTest, DurationScaleThatBreaksAScenarioIsAnError) {

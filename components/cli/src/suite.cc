@@ -12,8 +12,11 @@
 #include "stiction/cli/figures.h"
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/process_group.h"
+#include "stiction/cli/report.h"
 #include "stiction/cli/scenario_run.h"
+#include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
+#include "stiction/identification/tune.h"
 
 namespace stiction::cli {
 
@@ -69,6 +72,50 @@ std::string Seconds(double s) {
   return std::to_string(static_cast<int>(std::lround(s / 60.0))) + " min";
 }
 
+// The scenario as it runs: `s.scenario` plus, for each lane of s.tune, that
+// lane tuned by stiction tune's search (defaults: peak error, torque <= 1.5x
+// pd's, gain margin >= 2) on the same joint but another noise realisation
+// (seed + 1) than the one compared, added as "tuned-<lane>" and written to
+// `dir`/tuned-<lane>.yaml. A search that finds no feasible point leaves the
+// lane out, said so in `skipped`.
+core::ScenarioParams WithTunedLanes(const SuiteScenario& s, const std::string& dir,
+                                    std::vector<SkippedLane>& skipped, spdlog::logger& log) {
+  core::ScenarioParams scenario = s.scenario;
+  for (const std::string& name : s.tune) {
+    identification::TuneOptions options;
+    options.seed = s.scenario.seed + 1;
+    const auto start = std::chrono::steady_clock::now();
+    identification::TuneResult tuned;
+    try {
+      tuned = identification::TuneLane(s.scenario, name, options);
+    } catch (const std::runtime_error& e) {
+      skipped.push_back(
+          {"tuned-" + name, std::string("tuning found no feasible point: ") + e.what()});
+      log.warn("{}: lane 'tuned-{}' left out: {}", s.name, name, e.what());
+      continue;
+    }
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto lane = std::find_if(scenario.lanes.begin(), scenario.lanes.end(),
+                                   [&](const core::LaneSpec& l) { return l.name == name; });
+    core::LaneSpec spec = *lane;
+    spec.name = "tuned-" + name;
+    spec.compensator = tuned.tuned;
+    spec.compensator_file = dir + "/" + spec.name + ".yaml";
+    WriteFileAtomically(spec.compensator_file,
+                        "# Lane '" + name + "' of " + s.file +
+                            " tuned by `stiction compare --suite` (stiction tune's search, "
+                            "defaults, seed " +
+                            std::to_string(options.seed) + "): " + tuned.stop_reason + "\n" +
+                            core::CompensatorYaml(tuned.tuned, dir));
+    log.info("suite {}: tuned lane '{}': {} simulations in {:.1f} s, peak {} rad (as shipped {})",
+             s.name, name, tuned.simulations, wall_s, FormatScientific(tuned.best.objective_rad),
+             FormatScientific(tuned.shipped.objective_rad));
+    scenario.lanes.push_back(spec);
+  }
+  return scenario;
+}
+
 }  // namespace
 
 SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
@@ -108,6 +155,8 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
 
+    std::vector<SkippedLane> skipped_by_tuning;
+    const core::ScenarioParams scenario = WithTunedLanes(s, dir, skipped_by_tuning, log);
     ScenarioRunOptions run;
     run.transport = s.transport;
     run.drop_data_percent = s.drop_data_percent;
@@ -120,15 +169,15 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     run.on_lane_start = [&](std::size_t lane) {
       const std::string lanes = s.transport == Transport::kInProcess
                                     ? "lane " + std::to_string(lane + 1) + "/" +
-                                          std::to_string(s.scenario.lanes.size()) + " '" +
-                                          s.scenario.lanes[lane].name + "'"
-                                    : "all " + std::to_string(s.scenario.lanes.size()) +
+                                          std::to_string(scenario.lanes.size()) + " '" +
+                                          scenario.lanes[lane].name + "'"
+                                    : "all " + std::to_string(scenario.lanes.size()) +
                                           " lanes over " + TransportName(s.transport);
       log.info("suite {}/{} {}: {} — about {} left", i + 1, plan.size(), s.name, lanes,
                Seconds(progress.remaining_s()));
     };
     run.on_lane_done = [&](std::size_t, double wall_s) {
-      progress.LaneDone(s.scenario.duration_s, wall_s);
+      progress.LaneDone(scenario.duration_s, wall_s);
     };
     if (IsDds(s.transport)) {
       figures.WaitAll();  // leave the cores to the real-time processes
@@ -136,7 +185,10 @@ SuiteResult RunSuite(const SuiteOptions& options, spdlog::logger& log) {
     const auto scenario_start = std::chrono::steady_clock::now();
     SuiteScenarioResult entry;
     entry.plan = s;
-    entry.report = RunScenarioToDir(s.scenario, run, dir, log);
+    entry.plan.scenario = scenario;
+    entry.plan.skipped.insert(entry.plan.skipped.end(), skipped_by_tuning.begin(),
+                              skipped_by_tuning.end());
+    entry.report = RunScenarioToDir(scenario, run, dir, log);
     entry.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count();
     if (IsDds(s.transport)) {

@@ -1,5 +1,6 @@
 #include "stiction/cli/suite_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -9,6 +10,7 @@
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/strict_yaml.h"
+#include "stiction/identification/tune.h"
 
 namespace stiction::cli {
 
@@ -32,6 +34,8 @@ struct SuiteEntry {
   bool sweep{false};
   std::vector<double> amplitudes_rad;
   std::vector<SweepPeriod> periods;
+  std::vector<std::string> tune;  // lanes to tune before the run (in process, no sweep)
+  int tune_line{0};
 };
 
 int LineOfKey(core::StrictMap& map, const std::string& key) {
@@ -127,6 +131,24 @@ SuiteEntry ReadEntry(core::StrictMap item, const std::string& file) {
     entry.amplitudes_rad = amplitudes;
     entry.periods = ReadPeriods(sweep);
     sweep.Finish();
+  }
+  if (item.Has("tune")) {
+    const YAML::Node list = item.Required("tune");
+    entry.tune_line = LineOfKey(item, "tune");
+    if (!list.IsSequence() || list.size() == 0) {
+      item.context().Fail(entry.tune_line, item.Key("tune") + " must be a non-empty list of lanes");
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsScalar()) {
+        item.context().Fail(core::LineOf(list[i]),
+                            item.Key("tune") + "[" + std::to_string(i) + "] must be a lane name");
+      }
+      entry.tune.push_back(list[i].as<std::string>());
+    }
+    if (IsDds(entry.transport) || entry.sweep) {
+      item.context().Fail(entry.tune_line,
+                          item.Key("tune") + " applies to an in-process entry without sweep");
+    }
   }
   item.Finish();
   return entry;
@@ -254,6 +276,21 @@ std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options) {
     core::ScaleTimes(base.scenario, options.duration_scale);
     ValidateScaled(base.scenario, entry.scenario_file,
                    "with --duration-scale " + FormatGeneral(options.duration_scale));
+    for (const std::string& lane : entry.tune) {
+      const bool left_out = std::any_of(base.skipped.begin(), base.skipped.end(),
+                                        [&](const SkippedLane& skip) { return skip.lane == lane; });
+      if (left_out) {
+        base.skipped.push_back({"tuned-" + lane, "lane '" + lane + "' is left out, so not tuned"});
+        continue;
+      }
+      try {
+        identification::CheckTuneRequest(base.scenario, lane, identification::TuneOptions{});
+      } catch (const core::ConfigError& e) {
+        throw core::ConfigError(suite_file + ":" + std::to_string(entry.tune_line) +
+                                ": tune: " + e.what());
+      }
+      base.tune.push_back(lane);
+    }
     plan.push_back(base);
   }
   std::set<std::string> names;

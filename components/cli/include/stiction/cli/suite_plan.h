@@ -44,6 +44,10 @@ struct SuiteScenario {
   bool recorder{true};       // DDS: start the recorder (a check of the wire)
   core::ScenarioParams scenario;
   std::vector<SkippedLane> skipped;
+  /// In process: lanes tuned by `stiction tune`'s search
+  /// (identification::TuneLane) before the run, each run again next to its
+  /// shipped lane as "tuned-<lane>" (a lane left out is not tuned).
+  std::vector<std::string> tune;
 };
 
 /// Reads `scenarios_dir`/suite.yaml (strict: unknown keys, wrong types and
