@@ -275,6 +275,9 @@ TEST_F(SuiteTest, TunedLanesRunBesideTheShippedOnesAndAreMarkedTuned) {
   std::vector<std::string> skipped;
   for (const nlohmann::json& skip : gms.at("skipped_lanes")) skipped.push_back(skip.at("lane"));
   EXPECT_EQ(skipped, (std::vector<std::string>{"model", "tuned-model"}));
+  // The hint names the fit made on this joint, not the nominal joint's experiments.
+  EXPECT_THAT(gms.at("skipped_lanes")[0].at("reason").get<std::string>(),
+              HasSubstr(" mismatch` (excites config/joints/gms.yaml and fits it)"));
   std::map<std::string, nlohmann::json> lanes;
   for (const nlohmann::json& lane : gms.at("report").at("lanes")) lanes[lane.at("name")] = lane;
   ASSERT_EQ(lanes.size(), 4u);

@@ -26,6 +26,14 @@ std::string MissingFitHint(const core::MissingFitError& error) {
   std::string dir = file.parent_path().string();
   if (dir.empty()) dir = ".";
   const std::string name = file.filename().string();
+  // The mismatch joints' fits (config/compensators/model_<joint>.yaml) are
+  // made on their own joint, never from the nominal joint's experiments.
+  for (const char* joint : {"asymmetric", "ripple", "gms", "thermal"}) {
+    if (name != std::string("fitted_") + joint + ".yaml") continue;
+    return std::string("make it with `bash scripts/identify.sh build inproc ") + dir +
+           " mismatch` (excites config/joints/" + joint + ".yaml and fits it); or give --fit-dir " +
+           "DIR (or " + core::kFitDirEnvironmentVariable + ") where it is";
+  }
   // A static (Stribeck) fit needs the sweep only; LuGre the presliding run too.
   const bool stribeck = name.find("stribeck") != std::string::npos;
   const std::string data = stribeck ? " --data " + dir + "/velocity_sweep.csv --model stribeck"
