@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "stiction/identification/excitation_plan.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
+#include "stiction/identification/fit_adequacy.h"
 #include "stiction/identification/model_selection.h"
 #include "stiction/identification/recording.h"
 #include "stiction/identification/twin.h"
@@ -82,6 +84,18 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   PrintWritten(
       csv_path, scenario,
       "recorded on the wire (dds-lockstep, domain " + std::to_string(options.domain_id) + ")");
+}
+
+// `text` with "# " before each line.
+std::string CommentLines(const std::string& text) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    out += "# " + text.substr(begin, end - begin) + "\n";
+    begin = end + 1;
+  }
+  return out;
 }
 
 core::FrictionModelType ModelType(const std::string& name) {
@@ -274,6 +288,9 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   }
   log.info("fitting {} to {} file(s)", options.model, recordings.size());
   identification::FitResult result;
+  // Comment lines appended to the fitted file: what the fit printed about the
+  // choice of model, so that the file says why it holds this model.
+  std::string notes;
   if (models.size() == 1) {
     result = identification::FitFriction(recordings, fit);
   } else {
@@ -290,7 +307,10 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
       }
       candidates.push_back(std::move(c));
     }
-    std::fputs(identification::ModelSelectionTable(candidates).c_str(), stdout);
+    const std::string table = identification::ModelSelectionTable(candidates);
+    std::fputs(table.c_str(), stdout);
+    notes += "# Model selection (stiction fit --model " + options.model + "), on the same data:\n" +
+             CommentLines(table);
     bool any = false;
     for (const identification::Candidate& c : candidates)
       any = any || (c.fitted && c.result.usable);
@@ -300,6 +320,7 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     }
     const identification::Recommendation pick = identification::RecommendModel(candidates);
     std::printf("\nrecommended: %s\n\n", pick.reason.c_str());
+    notes += "# recommended: " + pick.reason + "\n";
     result = candidates[pick.index].result;
     fit.model = candidates[pick.index].model;
   }
@@ -309,13 +330,24 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     log.error("fit not usable, {} not written: {}", options.out_file, result.failure);
     return kExitRuntime;
   }
+  // Whether the model explains the data: each stage's residual against the
+  // data's noise floor and scale (identification/fit_adequacy.h).
+  const identification::FitAdequacy adequacy = identification::AssessFit(result, recordings, fit);
+  const std::string verdict = identification::FitAdequacyText(adequacy, fit.model);
+  std::printf("\n%s\n", verdict.c_str());
+  std::fflush(stdout);
+  if (!adequacy.explained) {
+    log.warn("the fitted {} model does not explain the data (see the report above and in {})",
+             core::FrictionModelName(fit.model), options.out_file);
+  }
+  notes += "# Does the model explain the data?\n" + CommentLines(verdict);
   for (const identification::ParameterEstimate& p : result.parameters) {
     if (p.identifiable) continue;
     const std::string experiment = identification::ExperimentThatIdentifies(p.name);
     log.warn("{}: not identifiable from this data{}", p.name,
              experiment.empty() ? "" : "; " + experiment + " would identify it");
   }
-  WriteFileAtomically(options.out_file, identification::FittedYaml(result));
+  WriteFileAtomically(options.out_file, identification::FittedYaml(result) + notes);
   log.info("wrote {}", options.out_file);
   if (!options.joint_out.empty()) {
     identification::TwinOptions twin;
