@@ -13,20 +13,16 @@ bash scripts/build.sh
 # Every test must pass on its first run: no --repeat. A timing-bound test takes its bound
 # from a measurement of this machine (see its comment); the real-time recovery tests run
 # alone (RUN_SERIAL) because each real-time lane takes most of a core. The stall matrix
-# (RecoveryStall.*, Recovery.JointStoppedBySignalFor100ms) is left out here: in the second
-# clean-clone run of session 5 two of its cases failed their peak-error bound (a real-time
-# fragility of the model and srwnn-tuned lanes on this VM, open in issue 13, README
-# "Recovery"); scripts/bench-recovery.sh runs it, every lane in every case. So is
-# Recovery.JointKilledAndRestartedMidRun since session 8: after a joint restart its
-# model lane ran away to the torque limit (1.39e-2 rad, 3848x its in-process peak) in
-# 1 of 5 runs on this VM and failed CI once (2.64e-4 rad, 72x), with bursts of up to
-# 19 missing commands in a row in the window that quiet runs do not have: a real
-# defect, open in issue 13 (README "Recovery"), not noise to widen a bound for.
+# (RecoveryStall.*, Recovery.JointStoppedBySignalFor100ms) and
+# Recovery.JointKilledAndRestartedMidRun are back in since session 9: they had failed
+# one clean run in two (lanes oscillating at the torque limit after bursts of late
+# commands); the cause was a loop with no delay margin (kv*Ts/M = 2), and the lane
+# controller's delay-degraded mode fixed it (README "Recovery"): 3 runs of the matrix in
+# a row passed with it on a host busy with two builds, one with every lane in every case.
 # The output is kept in build/ctest.log; if a test fails, what its assertions
 # said is repeated at the end (the end of a long log is what a reader sees).
 ctest_status=0
-ctest --test-dir build --output-on-failure --parallel 2 --timeout 600 \
-  --exclude-regex '^RecoveryStall\.|^Recovery\.JointStoppedBySignalFor100ms$|^Recovery\.JointKilledAndRestartedMidRun$' 2>&1 |
+ctest --test-dir build --output-on-failure --parallel 2 --timeout 600 2>&1 |
   tee build/ctest.log || ctest_status=$?
 # Real-time tests skip themselves when the host's own timer cannot keep a 1 ms
 # period (tests/support/realtime_host.h; ctest does not print a skipped test's
