@@ -1,24 +1,26 @@
 // The lane controller without DDS: restarts by the state writer's identity,
 // repeats, the torque limit as anti-windup, and the bumpless re-entry after
-// the joint's safe state. Closed loops run against core's own joint plant.
+// the joint's safe state, the delay-degraded mode for late commands. Closed
+// loops run against core's own joint plant.
 #include "stiction/controller/lane_controller.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "stiction/core/compensator.h"
 #include "stiction/core/compensator_registry.h"
 #include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
-#include "stiction/core/srwnn.h"
 #include "stiction/core/model_compensator.h"
-#include <functional>
-#include <vector>
+#include "stiction/core/srwnn.h"
 
 namespace stiction::controller {
 namespace {
@@ -286,11 +288,6 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
   }
 }
 
-}  // namespace
-}  // namespace stiction::controller
-
-namespace stiction::controller {
-namespace {
 
 std::unique_ptr<core::Compensator> ModelWithTheJointsOwnFriction() {
   core::ModelCompensatorParams p;  // model_lugre.yaml's gains, the nominal joint's friction
