@@ -288,7 +288,6 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
   }
 }
 
-
 std::unique_ptr<core::Compensator> ModelWithTheJointsOwnFriction() {
   core::ModelCompensatorParams p;  // model_lugre.yaml's gains, the nominal joint's friction
   p.feedback.kv_nm_s_rad = 40.0;
