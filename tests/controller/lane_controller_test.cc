@@ -412,8 +412,8 @@ TEST(RecoveryParams, DelayGainScaleIsAFractionOfKv) {
   EXPECT_THROW(p.Validate(), core::ValidationError);
 }
 
-// One late command now and then (a busy host) leaves kv as it is; three in
-// the last eight states lower it.
+// One late command now and then (a busy host) leaves kv as it is, and so do
+// missing ones; three late in the last eight states lower it.
 TEST(LaneController, AnIsolatedLateCommandLeavesKvAlone) {
   LaneController lane = Make(Pd());
   for (std::uint64_t k = 0; k < 40; ++k) {
@@ -422,9 +422,15 @@ TEST(LaneController, AnIsolatedLateCommandLeavesKvAlone) {
     lane.Update(s);
     EXPECT_EQ(lane.feedback_gain_scale(), 1.0) << k;
   }
-  for (std::uint64_t k = 40; k < 43; ++k) {
+  for (std::uint64_t k = 40; k < 60; ++k) {  // held commands (lost packets): kv stays
     LaneStateSample s = State(k, 0.0);
     s.command_missing = true;
+    lane.Update(s);
+    EXPECT_EQ(lane.feedback_gain_scale(), 1.0) << k;
+  }
+  for (std::uint64_t k = 60; k < 63; ++k) {
+    LaneStateSample s = State(k, 0.0);
+    s.command_late = true;
     lane.Update(s);
   }
   EXPECT_EQ(lane.feedback_gain_scale(), RecoveryParams{}.delay_gain_scale);

@@ -182,7 +182,7 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   input.previous.applied = applied;
   input.previous.saturated = s.torque_saturated || clamped_last_;
   input.reference_reseeded = entering_safe && std::isfinite(s.measured_position_rad);
-  gain_scale_ = GainScale(held, dt_s);
+  gain_scale_ = GainScale(s.command_late, dt_s);
   if (gain_scale_ < 1.0) ++counters_.degraded;
   input.feedback_gain_scale = gain_scale_;
   answer.output = compensator_->Update(input, dt_s);

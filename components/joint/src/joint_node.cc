@@ -498,10 +498,14 @@ void RunRealtime(JointProcess& p, dds::Waiter& waiter, dds::ShutdownSignal& shut
     const bool late = lateness_us > 0.5 * static_cast<double>(period_ns) * 1e-3;
     if (late) ++summary.late_cycles;
     summary.max_wakeup_lateness_us = std::max(summary.max_wakeup_lateness_us, lateness_us);
+    std::int64_t missed_periods = late ? 1 : 0;  // for the overload monitor
     if (woke_ns - tick_ns > static_cast<std::int64_t>(o.max_catch_up_periods) * period_ns) {
       // The process stood still (a stall, a stop): the backlog is not raced
       // through at full speed; the schedule restarts now.
       const std::int64_t behind = (woke_ns - tick_ns) / period_ns;
+      // As late as the old 20-period race would have counted them; a longer
+      // stand-still is a stall, not an overload.
+      missed_periods = std::min<std::int64_t>(behind, 20);
       ++summary.schedule_resyncs;
       summary.skipped_periods += static_cast<std::uint64_t>(behind);
       p.log_->warn("{}: {} periods behind schedule at cycle {}: re-based on the present", p.name(),
@@ -512,7 +516,13 @@ void RunRealtime(JointProcess& p, dds::Waiter& waiter, dds::ShutdownSignal& shut
     // The first overload window starts once discovery is over (the other
     // nodes' SCHED_FIFO start-up work delays every tick of the first second
     // on a loaded machine; that is not this loop failing its period).
-    if (k >= static_cast<std::uint64_t>(o.overload_window_periods) && overload.Add(late)) {
+    bool overloaded = false;
+    if (k >= static_cast<std::uint64_t>(o.overload_window_periods)) {
+      for (std::int64_t i = 0; i < std::max<std::int64_t>(missed_periods, 1); ++i) {
+        overloaded = overload.Add(missed_periods > 0) || overloaded;
+      }
+    }
+    if (overloaded) {
       if (!summary.stepped_down) {
         summary.stepped_down = true;
         const bool was_realtime = LeaveRealtimeScheduling();

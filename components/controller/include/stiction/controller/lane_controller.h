@@ -62,12 +62,17 @@ struct LaneStateSample {
 /// not). A delay that lasts is what does harm: 20 cycles one period late
 /// leave pd as it was and cost the model lane 6.8× its peak, 100 cycles put
 /// every lane at the limit; a single late command does nothing measurable. So
-/// once at least `delay_trigger_states` of the last 8 states say commands
-/// landed late or were missing, and for `delay_hold_s` after the last such
-/// state, the PD-type gain is kv·delay_gain_scale; then it returns to kv along
-/// a ramp of `delay_ramp_s`. (An isolated late command, common on a busy
+/// once at least `delay_trigger_states` of the last 8 states say an older
+/// answer was applied (command_late), and for `delay_hold_s` after the last
+/// such state, the PD-type gain is kv·delay_gain_scale; then it returns to kv
+/// along a ramp of `delay_ramp_s`. An isolated late command, common on a busy
 /// host, leaves kv alone: the lanes that lean on kv, pd and srwnn-tuned, track
-/// more loosely with kv/4.)
+/// more loosely with kv/4. So do missing commands (the joint held the torque
+/// before): lost packets are random and short, a burst of 19 stays bounded
+/// (LaneController.BurstsOfLateOrMissingCommandsAtAReversalStayBounded), and
+/// with kv/4 after every 3 of 8 missing the pd-robust lane lost half its
+/// tracking under 10 % DATA loss (Faults.TenPercentLoss: 1.52e-2 rad against
+/// 5.31e-3 in process).
 /// Feedforward, network and robust terms are unchanged; in lockstep no state
 /// is ever late, so the gain is exactly kv there.
 struct RecoveryParams {

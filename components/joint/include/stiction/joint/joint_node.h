@@ -78,7 +78,13 @@ struct JointNodeOptions {
   /// Real time: behind schedule by more than this many periods (a stalled
   /// process), the loop does not race through the backlog; it re-bases its
   /// schedule on the present (the simulated joint pauses with its process).
-  int max_catch_up_periods{20};
+  /// 2, not 20 (until session 9): racing through a backlog publishes states
+  /// whose answer windows are already over, so the lanes run open loop on
+  /// held commands for as long, and a 19.3 ms late wake-up on this VM put
+  /// every lane of a transport run into its safe state (no valid command for
+  /// 20.7 ms) with a healthy controller: the joint blamed it for its own stall.
+  /// The skipped periods still count as late for the overload monitor.
+  int max_catch_up_periods{2};
   /// Real time: overload is a late wake-up fraction of at least this over the
   /// last overload_window_periods. The first time, the node leaves
   /// SCHED_FIFO (every thread of the process) and goes on; the second time it
