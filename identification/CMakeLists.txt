@@ -8,6 +8,7 @@ add_library(stiction_identification
   src/experiments.cc
   src/fit.cc
   src/fit_adequacy.cc
+  src/fit_report.cc
   src/fit_views.cc
   src/model_selection.cc
   src/recording.cc

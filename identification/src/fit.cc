@@ -4,10 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <memory>
-#include <stdexcept>
 
+#include "fit_report.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/validate.h"
 #include "stiction/identification/cost_functors.h"
@@ -17,11 +16,6 @@ namespace stiction::identification {
 namespace {
 
 using core::FrictionModelType;
-
-constexpr const char* kSigma2IncludesViscous =
-    "sigma2_nm_s_rad is the total viscous damping sigma2 + C: C was held at 0 (C and sigma2 "
-    "both multiply the velocity, no experiment separates them; give the joint's C, e.g. "
-    "--viscous-nm-s-rad, to get sigma2 alone)";
 
 // The joint block's entries (cost_functors.h), as the joint file names them.
 const std::vector<std::string> kJointTermNames = {"viscous_nm_s_rad", "stiffness_nm_rad",
@@ -124,23 +118,6 @@ double ResidualSumOfSquares(ceres::Problem& problem, std::size_t* count) {
   return rss;
 }
 
-void FillStage(StageReport& stage, const ceres::Solver::Summary& summary, double rss, std::size_t n,
-               std::size_t k, double residual_scale) {
-  stage.residuals = n;
-  stage.parameters = k;
-  stage.residual_rms = std::sqrt(rss / static_cast<double>(n)) * residual_scale;
-  stage.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  stage.time_s = summary.total_time_in_seconds;
-  stage.termination = ceres::TerminationTypeToString(summary.termination_type);
-  stage.message = summary.message;
-  stage.usable = summary.IsSolutionUsable();
-  const double nd = static_cast<double>(n);
-  const double kd = static_cast<double>(k);
-  const double log_likelihood_term = nd * std::log(std::max(rss, 1e-300) / nd);
-  stage.aic = log_likelihood_term + 2.0 * kd;
-  stage.bic = log_likelihood_term + kd * std::log(nd);
-}
-
 void AddEstimates(std::vector<ParameterEstimate>& out, const std::string& stage,
                   const std::vector<std::string>& names, const Eigen::VectorXd& values,
                   const Eigen::MatrixXd& jacobian_natural_by_log,
@@ -185,12 +162,6 @@ void StaticNatural(FrictionModelType model, const double* log_static, Eigen::Vec
   jacobian(3, 3) = values(3);
 }
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
 // Sane physical ranges: outside them a "converged" fit is absurd.
 std::string CheckRanges(const std::vector<ParameterEstimate>& estimates) {
   struct Range {
@@ -216,21 +187,6 @@ std::string CheckRanges(const std::vector<ParameterEstimate>& estimates) {
     }
   }
   return "";
-}
-
-std::string Sci(double value, int digits = 4) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -559,11 +515,6 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
     ceres::Solve(SolverOptions(options, &static_callback), static_problem.get(), &static_summary);
     static_stage = StageReport{};
     static_stage.name = "static";
-    static_stage.data = "velocity-sweep map, " + std::to_string(points.size()) + " of " +
-                        std::to_string(plateaus) + " plateaus (slower ones stick-slip)" +
-                        (options.huber_scale_nm > 0.0
-                             ? ", Huber loss " + core::FormatValue(options.huber_scale_nm) + " N·m"
-                             : std::string());
     static_stage.files = sweep_files;
     static_stage.residual_unit = "N·m";
     std::size_t n_static = 0;
@@ -609,20 +560,13 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   }
   const std::size_t free_joint_terms =
       4 - held_joint_terms.size() - negligible.size() - unidentifiable.size();
-  if (!negligible.empty()) {
-    std::string names;
-    for (const int i : negligible) {
-      names += (names.empty() ? "" : ", ") + kJointTermNames[static_cast<std::size_t>(i)];
-    }
-    static_stage.data += "; " + names + " negligible, held at 0";
-  }
-  if (!unidentifiable.empty()) {
-    std::string names;
-    for (const int i : unidentifiable) {
-      names += (names.empty() ? "" : ", ") + kJointTermNames[static_cast<std::size_t>(i)];
-    }
-    static_stage.data += "; " + names + " not identifiable with this model, held at 0";
-  }
+  const auto term_names = [](const std::vector<int>& terms) {
+    std::vector<std::string> names;
+    for (const int i : terms) names.push_back(kJointTermNames[static_cast<std::size_t>(i)]);
+    return names;
+  };
+  static_stage.data = StaticStageData(points.size(), plateaus, options.huber_scale_nm,
+                                      term_names(negligible), term_names(unidentifiable));
   result.stages.push_back(static_stage);
   {
     Eigen::VectorXd values;
@@ -792,29 +736,20 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
       std::copy(e.begin() + 4, e.end(), log_dynamic);
       rss = ResidualSumOfSquares(*problems.back(), &n);
     }
-    std::string observers;
-    for (std::size_t step = 0; step < problems.size(); ++step) {
-      observers += (observers.empty() ? "" : " → ") + core::FormatValue(schedule[step]);
-    }
-    observers += " Hz";
-    if (reported + 1 < problems.size()) {
-      observers += "; reported at " + core::FormatValue(schedule[reported]) + " Hz, the lower " +
-                   "bandwidths' covariance is rank-deficient";
-    }
     StageReport stage;
     stage.name = "dynamic";
-    stage.data =
-        "simulation error of " + std::to_string(dynamic.size()) + " run(s), " +
-        std::to_string(samples) + " samples, " +
-        (options.richardson_extrapolation
-             ? std::to_string(substeps) + " and " + std::to_string(2 * substeps) +
-                   " sub-steps per sample, Richardson-extrapolated"
-             : std::to_string(substeps) + " sub-steps per sample") +
-        (trajectories > 0 ? ", trajectories as prediction error (observer " + observers + ")"
-                          : std::string()) +
-        (options.refine_static_in_dynamic_stage   ? ", all static parameters refined"
-         : options.static_level_from_dynamic_data ? ", with static_nm"
-                                                  : "");
+    DynamicStageDescription description;
+    description.runs = dynamic.size();
+    description.samples = samples;
+    description.trajectories = trajectories;
+    description.substeps = substeps;
+    description.richardson_extrapolation = options.richardson_extrapolation;
+    description.observer_hz.assign(schedule.begin(),
+                                   schedule.begin() + static_cast<std::ptrdiff_t>(problems.size()));
+    description.reported_solve = reported;
+    description.refine_static = options.refine_static_in_dynamic_stage;
+    description.static_level = options.static_level_from_dynamic_data;
+    stage.data = DynamicStageData(description);
     stage.files = dynamic_files;
     stage.residual_unit = "rad";
     FillStage(stage, dynamic_summary, rss, n, free_parameters, options.position_scale_rad);
@@ -896,99 +831,6 @@ FitResult FitFriction(const std::vector<Recording>& recordings, const FitOptions
   }
   result.usable = true;
   return result;
-}
-
-std::string FittedYaml(const FitResult& result) {
-  if (!result.usable) {
-    throw std::invalid_argument("refusing to write an unusable fit: " + result.failure);
-  }
-  const core::FrictionParams& f = result.friction;
-  const auto number = [](double v) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof(buffer), "%.10g", v);
-    return std::string(buffer);
-  };
-  std::string y =
-      "# Friction fitted by `stiction fit` (identification/). The model compensator reads\n"
-      "# it as is (type: model, friction_file: <this file>); fit: is metadata.\n"
-      "friction:\n";
-  y += "  model: " + std::string(core::FrictionModelName(f.model)) + "\n";
-  if (f.model == core::FrictionModelType::kLuGre) {
-    y += "  sigma0_nm_rad: " + number(f.sigma0_nm_rad) + "\n";
-    y += "  sigma1_nm_s_rad: " + number(f.sigma1_nm_s_rad) + "\n";
-  }
-  y += "  sigma2_nm_s_rad: " + number(f.sigma2_nm_s_rad) + "\n";
-  y += "  coulomb_nm: " + number(f.coulomb_nm) + "\n";
-  if (f.model != core::FrictionModelType::kCoulombViscous) {
-    y += "  static_nm: " + number(f.static_nm) + "\n";
-    y += "  stribeck_velocity_rad_s: " + number(f.stribeck_velocity_rad_s) + "\n";
-  }
-  const ParameterEstimate* viscous = result.Find("viscous_nm_s_rad");
-  if (viscous != nullptr && viscous->estimate == 0.0) {
-    y += "  # " + std::string(kSigma2IncludesViscous) + "\n";
-  }
-  y += "fit:\n  data:\n";
-  for (const std::string& file : result.data_files) y += "    - " + Quoted(file) + "\n";
-  y += "  sweep_points: " + std::to_string(result.sweep_points) + "\n";
-  y += "  parameters:\n";
-  for (const ParameterEstimate& p : result.parameters) {
-    y += "    " + p.name + ": {estimate: " + number(p.estimate) +
-         ", standard_error: " + (p.identifiable ? number(p.standard_error) : std::string("null")) +
-         ", identifiable: " + (p.identifiable ? "true" : "false") + ", stage: " + p.stage + "}\n";
-  }
-  y += "  stages:\n";
-  for (const StageReport& s : result.stages) {
-    y += "    - name: " + s.name + "\n";
-    y += "      data: " + Quoted(s.data) + "\n";
-    y += "      files: [";
-    for (std::size_t i = 0; i < s.files.size(); ++i) y += (i ? ", " : "") + Quoted(s.files[i]);
-    y += "]\n";
-    y += "      residuals: " + std::to_string(s.residuals) + "\n";
-    y += "      free_parameters: " + std::to_string(s.parameters) + "\n";
-    y += "      residual_rms: " + number(s.residual_rms) + "\n";
-    y += "      residual_unit: " + Quoted(s.residual_unit) + "\n";
-    y += "      iterations: " + std::to_string(s.iterations) + "\n";
-    y += "      time_s: " + number(s.time_s) + "\n";
-    y += "      termination: " + s.termination + "\n";
-    y +=
-        "      covariance: " + std::string(s.covariance_ok ? "full rank" : "rank-deficient") + "\n";
-    y += "      aic: " + number(s.aic) + "\n";
-    y += "      bic: " + number(s.bic) + "\n";
-  }
-  return y;
-}
-
-std::string FitSummaryTable(const FitResult& result) {
-  std::string out = "| parameter | estimate | standard error | stage |\n|---|---:|---:|---|\n";
-  for (const ParameterEstimate& p : result.parameters) {
-    std::string se;
-    if (p.stage == "given") {
-      se = "(given, held fixed)";
-    } else if (p.stage == "negligible") {
-      se = "(negligible in the sweep, held at 0)";
-    } else if (p.stage == "unidentifiable") {
-      se = "(not identifiable with this model, held at 0)";
-    } else if (!p.identifiable) {
-      se = "not identifiable from this data";
-    } else {
-      se = "± " + Sci(p.standard_error, 3) + " (" +
-           Sci(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %)";
-    }
-    out += "| " + p.name + " | " + Sci(p.estimate, 6) + " | " + se + " | " + p.stage + " |\n";
-  }
-  const ParameterEstimate* viscous = result.Find("viscous_nm_s_rad");
-  if (viscous != nullptr && viscous->estimate == 0.0 && result.Find("sigma2_nm_s_rad")) {
-    out += "\n" + std::string(kSigma2IncludesViscous) + "\n";
-  }
-  out +=
-      "\n| stage | data | residual RMS | iterations | time [s] | termination | AIC | BIC |\n"
-      "|---|---|---:|---:|---:|---|---:|---:|\n";
-  for (const StageReport& s : result.stages) {
-    out += "| " + s.name + " | " + s.data + " | " + Sci(s.residual_rms, 3) + " " + s.residual_unit +
-           " | " + std::to_string(s.iterations) + " | " + Sci(s.time_s, 3) + " | " + s.termination +
-           " | " + Sci(s.aic, 6) + " | " + Sci(s.bic, 6) + " |\n";
-  }
-  return out;
 }
 
 }  // namespace stiction::identification
