@@ -28,15 +28,40 @@
 
 namespace stiction::identification {
 
+/// The entries of the parameter blocks above, by name.
+struct StaticBlock {
+  static constexpr int kLogCoulomb = 0;           // ln Fc
+  static constexpr int kLogStaticExcess = 1;      // ln(Fs − Fc)
+  static constexpr int kLogStribeckVelocity = 2;  // ln vs
+  static constexpr int kLogSigma2 = 3;            // ln σ2
+  static constexpr int kSize = 4;
+  /// The coulomb-viscous block [ln Fc, ln σ2]: kLogCoulomb, then this.
+  static constexpr int kCoulombViscousLogSigma2 = 1;
+  static constexpr int kCoulombViscousSize = 2;
+};
+struct DynamicBlock {
+  static constexpr int kLogSigma0 = 0;   // ln σ0
+  static constexpr int kLogSigma1 = 1;   // ln σ1
+  static constexpr int kLogInertia = 2;  // ln M
+  static constexpr int kSize = 3;
+};
+struct JointBlock {
+  static constexpr int kViscous = 0;    // C [N·m·s/rad]
+  static constexpr int kStiffness = 1;  // K [N·m/rad]
+  static constexpr int kGravity = 2;    // G [N·m]
+  static constexpr int kLoad = 3;       // L [N·m]
+  static constexpr int kSize = 4;
+};
+
 /// Coefficients from the 4-entry static block (σ0, σ1 left at zero).
 template <typename T>
 core::FrictionCoefficients<T> StribeckFromLog(const T* log_static) {
   using std::exp;
   core::FrictionCoefficients<T> c;
-  c.coulomb = exp(log_static[0]);
-  c.static_level = c.coulomb + exp(log_static[1]);
-  c.stribeck_velocity = exp(log_static[2]);
-  c.sigma2 = exp(log_static[3]);
+  c.coulomb = exp(log_static[StaticBlock::kLogCoulomb]);
+  c.static_level = c.coulomb + exp(log_static[StaticBlock::kLogStaticExcess]);
+  c.stribeck_velocity = exp(log_static[StaticBlock::kLogStribeckVelocity]);
+  c.sigma2 = exp(log_static[StaticBlock::kLogSigma2]);
   return c;
 }
 
@@ -51,8 +76,9 @@ struct PlateauLoad {
   double mean_sin_position{0.0};  // mean sin θm over the settled part
   template <typename T>
   T Torque(const T* joint) const {
-    return joint[0] * T(velocity_rad_s) + joint[1] * T(mean_position_rad) +
-           joint[2] * T(mean_sin_position) + joint[3];
+    return joint[JointBlock::kViscous] * T(velocity_rad_s) +
+           joint[JointBlock::kStiffness] * T(mean_position_rad) +
+           joint[JointBlock::kGravity] * T(mean_sin_position) + joint[JointBlock::kLoad];
   }
 };
 
@@ -68,17 +94,18 @@ class CoulombViscousSweepResidual {
   bool operator()(const T* log_static, const T* joint, T* residual) const {
     using std::exp;
     core::FrictionCoefficients<T> c;
-    c.coulomb = exp(log_static[0]);
+    c.coulomb = exp(log_static[StaticBlock::kLogCoulomb]);
     c.static_level = c.coulomb;
     c.stribeck_velocity = T(1);
-    c.sigma2 = exp(log_static[1]);
+    c.sigma2 = exp(log_static[StaticBlock::kCoulombViscousLogSigma2]);
     residual[0] = T(mean_torque_nm_) - core::SteadyStateFriction(c, T(plateau_.velocity_rad_s)) -
                   plateau_.Torque(joint);
     return true;
   }
 
   static ceres::CostFunction* Create(const PlateauLoad& plateau, double mean_torque_nm) {
-    return new ceres::AutoDiffCostFunction<CoulombViscousSweepResidual, 1, 2, 4>(
+    return new ceres::AutoDiffCostFunction<CoulombViscousSweepResidual, 1,
+                                           StaticBlock::kCoulombViscousSize, JointBlock::kSize>(
         new CoulombViscousSweepResidual(plateau, mean_torque_nm));
   }
 
@@ -105,7 +132,8 @@ class StribeckSweepResidual {
   }
 
   static ceres::CostFunction* Create(const PlateauLoad& plateau, double mean_torque_nm) {
-    return new ceres::AutoDiffCostFunction<StribeckSweepResidual, 1, 4, 4>(
+    return new ceres::AutoDiffCostFunction<StribeckSweepResidual, 1, StaticBlock::kSize,
+                                           JointBlock::kSize>(
         new StribeckSweepResidual(plateau, mean_torque_nm));
   }
 
@@ -180,15 +208,15 @@ class LuGreSimulationResidual {
                 T* friction_nm) const {
     using std::exp;
     core::FrictionCoefficients<T> c = StribeckFromLog(log_static);
-    c.sigma0 = exp(log_dynamic[0]);
-    c.sigma1 = exp(log_dynamic[1]);
+    c.sigma0 = exp(log_dynamic[DynamicBlock::kLogSigma0]);
+    c.sigma1 = exp(log_dynamic[DynamicBlock::kLogSigma1]);
     core::JointCoefficients<T> joint;
-    joint.inertia = exp(log_dynamic[2]);
-    joint.viscous = joint_terms[0];
-    joint.stiffness = joint_terms[1];
-    joint.gravity = joint_terms[2];
+    joint.inertia = exp(log_dynamic[DynamicBlock::kLogInertia]);
+    joint.viscous = joint_terms[JointBlock::kViscous];
+    joint.stiffness = joint_terms[JointBlock::kStiffness];
+    joint.gravity = joint_terms[JointBlock::kGravity];
     core::LoadCoefficients<T> load;
-    load.constant = joint_terms[3];
+    load.constant = joint_terms[JointBlock::kLoad];
     struct Joint {
       T theta;
       T velocity{0.0};
@@ -238,7 +266,9 @@ class LuGreSimulationResidual {
                                      double position_scale_rad, double observer_bandwidth_hz,
                                      bool extrapolate = false) {
     const int n = static_cast<int>(measured_position_rad.size());
-    return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC, 4, 3, 4>(
+    return new ceres::AutoDiffCostFunction<LuGreSimulationResidual, ceres::DYNAMIC,
+                                           StaticBlock::kSize, DynamicBlock::kSize,
+                                           JointBlock::kSize>(
         new LuGreSimulationResidual(std::move(applied_torque_nm), std::move(measured_position_rad),
                                     std::move(sample_period_s), substeps, position_scale_rad,
                                     observer_bandwidth_hz, extrapolate),
