@@ -300,8 +300,8 @@ std::unique_ptr<core::Compensator> ModelWithTheJointsOwnFriction() {
 using MakeCompensator = std::function<std::unique_ptr<core::Compensator>()>;
 
 struct LateRun {
-  double peak_error_rad{0.0};       // |θd − θ| from the first late cycle for 1.5 s
-  double peak_torque_nm{0.0};       // |τ| commanded in the same window
+  double peak_error_rad{0.0};        // |θd − θ| from the first late cycle for 1.5 s
+  double peak_torque_nm{0.0};        // |τ| commanded in the same window
   double peak_error_clean_rad{0.0};  // the same window of a run without late commands
 };
 
@@ -338,8 +338,8 @@ LateRun RunLate(const MakeCompensator& make, const RecoveryParams& recovery, dou
         applied = answers[answers.size() - 1 - static_cast<std::size_t>(delay)];
       }
       if (t >= from_s && t < from_s + 1.5) {
-        peak_error = std::max(peak_error, std::abs(trajectory.At(t).position_rad -
-                                                   plant.state().position_rad));
+        peak_error = std::max(peak_error,
+                              std::abs(trajectory.At(t).position_rad - plant.state().position_rad));
         if (late_pass) r.peak_torque_nm = std::max(r.peak_torque_nm, std::abs(a.torque_nm));
       }
       plant.Step(applied, kTs);
@@ -372,8 +372,8 @@ TEST(LaneController, ASustainedLatePeriodIsStableInTheDegradedMode) {
           "[ measured ] %s, commands %d period(s) late for 1 s from 4.4 s: kv as shipped "
           "peak |e| %.3e rad, peak |τ| %.2f N·m; degraded mode peak |e| %.3e rad, peak |τ| %.2f "
           "N·m; no late commands %.3e rad\n",
-          name.c_str(), delay, without.peak_error_rad, without.peak_torque_nm,
-          with.peak_error_rad, with.peak_torque_nm, with.peak_error_clean_rad);
+          name.c_str(), delay, without.peak_error_rad, without.peak_torque_nm, with.peak_error_rad,
+          with.peak_torque_nm, with.peak_error_clean_rad);
       EXPECT_GE(without.peak_torque_nm, 0.99 * kLimit) << "the shipped gain held the delay";
       EXPECT_LT(with.peak_torque_nm, 0.3 * kLimit);
     }
@@ -393,7 +393,10 @@ TEST(LaneController, BurstsOfLateOrMissingCommandsAtAReversalStayBounded) {
         std::printf(
             "[ measured ] %s, 19 commands %s from %.2f s: peak |e| %.3e rad (none %.3e), peak "
             "|τ| %.2f N·m\n",
-            name.c_str(), delay == 0 ? "missing" : delay == 1 ? "1 period late" : "2 periods late",
+            name.c_str(),
+            delay == 0   ? "missing"
+            : delay == 1 ? "1 period late"
+                         : "2 periods late",
             at, r.peak_error_rad, r.peak_error_clean_rad, r.peak_torque_nm);
         EXPECT_LT(r.peak_torque_nm, 0.3 * kLimit);
       }

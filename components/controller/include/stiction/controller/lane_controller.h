@@ -76,8 +76,8 @@ struct LaneStateSample {
 /// Feedforward, network and robust terms are unchanged; in lockstep no state
 /// is ever late, so the gain is exactly kv there.
 struct RecoveryParams {
-  double time_constant_s{0.15};  // τ [s]
-  double max_rate_rad_s{0.2};    // bound on |d(θr − θd)/dt| [rad/s]
+  double time_constant_s{0.15};   // τ [s]
+  double max_rate_rad_s{0.2};     // bound on |d(θr − θd)/dt| [rad/s]
   double delay_gain_scale{0.25};  // kv factor in the delay-degraded mode, in (0, 1]
   double delay_hold_s{0.02};      // degraded for this long after the last late state [s]
   double delay_ramp_s{0.05};      // then back to kv over this long [s]
