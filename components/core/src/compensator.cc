@@ -71,7 +71,7 @@ ControlOutput PdCompensator::Update(const ControlInput& input, double servo_peri
   error_.Update(input, servo_period_s);
   out.tracking_error_rad = error_.error_rad();
   out.filtered_error_rad_s = error_.filtered_error_rad_s();
-  out.torque_nm = input.feedback_gain_scale * params_.kv_nm_s_rad * out.filtered_error_rad_s;
+  out.torque_nm = error_.FeedbackTorque(input);
   last_output_ = out;
   return out;
 }

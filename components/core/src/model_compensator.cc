@@ -57,9 +57,8 @@ ControlOutput ModelCompensator::Update(const ControlInput& input, double servo_p
   out.tracking_error_rad = error_.error_rad();
   out.filtered_error_rad_s = error_.filtered_error_rad_s();
   out.friction_estimate_nm = friction_nm;
-  out.torque_nm =
-      input.feedback_gain_scale * params_.feedback.kv_nm_s_rad * out.filtered_error_rad_s +
-      params_.inertia_kg_m2 * input.desired.acceleration_rad_s2 + friction_nm;
+  out.torque_nm = error_.FeedbackTorque(input) +
+                  params_.inertia_kg_m2 * input.desired.acceleration_rad_s2 + friction_nm;
   last_output_ = out;
   return out;
 }

@@ -25,9 +25,7 @@ ControlOutput PdCoulombCompensator::Update(const ControlInput& input, double ser
   out.filtered_error_rad_s = error_.filtered_error_rad_s();
   out.friction_estimate_nm = params_.coulomb_nm * std::tanh(input.desired.velocity_rad_s /
                                                             params_.velocity_smoothing_rad_s);
-  out.torque_nm =
-      input.feedback_gain_scale * params_.feedback.kv_nm_s_rad * out.filtered_error_rad_s +
-      out.friction_estimate_nm;
+  out.torque_nm = error_.FeedbackTorque(input) + out.friction_estimate_nm;
   last_output_ = out;
   return out;
 }

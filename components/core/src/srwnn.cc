@@ -300,8 +300,7 @@ ControlOutput SrwnnCompensator::Update(const ControlInput& input, double servo_p
   out.tracking_error_rad = error_.error_rad();
   out.filtered_error_rad_s = r;
   out.friction_estimate_nm = friction_estimate;
-  out.torque_nm =
-      friction_estimate + input.feedback_gain_scale * params_.feedback.kv_nm_s_rad * r + robust;
+  out.torque_nm = friction_estimate + error_.FeedbackTorque(input) + robust;
   out.weight_norm = network_.WeightNorm();
   has_previous_ = true;
   previous_filtered_error_ = r;

@@ -77,6 +77,10 @@ class FilteredError {
   double error_rad() const { return error_rad_; }
   double error_rate_rad_s() const { return error_rate_rad_s_; }
   double filtered_error_rad_s() const { return filtered_error_rad_s_; }
+  /// The PD-type term kv·r, with kv scaled by `input.feedback_gain_scale`.
+  double FeedbackTorque(const ControlInput& input) const {
+    return input.feedback_gain_scale * params_.kv_nm_s_rad * filtered_error_rad_s_;
+  }
   void Reset();
 
  private:
