@@ -24,16 +24,6 @@ std::string Sci(double value, int digits = 4) {
   return buffer;
 }
 
-// A YAML double-quoted scalar.
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 void FillStage(StageReport& stage, const ceres::Solver::Summary& summary, double rss, std::size_t n,
@@ -123,7 +113,7 @@ std::string FittedYaml(const FitResult& result) {
     y += "  # " + std::string(kSigma2IncludesViscous) + "\n";
   }
   y += "fit:\n  data:\n";
-  for (const std::string& file : result.data_files) y += "    - " + Quoted(file) + "\n";
+  for (const std::string& file : result.data_files) y += "    - " + core::DoubleQuoted(file) + "\n";
   y += "  sweep_points: " + std::to_string(result.sweep_points) + "\n";
   y += "  parameters:\n";
   for (const ParameterEstimate& p : result.parameters) {
@@ -134,14 +124,15 @@ std::string FittedYaml(const FitResult& result) {
   y += "  stages:\n";
   for (const StageReport& s : result.stages) {
     y += "    - name: " + s.name + "\n";
-    y += "      data: " + Quoted(s.data) + "\n";
+    y += "      data: " + core::DoubleQuoted(s.data) + "\n";
     y += "      files: [";
-    for (std::size_t i = 0; i < s.files.size(); ++i) y += (i ? ", " : "") + Quoted(s.files[i]);
+    for (std::size_t i = 0; i < s.files.size(); ++i)
+      y += (i ? ", " : "") + core::DoubleQuoted(s.files[i]);
     y += "]\n";
     y += "      residuals: " + std::to_string(s.residuals) + "\n";
     y += "      free_parameters: " + std::to_string(s.parameters) + "\n";
     y += "      residual_rms: " + YamlNumber(s.residual_rms) + "\n";
-    y += "      residual_unit: " + Quoted(s.residual_unit) + "\n";
+    y += "      residual_unit: " + core::DoubleQuoted(s.residual_unit) + "\n";
     y += "      iterations: " + std::to_string(s.iterations) + "\n";
     y += "      time_s: " + YamlNumber(s.time_s) + "\n";
     y += "      termination: " + s.termination + "\n";

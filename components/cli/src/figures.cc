@@ -15,6 +15,7 @@
 
 #include "stiction/cli/process_group.h"
 #include "stiction/core/compensator_registry.h"
+#include "stiction/core/config_writers.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::cli {
@@ -51,23 +52,13 @@ std::vector<std::string> LaneColours(const Report& report) {
   return colours;
 }
 
-// gnuplot double-quoted string: backslash and quote escaped.
-std::string Quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
-}
-
 std::string PlotCommand(const Report& report, int y_column, bool weights_only,
                         const std::string& every, bool with_desired) {
   std::string plot = "plot ";
   bool first = true;
   const std::vector<std::string> colours = LaneColours(report);
   if (with_desired && !report.lanes.empty()) {
-    plot += Quoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
+    plot += core::DoubleQuoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
             std::to_string(Column(core::LaneColumn::kTime)) + ":" +
             std::to_string(Column(core::LaneColumn::kDesiredPosition)) +
             " with lines lw 3 dt 2 lc rgb \"black\" title \"θd (desired)\"";
@@ -76,10 +67,11 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
   for (std::size_t i = 0; i < report.lanes.size(); ++i) {
     const LaneReport& lane = report.lanes[i];
     if (weights_only && std::isnan(lane.metrics.max_weight_norm)) continue;
-    plot += std::string(first ? "" : ", \\\n     ") + Quoted(lane.csv_file) + " skip 1" + every +
-            " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
-            std::to_string(y_column) + " with lines lw 1.5 lc rgb " + Quoted(colours[i]) +
-            " title " + Quoted((with_desired ? "θ " : "") + lane.name);
+    plot += std::string(first ? "" : ", \\\n     ") + core::DoubleQuoted(lane.csv_file) +
+            " skip 1" + every + " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
+            std::to_string(y_column) + " with lines lw 1.5 lc rgb " +
+            core::DoubleQuoted(colours[i]) + " title " +
+            core::DoubleQuoted((with_desired ? "θ " : "") + lane.name);
     first = false;
   }
   return plot + "\n";
@@ -124,7 +116,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
          "th row is plotted (decimated for plotting only; edit `every` to change).\n";
   }
   s += "set terminal pngcairo size 1200,1500 font \"DejaVu Sans,11\" noenhanced\n";
-  s += "set output " + Quoted(png_file) + "\n";
+  s += "set output " + core::DoubleQuoted(png_file) + "\n";
   s += "set datafile separator \",\"\n";
   s += "set grid lc rgb \"#dddddd\"\n";
   s += "set key outside right top vertical samplen 2 width 1\n";
@@ -134,7 +126,8 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
        ", graph 1 nohead dt 3 lw 1.5 lc rgb \"#555555\"\n";
   s += "set format y \"%g\"\n";
   s += "set multiplot layout 4,1 title " +
-       Quoted(report.scenario + " — " + report.description + " [" + report.transport + "]") +
+       core::DoubleQuoted(report.scenario + " — " + report.description + " [" + report.transport +
+                          "]") +
        " font \",13\"\n";
   s += "set title \"(a) desired position θd and joint position θ\"\n";
   s += "set xlabel \"\"\nset ylabel \"θ [rad]\"\n";

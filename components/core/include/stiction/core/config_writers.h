@@ -15,6 +15,9 @@ namespace stiction::core {
 /// A number as the files write it: 10 significant digits ("%.10g"), the
 /// precision FormatValue uses in error messages.
 std::string YamlNumber(double value);
+/// A double-quoted string with `"` and `\` backslash-escaped: a YAML
+/// double-quoted scalar, and a gnuplot string the same way.
+std::string DoubleQuoted(const std::string& text);
 /// "[a, b, c]".
 std::string YamlNumberList(const std::vector<double>& values);
 /// `feedback:` with lambda_per_s, kv_nm_s_rad, error_rate_filter_hz (two-space
