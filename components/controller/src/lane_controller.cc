@@ -12,18 +12,11 @@ void RecoveryParams::Validate(const std::string& prefix) const {
   core::RequirePositive(core::JoinKey(prefix, "time_constant_s"), time_constant_s);
   core::RequirePositive(core::JoinKey(prefix, "max_rate_rad_s"), max_rate_rad_s);
   core::RequirePositive(core::JoinKey(prefix, "delay_gain_scale"), delay_gain_scale);
-  if (delay_gain_scale > 1.0) {
-    throw core::ValidationError(core::JoinKey(prefix, "delay_gain_scale"),
-                                core::JoinKey(prefix, "delay_gain_scale") + " = " +
-                                    std::to_string(delay_gain_scale) + " must be <= 1");
-  }
+  core::RequireAtMost(core::JoinKey(prefix, "delay_gain_scale"), delay_gain_scale, 1.0);
   core::RequireNonNegative(core::JoinKey(prefix, "delay_hold_s"), delay_hold_s);
   core::RequirePositive(core::JoinKey(prefix, "delay_ramp_s"), delay_ramp_s);
-  if (delay_trigger_states < 1 || delay_trigger_states > 8) {
-    throw core::ValidationError(core::JoinKey(prefix, "delay_trigger_states"),
-                                core::JoinKey(prefix, "delay_trigger_states") + " = " +
-                                    std::to_string(delay_trigger_states) + " must be in [1, 8]");
-  }
+  core::RequireAtLeast(core::JoinKey(prefix, "delay_trigger_states"), delay_trigger_states, 1);
+  core::RequireAtMost(core::JoinKey(prefix, "delay_trigger_states"), delay_trigger_states, 8);
 }
 
 double LaneController::GainScale(bool late, double dt_s) {

@@ -81,7 +81,7 @@ struct RecoveryParams {
   double delay_gain_scale{0.25};  // kv factor in the delay-degraded mode, in (0, 1]
   double delay_hold_s{0.02};      // degraded for this long after the last late state [s]
   double delay_ramp_s{0.05};      // then back to kv over this long [s]
-  int delay_trigger_states{3};    // late/missing states among the last 8 that start it, 1..8
+  int delay_trigger_states{3};    // late states among the last 8 that start it, 1..8
   /// Throws core::ValidationError naming `prefix.<field>`.
   void Validate(const std::string& prefix = "recovery") const;
 };
@@ -144,7 +144,7 @@ class LaneController {
  private:
   core::Setpoint Reference(const core::Setpoint& desired, const LaneStateSample& s, double dt_s);
   void StartRun(std::uint64_t source_id);
-  double GainScale(bool delayed, double dt_s);
+  double GainScale(bool late, double dt_s);
 
   std::unique_ptr<core::Compensator> compensator_;
   core::Trajectory trajectory_;
@@ -165,7 +165,7 @@ class LaneController {
   double offset_rad_{0.0};
   double offset_rate_rad_s_{0.0};
   double since_delay_s_{std::numeric_limits<double>::infinity()};  // since degraded
-  std::uint8_t late_history_{0};  // bit i: the state i answers ago said late or missing
+  std::uint8_t late_history_{0};  // bit i: the state i answers ago said command_late
   double gain_scale_{1.0};
   LaneAnswer last_;
   LaneControllerCounters counters_;
