@@ -28,6 +28,7 @@ target_include_directories(stiction_test_support INTERFACE ${CMAKE_CURRENT_SOURC
 target_link_libraries(stiction_test_support INTERFACE GTest::gtest)
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(cli)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/identification/CMakeLists.txt)
   add_subdirectory(identification)

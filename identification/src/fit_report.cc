@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "stiction/core/config_writers.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::identification {
@@ -92,7 +92,7 @@ std::string FittedYaml(const FitResult& result) {
     throw std::invalid_argument("refusing to write an unusable fit: " + result.failure);
   }
   const core::FrictionParams& f = result.friction;
-  using core::YamlNumber;
+  using config::YamlNumber;
   std::string y =
       "# Friction fitted by `stiction fit` (identification/). The model compensator reads\n"
       "# it as is (type: model, friction_file: <this file>); fit: is metadata.\n"
@@ -113,7 +113,7 @@ std::string FittedYaml(const FitResult& result) {
     y += "  # " + std::string(kSigma2IncludesViscous) + "\n";
   }
   y += "fit:\n  data:\n";
-  for (const std::string& file : result.data_files) y += "    - " + core::DoubleQuoted(file) + "\n";
+  for (const std::string& file : result.data_files) y += "    - " + config::DoubleQuoted(file) + "\n";
   y += "  sweep_points: " + std::to_string(result.sweep_points) + "\n";
   y += "  parameters:\n";
   for (const ParameterEstimate& p : result.parameters) {
@@ -124,15 +124,15 @@ std::string FittedYaml(const FitResult& result) {
   y += "  stages:\n";
   for (const StageReport& s : result.stages) {
     y += "    - name: " + s.name + "\n";
-    y += "      data: " + core::DoubleQuoted(s.data) + "\n";
+    y += "      data: " + config::DoubleQuoted(s.data) + "\n";
     y += "      files: [";
     for (std::size_t i = 0; i < s.files.size(); ++i)
-      y += (i ? ", " : "") + core::DoubleQuoted(s.files[i]);
+      y += (i ? ", " : "") + config::DoubleQuoted(s.files[i]);
     y += "]\n";
     y += "      residuals: " + std::to_string(s.residuals) + "\n";
     y += "      free_parameters: " + std::to_string(s.parameters) + "\n";
     y += "      residual_rms: " + YamlNumber(s.residual_rms) + "\n";
-    y += "      residual_unit: " + core::DoubleQuoted(s.residual_unit) + "\n";
+    y += "      residual_unit: " + config::DoubleQuoted(s.residual_unit) + "\n";
     y += "      iterations: " + std::to_string(s.iterations) + "\n";
     y += "      time_s: " + YamlNumber(s.time_s) + "\n";
     y += "      termination: " + s.termination + "\n";

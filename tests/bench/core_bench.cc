@@ -5,14 +5,15 @@
 
 #include <cmath>
 
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/scenario.h"
 
 namespace {
 
-using namespace stiction::core;  // NOLINT: benchmark file, not a header
+using namespace stiction::core;    // NOLINT: benchmark file, not a header
+using namespace stiction::config;  // NOLINT: the same
 
 const std::string kConfig = STICTION_CONFIG_DIR;
 

@@ -3,7 +3,7 @@
 //   build/bin/identification_bench --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 
@@ -20,7 +20,7 @@ struct Recordings {
 const Recordings& Data() {
   static const Recordings data = [] {
     const core::JointParams joint =
-        core::LoadJointFile(std::string(STICTION_CONFIG_DIR) + "/joints/nominal.yaml");
+        config::LoadJointFile(std::string(STICTION_CONFIG_DIR) + "/joints/nominal.yaml");
     std::vector<core::LaneSample> s;
     std::vector<core::LaneSample> p;
     std::vector<core::LaneSample> t;

@@ -47,7 +47,7 @@ gtest_discover_tests(suite_integration_test DISCOVERY_TIMEOUT 30
 
 # `stiction fit` on the shipped example drive logs, with --plots (gnuplot) and --joint-out.
 add_executable(fit_drive_log_test fit_drive_log_test.cc)
-target_link_libraries(fit_drive_log_test PRIVATE stiction_core GTest::gtest_main stiction_warnings)
+target_link_libraries(fit_drive_log_test PRIVATE stiction_config GTest::gtest_main stiction_warnings)
 target_compile_definitions(fit_drive_log_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
@@ -64,7 +64,7 @@ gtest_discover_tests(bench_latency_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS i
 
 # `stiction tune` on paper.yaml (issue 18): the tuned lanes read back by compare.
 add_executable(tune_command_test tune_command_test.cc)
-target_link_libraries(tune_command_test PRIVATE stiction_core nlohmann_json::nlohmann_json GTest::gmock
+target_link_libraries(tune_command_test PRIVATE stiction_config nlohmann_json::nlohmann_json GTest::gmock
                                         GTest::gtest_main stiction_warnings)
 target_compile_definitions(tune_command_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"

@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "cli_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 
 namespace stiction::cli {
 namespace {
@@ -72,8 +72,8 @@ TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
 
   // The joint behind the logs, within the noisy-encoder tolerances of the
   // nominal fit (the example's encoder has 2^20 counts/rev and noise).
-  const core::JointParams truth = core::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
-  const core::FrictionParams fitted = core::LoadFrictionFile((dir_ / "fitted.yaml").string());
+  const core::JointParams truth = config::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
+  const core::FrictionParams fitted = config::LoadFrictionFile((dir_ / "fitted.yaml").string());
   const core::FrictionParams& t = truth.friction;
   ExpectWithin(fitted.coulomb_nm, t.coulomb_nm, 0.10, "coulomb_nm");
   ExpectWithin(fitted.static_nm, t.static_nm, 0.10, "static_nm");
@@ -98,7 +98,7 @@ TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
   // torque limit and the encoder resolution read off the position steps.
   EXPECT_NE(run.out.find("encoder: 1048576 counts/rev (estimated from the position steps)"),
             std::string::npos);
-  const core::JointParams twin = core::LoadJointFile((dir_ / "joint.yaml").string());
+  const core::JointParams twin = config::LoadJointFile((dir_ / "joint.yaml").string());
   EXPECT_EQ(twin.encoder.counts_per_rev, truth.encoder.counts_per_rev);
   EXPECT_EQ(twin.torque_limit_nm, 5.0);
   EXPECT_EQ(twin.friction.sigma0_nm_rad, fitted.sigma0_nm_rad);
@@ -111,7 +111,7 @@ TEST_F(FitDriveLog, ExampleDriveLogIsImportedFittedAndPlotted) {
 // damping is absorbed into σ1; the default integration (sub-steps of at most
 // 50 µs, Richardson-extrapolated) moves σ1 towards the truth.
 TEST_F(FitDriveLog, TheDefaultIntegrationMovesSigma1TowardsTheContinuousJoint) {
-  const core::JointParams truth = core::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
+  const core::JointParams truth = config::LoadJointFile(kConfig + "/examples/drive_joint.yaml");
   std::vector<double> sigma1;
   for (const bool single : {true, false}) {
     std::vector<std::string> args = FitArgs(kConfig + "/examples/drive_sweep.csv");
@@ -124,7 +124,7 @@ TEST_F(FitDriveLog, TheDefaultIntegrationMovesSigma1TowardsTheContinuousJoint) {
                 std::string::npos)
           << run.out;
     }
-    sigma1.push_back(core::LoadFrictionFile((dir_ / "fitted.yaml").string()).sigma1_nm_s_rad);
+    sigma1.push_back(config::LoadFrictionFile((dir_ / "fitted.yaml").string()).sigma1_nm_s_rad);
   }
   const double t = truth.friction.sigma1_nm_s_rad;
   EXPECT_LT(std::abs(sigma1[1] - t), 0.5 * std::abs(sigma1[0] - t))
@@ -143,7 +143,7 @@ TEST_F(FitDriveLog, SeveralModelsAreComparedAndTheRecommendedOneIsWritten) {
   EXPECT_NE(run.out.find("recommended: lugre: its steady state is the Stribeck curve"),
             std::string::npos)
       << run.out;
-  EXPECT_EQ(core::LoadFrictionFile((dir_ / "fitted.yaml").string()).model,
+  EXPECT_EQ(config::LoadFrictionFile((dir_ / "fitted.yaml").string()).model,
             core::FrictionModelType::kLuGre);
 }
 

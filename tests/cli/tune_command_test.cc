@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "cli_test_support.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/config.h"
 
 namespace stiction::cli {
 namespace {
@@ -98,7 +98,7 @@ TEST_F(Tune, TunedSrwnnIsThirtyTimesBetterThanPdWithinTheTorqueBound) {
   EXPECT_THAT(text, HasSubstr("tuned:\n  by: stiction tune\n  objective: peak\n"));
 
   // The file is a compensator file like the shipped ones.
-  const core::CompensatorParams tuned = core::LoadCompensatorFile(out.string());
+  const core::CompensatorParams tuned = config::LoadCompensatorFile(out.string());
   EXPECT_EQ(tuned.type, "srwnn");
   ASSERT_TRUE(tuned.tuned.has_value());
   EXPECT_EQ(tuned.tuned->objective, "peak");

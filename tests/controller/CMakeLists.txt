@@ -1,6 +1,6 @@
 # Unit tests of the lane controller (no DDS).
 add_executable(lane_controller_test lane_controller_test.cc)
-target_link_libraries(lane_controller_test PRIVATE stiction_lane_controller GTest::gtest_main
+target_link_libraries(lane_controller_test PRIVATE stiction_lane_controller stiction_config GTest::gtest_main
                                                    stiction_warnings)
 target_compile_definitions(lane_controller_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

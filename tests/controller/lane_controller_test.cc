@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
+#include "stiction/config/config_files.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/model_compensator.h"
@@ -223,7 +223,7 @@ TEST(LaneController, ReEntryAfterASafeStateHasNoTorqueStep) {
 
 std::unique_ptr<core::Compensator> ShippedCompensator(const std::string& file) {
   return core::MakeCompensator(
-      core::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/" + file));
+      config::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/" + file));
 }
 
 // A short outage (15 ms, as a 20 ms controller stall gives in real time):

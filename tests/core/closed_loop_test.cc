@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/scenario.h"
 #include "stiction/core/srwnn.h"
 
@@ -14,7 +14,7 @@ namespace {
 
 const std::string kConfig = STICTION_CONFIG_DIR;
 
-ScenarioParams Paper() { return LoadScenarioFile(kConfig + "/scenarios/paper.yaml"); }
+ScenarioParams Paper() { return config::LoadScenarioFile(kConfig + "/scenarios/paper.yaml"); }
 
 const LaneSpec& Lane(const ScenarioParams& s, const std::string& name) {
   for (const LaneSpec& lane : s.lanes) {
@@ -89,9 +89,9 @@ TEST(ClosedLoop, SrwnnCutsPeakErrorWithoutMoreTorque) {
 // more than 1.5× PD's peak torque. The fixed-scale paper configuration does
 // not (it falls to 0.8–1.0× at A = 0.5 rad and at T = 2 s, A = 0.05 rad).
 TEST(ClosedLoop, SelfScalingSrwnnBeatsPdTenfoldAcrossSpeedSweep) {
-  std::vector<LeftOutLane> left_out;  // the model lane, if its fit is not made yet
+  std::vector<config::LeftOutLane> left_out;  // the model lane, if its fit is not made yet
   const ScenarioParams base =
-      LoadScenarioFile(kConfig + "/scenarios/speed_sweep.yaml", {}, &left_out);
+      config::LoadScenarioFile(kConfig + "/scenarios/speed_sweep.yaml", {}, &left_out);
   struct Period {
     double period_s;
     double duration_s;

@@ -15,7 +15,7 @@
 #include <fstream>
 #include <string>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/scenario.h"
 
 namespace stiction::core {
@@ -66,7 +66,7 @@ std::string LongRunScenario() {
 
 TEST(LongRun, SrwnnHourUnderNoiseAndLoadStaysBoundedWithFlatMemory) {
   const std::string path = LongRunScenario();
-  const ScenarioParams scenario = LoadScenarioFile(path);
+  const ScenarioParams scenario = config::LoadScenarioFile(path);
   std::filesystem::remove(path);
   ASSERT_EQ(scenario.Cycles(), kMinutes * kCyclesPerMinute);
 

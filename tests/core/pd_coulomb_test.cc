@@ -11,7 +11,7 @@
 #include <fstream>
 #include <limits>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/scenario.h"
 
@@ -95,7 +95,8 @@ class PdCoulombConfig : public ::testing::Test {
 };
 
 TEST_F(PdCoulombConfig, ShippedFileIsTheRegisteredKind) {
-  const CompensatorParams p = LoadCompensatorFile(kConfig + "/compensators/pd_coulomb.yaml");
+  const CompensatorParams p =
+      config::LoadCompensatorFile(kConfig + "/compensators/pd_coulomb.yaml");
   EXPECT_EQ(p.type, "pd-coulomb");
   EXPECT_DOUBLE_EQ(p.Get<PdCoulombCompensator>().coulomb_nm, 0.85);
   EXPECT_DOUBLE_EQ(p.Get<PdCoulombCompensator>().feedback.kv_nm_s_rad, 40.0);
@@ -106,19 +107,19 @@ TEST_F(PdCoulombConfig, ShippedFileIsTheRegisteredKind) {
 TEST_F(PdCoulombConfig, BadValuesAreNamedWithTheirLine) {
   const std::string head = "type: pd-coulomb\nfeedback: {lambda_per_s: 5.0, kv_nm_s_rad: 40.0}\n";
   try {
-    LoadCompensatorFile(Write(head + "coulomb_nm: -0.2\n"));
+    config::LoadCompensatorFile(Write(head + "coulomb_nm: -0.2\n"));
     FAIL() << "a negative Coulomb torque was accepted";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("pd_coulomb.yaml:3: coulomb_nm = -0.2 must be >= 0"));
   }
   try {
-    LoadCompensatorFile(Write(head + "coulomb_nm: 0.8\nviscous_nm_s_rad: 0.1\n"));
+    config::LoadCompensatorFile(Write(head + "coulomb_nm: 0.8\nviscous_nm_s_rad: 0.1\n"));
     FAIL() << "an unknown key was accepted";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("pd_coulomb.yaml:4: unknown key viscous_nm_s_rad"));
   }
   try {
-    LoadCompensatorFile(Write(head));
+    config::LoadCompensatorFile(Write(head));
     FAIL() << "a missing Coulomb torque was accepted";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("missing required key coulomb_nm"));
@@ -134,12 +135,13 @@ TEST(PdCoulombClosedLoop, CutsThePaperTrajectorysPdErrorAtLeastThreeTimes) {
   s.name = "pd-coulomb";
   s.servo_period_s = 0.001;
   s.duration_s = 18.0;
-  s.joint = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  s.joint = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   s.trajectory.type = TrajectoryType::kSine;
   s.trajectory.amplitude_rad = 0.05;
   s.trajectory.period_s = 6.0;
-  LaneSpec pd{"pd", LoadCompensatorFile(kConfig + "/compensators/pd.yaml")};
-  LaneSpec with{"pd-coulomb", LoadCompensatorFile(kConfig + "/compensators/pd_coulomb.yaml")};
+  LaneSpec pd{"pd", config::LoadCompensatorFile(kConfig + "/compensators/pd.yaml")};
+  LaneSpec with{"pd-coulomb",
+                config::LoadCompensatorFile(kConfig + "/compensators/pd_coulomb.yaml")};
   s.lanes = {pd, with};
   InheritScenarioJointAndTrajectory(s);
   const LaneMetrics a = RunLane(s, s.lanes[0]).metrics;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/errors.h"
 
 namespace stiction::core {
@@ -134,8 +134,8 @@ TEST(SrwnnNetwork, ProjectionKeepsWeightsWithinBound) {
 }
 
 SrwnnParams PaperParams() {
-  const CompensatorParams p =
-      LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/srwnn_paper.yaml");
+  const CompensatorParams p = config::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) +
+                                                          "/compensators/srwnn_paper.yaml");
   EXPECT_EQ(p.type, "srwnn");
   return p.Get<SrwnnCompensator>();
 }
@@ -367,7 +367,7 @@ TEST(SrwnnParams, RunningPeakNeedsItsOwnKeysOnly) {
 
 SrwnnParams SelfScalingParams() {
   const CompensatorParams p =
-      LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/srwnn.yaml");
+      config::LoadCompensatorFile(std::string(STICTION_CONFIG_DIR) + "/compensators/srwnn.yaml");
   EXPECT_EQ(p.type, "srwnn");
   EXPECT_EQ(p.Get<SrwnnCompensator>().network.input_scaling, InputScaling::kRunningPeak);
   return p.Get<SrwnnCompensator>();

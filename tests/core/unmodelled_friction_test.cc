@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
 
@@ -66,7 +66,7 @@ std::string FileError(const std::string& text, Load load) {
 
 // The same for a joint file.
 std::string JointFileError(const std::string& text) {
-  return FileError(text, [](const std::string& path) { LoadJointFile(path); });
+  return FileError(text, [](const std::string& path) { config::LoadJointFile(path); });
 }
 
 const char* const kJointHead =
@@ -82,14 +82,14 @@ const char* const kJointHead =
     "  stribeck_velocity_rad_s: 0.01\n";
 
 TEST(AsymmetricFriction, BreakAwayLevelDiffersByDirection) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/asymmetric.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/asymmetric.yaml");
   ASSERT_TRUE(joint.unmodelled_friction.negative_direction);
   const double positive = BreakAwayTorque(joint, 0.5);
   const double negative = BreakAwayTorque(joint, -0.5);
   // Each direction breaks away as a symmetric LuGre joint with that
   // direction's levels does (a slow ramp breaks LuGre away somewhat below Fs:
   // the bristles creep).
-  const JointParams nominal = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  const JointParams nominal = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   JointParams negative_levels = nominal;
   negative_levels.friction.coulomb_nm = 0.68;
   negative_levels.friction.static_nm = 0.90;
@@ -104,7 +104,7 @@ TEST(AsymmetricFriction, BreakAwayLevelDiffersByDirection) {
 }
 
 TEST(AsymmetricFriction, SlidingLevelIsEachDirectionsCoulombPlusViscous) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/asymmetric.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/asymmetric.yaml");
   EXPECT_NEAR(SlidingFriction(joint, 0.2), 0.85 + 0.3 * 0.2, 1e-6);
   EXPECT_NEAR(SlidingFriction(joint, -0.2), -(0.68 + 0.3 * 0.2), 1e-6);
   // At the Stribeck velocity of each direction g is Fc + (Fs − Fc)/e.
@@ -155,7 +155,7 @@ std::vector<RippleSample> FrictionAtConstantVelocity(const JointParams& joint,
 }
 
 TEST(FrictionRipple, FrictionRepeatsWithTheMeshPeriodInPosition) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/ripple.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/ripple.yaml");
   ASSERT_TRUE(joint.unmodelled_friction.ripple);
   const FrictionRipple& ripple = *joint.unmodelled_friction.ripple;
   const double velocity = 0.2;  // 40 vs: g(v) = Fc to 1e-16
@@ -205,13 +205,13 @@ TEST(FrictionRipple, FrictionRepeatsWithTheMeshPeriodInPosition) {
 }
 
 TEST(FrictionRipple, BreakAwayLevelFollowsThePosition) {
-  JointParams joint = LoadJointFile(kConfig + "/joints/ripple.yaml");
+  JointParams joint = config::LoadJointFile(kConfig + "/joints/ripple.yaml");
   const FrictionRipple ripple = *joint.unmodelled_friction.ripple;
   // The plant starts at θ = 0, where ρ = 1 + 0.15 + 0.05 cos 0.7: it breaks
   // away at ρ(0) times the nominal joint's level under the same ramp (and
   // creeps only a hundredth of a mesh period before it does).
   const double rho0 = ripple.Scale(0.0);
-  const JointParams nominal = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  const JointParams nominal = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   EXPECT_NEAR(BreakAwayTorque(joint, 0.5), rho0 * BreakAwayTorque(nominal, 0.5), 0.02);
   // With the fundamental's phase shifted by π (as if started half a mesh
   // period on), ρ(0) = 1 − 0.15 + 0.05 cos 0.7 and the joint breaks away lower.
@@ -262,11 +262,11 @@ std::vector<double> FrictionAtTurningPoints(FrictionModel& model,
 }
 
 TEST(GeneralizedMaxwellSlip, InnerLoopClosesAtItsTurningPointWhereLuGreDrifts) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/gms.yaml");
   ASSERT_TRUE(joint.unmodelled_friction.gms);
   std::unique_ptr<FrictionModel> gms =
       MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
-  const JointParams nominal = LoadJointFile(kConfig + "/joints/nominal.yaml");
+  const JointParams nominal = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   std::unique_ptr<FrictionModel> lugre = MakeFrictionModel(nominal.friction);
   // 0 → A = 0.8 mrad → B = 0.3 mrad → A → C = 1.6 mrad; and 0 → C directly.
   const std::vector<double> loop = {0.8e-3, 0.3e-3, 0.8e-3, 1.6e-3};
@@ -286,7 +286,7 @@ TEST(GeneralizedMaxwellSlip, InnerLoopClosesAtItsTurningPointWhereLuGreDrifts) {
 }
 
 TEST(GeneralizedMaxwellSlip, VirginCurveIsTheSumOfSaturatingElements) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/gms.yaml");
   std::unique_ptr<FrictionModel> gms =
       MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
   const double speed = 1e-4;  // s(v) = Fs to 1e-4
@@ -305,7 +305,7 @@ TEST(GeneralizedMaxwellSlip, VirginCurveIsTheSumOfSaturatingElements) {
 }
 
 TEST(GeneralizedMaxwellSlip, JointBreaksAwayByFsAndSlidesOnTheStribeckCurve) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/gms.yaml");
   // Gross sliding (2 vs) starts once the elements, α_i·s(v) each, no longer
   // hold the torque: at most Fs = Σ α_i·Fs, and a little before it, because
   // the softest element lets presliding run at rate/k_4 = 2.5 mrad/s, where
@@ -321,7 +321,7 @@ TEST(GeneralizedMaxwellSlip, JointBreaksAwayByFsAndSlidesOnTheStribeckCurve) {
 }
 
 TEST(GeneralizedMaxwellSlip, SubstepSatisfiesTheMomentumBalanceAtAnyStep) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/gms.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/gms.yaml");
   for (const double h : {1e-5, 1e-4, 1e-3, 1e-2}) {
     std::unique_ptr<FrictionModel> gms =
         MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
@@ -362,13 +362,13 @@ TEST(GeneralizedMaxwellSlip, BadValuesNameTheFileAndField) {
   // A fitted friction file (or a model compensator's friction) never takes gms.
   EXPECT_NE(
       FileError("friction:\n  model: gms\n  sigma2_nm_s_rad: 0.3\n  coulomb_nm: 0.85\n",
-                [](const std::string& path) { LoadFrictionFile(path); })
+                [](const std::string& path) { config::LoadFrictionFile(path); })
           .find(":2: friction.model = 'gms' must be one of: lugre, stribeck, coulomb-viscous"),
       std::string::npos);
 }
 
 TEST(FrictionTemperature, WarmsUpWithTheThermalTimeConstant) {
-  JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  JointParams joint = config::LoadJointFile(kConfig + "/joints/thermal.yaml");
   ASSERT_TRUE(joint.unmodelled_friction.thermal);
   FrictionThermalParams& thermal = *joint.unmodelled_friction.thermal;
   // Without the temperature's effect on friction the power is constant and
@@ -390,7 +390,7 @@ TEST(FrictionTemperature, WarmsUpWithTheThermalTimeConstant) {
 }
 
 TEST(FrictionTemperature, WarmJointSettlesBelowTheColdPowersRiseWithLowerFriction) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/thermal.yaml");
   std::unique_ptr<FrictionModel> model =
       MakeJointFrictionModel(joint.friction, joint.unmodelled_friction);
   const double velocity = 1.0;
@@ -413,7 +413,7 @@ TEST(FrictionTemperature, WarmJointSettlesBelowTheColdPowersRiseWithLowerFrictio
 }
 
 TEST(FrictionTemperature, PlantWarmsOverMinutesAtSpeed) {
-  const JointParams joint = LoadJointFile(kConfig + "/joints/thermal.yaml");
+  const JointParams joint = config::LoadJointFile(kConfig + "/joints/thermal.yaml");
   const std::vector<RippleSample> run = FrictionAtConstantVelocity(joint, 0.5, 300.0);
   // Sampled from 1 s on, every servo period: friction at 0.5 rad/s falls at
   // every half minute (it would not without the thermal state), by about

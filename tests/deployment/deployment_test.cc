@@ -25,7 +25,7 @@
 #include "../cli/cli_test_support.h"
 #include "stiction/cli/dds_compare.h"
 #include "stiction/cli/process_group.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/error.h"
@@ -304,7 +304,7 @@ class Deployment : public ::testing::Test {
   // dds-lockstep` does) and expects it sample for sample equal to the
   // in-process run.
   void ExpectRecordsEqualInProcess(const std::string& scenario) {
-    const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+    const core::ScenarioParams params = config::LoadScenarioFile(scenario);
     const fs::path dds_csv = dir_ / "dds_lane.csv";
     cli::LaneFromRecording(params, params.lanes.at(0), (dir_ / "nodes").string(), dds_csv.string(),
                            false);

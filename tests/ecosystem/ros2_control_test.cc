@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "../nodes/node_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/scenario.h"
 #include "stiction/core/trajectory.h"
@@ -62,7 +62,7 @@ struct Commands {
 
 TEST_F(Ros2Control, DrivesTwoSimulatedJointsByNameInEitherOrderAndSkipsBadStates) {
   const std::string scenario_path = TwoLaneScenario();
-  const core::ScenarioParams scenario = core::LoadScenarioFile(scenario_path);
+  const core::ScenarioParams scenario = config::LoadScenarioFile(scenario_path);
   Start("control", {"control", "--interface", "ros2", "--config", scenario_path, "--lanes", "a,b",
                     "--ros-joint-names", "joint_a,joint_b", "--domain", std::to_string(domain_),
                     "--startup-timeout", "20", "--idle-exit", "5"});

@@ -17,6 +17,6 @@ function(stiction_fuzz_target name)
   target_link_libraries(${name} PRIVATE ${ARGN} stiction_warnings)
 endfunction()
 
-stiction_fuzz_target(fuzz_config_yaml stiction_core)
+stiction_fuzz_target(fuzz_config_yaml stiction_config)
 stiction_fuzz_target(fuzz_lane_csv stiction_identification stiction_core)
 stiction_fuzz_target(fuzz_joint_command stiction_command_gate stiction_core stiction_idl)

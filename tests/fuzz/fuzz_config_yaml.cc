@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fuzz_input_file.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 
 namespace {
@@ -30,7 +30,8 @@ void ExpectLoadsOrConfigError(Load load) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static stiction::fuzz::FuzzInputFile file("config.yaml");
   const std::string& path = file.Write(data, size);
-  using namespace stiction::core;  // NOLINT: the loaders
+  using namespace stiction::core;    // NOLINT: the errors
+  using namespace stiction::config;  // NOLINT: the loaders
   ExpectLoadsOrConfigError([&] { (void)LoadJointFile(path); });
   ExpectLoadsOrConfigError([&] { (void)LoadCompensatorFile(path); });
   ExpectLoadsOrConfigError([&] { (void)LoadFrictionFile(path); });

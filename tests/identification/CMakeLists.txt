@@ -3,8 +3,8 @@
 # excite → fit → model compensator in closed loop.
 function(stiction_identification_test name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE stiction_identification GTest::gtest_main stiction_warnings
-                                        ${ARGN})
+  target_link_libraries(${name} PRIVATE stiction_identification stiction_config GTest::gtest_main
+                                        stiction_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
@@ -24,7 +24,7 @@ stiction_identification_test(mismatch_pipeline_test stiction_cli GTest::gmock)  
 
 # excite over DDS (recorder + joint + controller processes), label integration.
 add_executable(excite_over_dds_test excite_over_dds_test.cc)
-target_link_libraries(excite_over_dds_test PRIVATE stiction_core stiction_dds GTest::gtest_main
+target_link_libraries(excite_over_dds_test PRIVATE stiction_config stiction_dds GTest::gtest_main
                                                    GTest::gmock stiction_warnings)
 target_compile_definitions(excite_over_dds_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"

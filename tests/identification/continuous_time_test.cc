@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "fit_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 

@@ -16,7 +16,7 @@
 #include <functional>
 #include <random>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
@@ -132,7 +132,7 @@ class DriveLog : public ::testing::Test {
     dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
                                      ("stiction_drive_log_test_" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
-    joint_ = new core::JointParams(core::LoadJointFile(kConfig + "/joints/nominal.yaml"));
+    joint_ = new core::JointParams(config::LoadJointFile(kConfig + "/joints/nominal.yaml"));
     const Runs fine = Simulate(*joint_, 1e-4, false);
     WriteLog(File("scope_sweep.csv"), fine.sweep, kScopeColumns, 5, 11);
     WriteLog(File("scope_presliding.csv"), fine.presliding, kScopeColumns, 5, 12);

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "stiction/cli/identify_commands.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/core/errors.h"
 
@@ -30,8 +30,8 @@ struct Shipped {
 
 Shipped Load() {
   const std::string dir = kConfig + "/scenarios/identification/";
-  return {core::LoadScenarioFile(dir + "velocity_sweep.yaml").trajectory.sweep,
-          core::LoadScenarioFile(dir + "presliding.yaml")
+  return {config::LoadScenarioFile(dir + "velocity_sweep.yaml").trajectory.sweep,
+          config::LoadScenarioFile(dir + "presliding.yaml")
               .lanes.front()
               .compensator.Get<core::TorqueProfileCompensator>()};
 }

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "../cli/cli_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/dds/test_ids.h"
 
 namespace stiction::identification {
@@ -71,8 +71,9 @@ TEST_F(ExciteOverDds, RecordedOnTheWireEqualsInProcessAndFitsTheJoint) {
        fitted.string()},
       120);
   ASSERT_EQ(fit.exit_code, 0) << fit.err;
-  const core::FrictionParams f = core::LoadFrictionFile(fitted.string());
-  const core::FrictionParams truth = core::LoadJointFile(kConfig + "/joints/nominal.yaml").friction;
+  const core::FrictionParams f = config::LoadFrictionFile(fitted.string());
+  const core::FrictionParams truth =
+      config::LoadJointFile(kConfig + "/joints/nominal.yaml").friction;
   EXPECT_NEAR(f.coulomb_nm, truth.coulomb_nm, 0.02 * truth.coulomb_nm);
   EXPECT_NEAR(f.static_nm, truth.static_nm, 0.02 * truth.static_nm);
   EXPECT_NEAR(f.sigma2_nm_s_rad, truth.sigma2_nm_s_rad, 0.02 * truth.sigma2_nm_s_rad);

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/identification/experiments.h"
 #include "stiction/identification/fit.h"
 
@@ -19,7 +19,9 @@ namespace stiction::identification::fit_test {
 
 inline const std::string kConfig = STICTION_CONFIG_DIR;
 
-inline core::JointParams Nominal() { return core::LoadJointFile(kConfig + "/joints/nominal.yaml"); }
+inline core::JointParams Nominal() {
+  return config::LoadJointFile(kConfig + "/joints/nominal.yaml");
+}
 
 // The nominal joint file integrates in 10 sub-steps per period: tests on its
 // data fit with that very discretisation (the simulator recovering its own

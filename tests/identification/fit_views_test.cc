@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/identification/cost_functors.h"
 #include "stiction/identification/experiments.h"
 
@@ -27,7 +27,7 @@ struct Fitted {
 const Fitted& Fit() {
   static const Fitted* fitted = [] {
     auto* f = new Fitted;
-    f->joint = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+    f->joint = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
     std::vector<core::LaneSample> sweep;
     std::vector<core::LaneSample> presliding;
     std::vector<core::LaneSample> trajectory;

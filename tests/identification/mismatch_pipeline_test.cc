@@ -23,8 +23,8 @@
 
 #include "stiction/cli/identify_commands.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/config.h"
 #include "stiction/core/model_compensator.h"
 #include "stiction/core/scenario.h"
 
@@ -137,14 +137,14 @@ class MismatchPipeline : public ::testing::Test {
   // The paper's trajectory on `joint` with `compensator`.
   static core::LaneMetrics RunPaperLane(const std::string& joint,
                                         const core::CompensatorParams& compensator) {
-    std::vector<core::LeftOutLane> left_out;
+    std::vector<config::LeftOutLane> left_out;
     const core::ScenarioParams paper =
-        core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
+        config::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
     core::LaneSpec lane = paper.lanes.front();
     lane.name = "lane";
     lane.compensator = compensator;
     lane.compensator_file.clear();
-    lane.joint = core::LoadJointFile(JointFile(joint));
+    lane.joint = config::LoadJointFile(JointFile(joint));
     return core::RunLane(paper, lane).metrics;
   }
 
@@ -186,8 +186,8 @@ class MismatchPipeline : public ::testing::Test {
         << "friction_file: fitted.yaml\n";
     const std::map<std::string, core::CompensatorParams> lanes = {
         {"pd", core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{})},
-        {"model", core::LoadCompensatorFile(compensator_file)},
-        {"srwnn", core::LoadCompensatorFile(kConfig + "/compensators/srwnn.yaml")},
+        {"model", config::LoadCompensatorFile(compensator_file)},
+        {"srwnn", config::LoadCompensatorFile(kConfig + "/compensators/srwnn.yaml")},
     };
     for (const auto& [name, compensator] : lanes) {
       const core::LaneMetrics m = RunPaperLane(joint, compensator);

@@ -7,7 +7,7 @@
 
 #include <stdexcept>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/experiments.h"
 
@@ -17,7 +17,7 @@ namespace {
 const std::string kConfig = STICTION_CONFIG_DIR;
 
 std::vector<Recording> NominalData(bool with_presliding) {
-  const core::JointParams joint = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+  const core::JointParams joint = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   std::vector<core::LaneSample> sweep;
   std::vector<core::LaneSample> presliding;
   VelocitySweepParams sweep_params;

@@ -15,7 +15,7 @@
 #include "stiction/cli/identify_commands.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/model_compensator.h"
 #include "stiction/identification/recording.h"
@@ -54,9 +54,9 @@ std::filesystem::path* Pipeline::dir_ = nullptr;
 core::LaneMetrics RunPaperLane(const core::CompensatorParams& compensator) {
   // Only the joint and the trajectory are used: the shipped model lane (a fit
   // that may not exist yet) is left out.
-  std::vector<core::LeftOutLane> left_out;
+  std::vector<config::LeftOutLane> left_out;
   const core::ScenarioParams paper =
-      core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
+      config::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", {}, &left_out);
   core::LaneSpec lane = paper.lanes.front();  // the paper's joint and trajectory
   lane.name = "lane";
   lane.compensator = compensator;
@@ -79,7 +79,7 @@ TEST_F(Pipeline, FittedLuGreModelLaneCutsPdPeakErrorFivefold) {
                                      "inertia_kg_m2: 0.02\n"
                                      "observer: lugre\n"
                                      "friction_file: fitted_lugre.yaml\n";
-  const core::CompensatorParams model = core::LoadCompensatorFile(compensator_file);
+  const core::CompensatorParams model = config::LoadCompensatorFile(compensator_file);
   ASSERT_EQ(model.type, "model");
   EXPECT_NEAR(model.Get<core::ModelCompensator>().friction.sigma0_nm_rad, 2000.0, 200.0);
 
@@ -99,7 +99,7 @@ TEST_F(Pipeline, FittedStribeckFeedforwardAlsoHelps) {
   fit.out_file = File("fitted_stribeck.yaml");
   ASSERT_EQ(RunFit(fit, Log()), kExitOk);
   core::ModelCompensatorParams static_model;
-  static_model.friction = core::LoadFrictionFile(fit.out_file);
+  static_model.friction = config::LoadFrictionFile(fit.out_file);
   static_model.observer = core::FrictionObserverType::kStatic;
   const auto model = core::CompensatorParams::Of<core::ModelCompensator>(static_model);
   const auto pd = core::CompensatorParams::Of<core::PdCompensator>(core::FeedbackParams{});
@@ -164,7 +164,7 @@ TEST_F(Pipeline, BadDataIsAConfigErrorNamingFileRowAndColumn) {
 TEST_F(Pipeline, AJointWithGravityIsIdentifiedThroughExciteAndFit) {
   const std::filesystem::path dir = *dir_ / "gravity";
   std::filesystem::create_directories(dir);
-  core::JointParams truth = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+  core::JointParams truth = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
   {
     std::ifstream in(kConfig + "/joints/nominal.yaml");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -191,7 +191,7 @@ TEST_F(Pipeline, AJointWithGravityIsIdentifiedThroughExciteAndFit) {
   fit.joint_out = (dir / "twin.yaml").string();
   fit.torque_limit_nm = 10.0;
   ASSERT_EQ(RunFit(fit, Log()), kExitOk);
-  const core::JointParams twin = core::LoadJointFile(fit.joint_out);
+  const core::JointParams twin = config::LoadJointFile(fit.joint_out);
   EXPECT_NEAR(twin.gravity_nm, 0.5, 0.005);
   EXPECT_EQ(twin.stiffness_nm_rad, 0.0);  // negligible in the sweep
   const core::FrictionParams& t = truth.friction;

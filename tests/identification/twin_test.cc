@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/experiments.h"
 
@@ -25,7 +25,7 @@ struct Data {
 
 const Data& Nominal() {
   static const Data* data = [] {
-    const core::JointParams joint = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+    const core::JointParams joint = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
     std::vector<core::LaneSample> sweep;
     std::vector<core::LaneSample> presliding;
     VelocitySweepParams sweep_params;
@@ -48,7 +48,7 @@ core::JointParams Load(const std::string& yaml) {
     std::ofstream out(path);
     out << yaml;
   }
-  const core::JointParams joint = core::LoadJointFile(path);
+  const core::JointParams joint = config::LoadJointFile(path);
   std::filesystem::remove(path);
   return joint;
 }
@@ -120,7 +120,7 @@ TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
   const Case cases[] = {
       {"gravity", 0.5, 0.0, 0.0}, {"viscous", 0.0, 0.1, 0.0}, {"load", 0.0, 0.0, 0.2}};
   for (const Case& c : cases) {
-    core::JointParams source = core::LoadJointFile(kConfig + "/joints/nominal.yaml");
+    core::JointParams source = config::LoadJointFile(kConfig + "/joints/nominal.yaml");
     source.integration_substeps = 200;
     source.gravity_nm = c.gravity_nm;
     source.viscous_nm_s_rad = c.viscous_nm_s_rad;
@@ -149,9 +149,10 @@ TEST(TwinJointYaml, ClosedLoopReproducesTheSourceJointsPeakErrors) {
       std::ofstream out(dir / "fitted_lugre.yaml");
       out << FittedYaml(fit);
     }
-    core::ConfigOptions config;
+    config::ConfigOptions config;
     config.fit_dir = dir.string();
-    core::ScenarioParams paper = core::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", config);
+    core::ScenarioParams paper =
+        config::LoadScenarioFile(kConfig + "/scenarios/paper.yaml", config);
     std::filesystem::remove_all(dir);
     paper.load.constant_nm = c.load_nm;
     for (const char* lane_name : {"pd", "model", "srwnn"}) {

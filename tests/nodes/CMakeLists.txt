@@ -16,7 +16,7 @@ gtest_discover_tests(nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integrati
 # Faults on the wire (issue 6): killed peers, injected loss, a rogue writer.
 # Scenarios with pd lanes only: no fitted friction needed.
 add_executable(fault_test fault_test.cc)
-target_link_libraries(fault_test PRIVATE stiction_process_group stiction_core stiction_dds nlohmann_json::nlohmann_json
+target_link_libraries(fault_test PRIVATE stiction_process_group stiction_config stiction_dds nlohmann_json::nlohmann_json
                                          GTest::gtest_main stiction_warnings)
 target_compile_definitions(fault_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
@@ -33,7 +33,7 @@ gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integrati
 # whole machine (README "Real-time capacity"). The sanitizer presets leave
 # them out by name (^Recovery): 5–15× slower code cannot keep a 1 ms period.
 add_executable(recovery_test recovery_test.cc)
-target_link_libraries(recovery_test PRIVATE stiction_process_group stiction_core stiction_dds GTest::gtest_main
+target_link_libraries(recovery_test PRIVATE stiction_process_group stiction_config stiction_dds GTest::gtest_main
                                             stiction_warnings)
 target_compile_definitions(recovery_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"

@@ -20,7 +20,7 @@
 
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/qos_profiles.h"
@@ -111,7 +111,7 @@ class Faults : public nodetest::NodeTest {
 
   // The lane's peak tracking error in process (same scenario, no transport).
   static double InProcessPeakError(const std::string& scenario) {
-    const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+    const core::ScenarioParams params = config::LoadScenarioFile(scenario);
     return core::RunLane(params, params.lanes[0]).metrics.peak_error_rad;
   }
 
@@ -320,7 +320,7 @@ TEST_F(Faults, RecorderKilled) {
   EXPECT_EQ(stats.at("rejected_commands"), 0);
 
   // The in-process run of the same scenario and lane.
-  const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+  const core::ScenarioParams params = config::LoadScenarioFile(scenario);
   std::vector<core::LaneSample> inproc;
   core::RunOptions options;
   options.on_sample = [&](const core::LaneSample& x) { inproc.push_back(x); };

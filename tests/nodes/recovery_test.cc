@@ -33,7 +33,7 @@
 
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/wire_csv.h"
@@ -189,7 +189,7 @@ class Recovery : public nodetest::NodeTest {
   // that ended at `stall_end_s` of simulated time.
   LaneRecovery Measure(const std::string& scenario, const std::string& lane, double stall_end_s) {
     LaneRecovery r;
-    const core::ScenarioParams params = core::LoadScenarioFile(scenario);
+    const core::ScenarioParams params = config::LoadScenarioFile(scenario);
     for (const core::LaneSpec& spec : params.lanes) {
       if (spec.name == lane)
         r.inproc_peak_error_rad = core::RunLane(params, spec).metrics.peak_error_rad;

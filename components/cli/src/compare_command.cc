@@ -15,7 +15,7 @@
 #include "stiction/cli/scenario_run.h"
 #include "stiction/cli/subcommand.h"
 #include "stiction/cli/suite.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/clock.h"
 
@@ -95,13 +95,13 @@ namespace {
 
 // --joint: the scenario rebased onto `joint_file`, validated whole before
 // anything is written, then written as out_dir/scenario.yaml; returns its path.
-std::string ScenarioOnJoint(const CompareOptions& options, const core::ConfigOptions& config) {
-  core::LoadJointFile(options.joint_file);  // its errors name the joint file
-  std::vector<core::LeftOutLane> left_out;
-  const core::ScenarioParams original = core::LoadScenarioFile(
+std::string ScenarioOnJoint(const CompareOptions& options, const config::ConfigOptions& config) {
+  config::LoadJointFile(options.joint_file);  // its errors name the joint file
+  std::vector<config::LeftOutLane> left_out;
+  const core::ScenarioParams original = config::LoadScenarioFile(
       options.scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
   const std::string yaml =
-      core::RebasedScenarioYaml(options.scenario_file, options.joint_file, original.seed, config);
+      config::RebasedScenarioYaml(options.scenario_file, options.joint_file, original.seed, config);
   CreateOutputDirectory(options.out_dir);
   const std::string path = options.out_dir + "/scenario.yaml";
   WriteFileAtomically(path, yaml);
@@ -111,17 +111,17 @@ std::string ScenarioOnJoint(const CompareOptions& options, const core::ConfigOpt
 }  // namespace
 
 void RunCompare(const CompareOptions& options, spdlog::logger& log) {
-  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
-  std::vector<core::LeftOutLane> left_out;
+  const config::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
+  std::vector<config::LeftOutLane> left_out;
   const std::string scenario_file =
       options.joint_file.empty() ? options.scenario_file : ScenarioOnJoint(options, config);
   if (!options.joint_file.empty()) {
     log.info("scenario {} on joint {}: {}", options.scenario_file, options.joint_file,
              scenario_file);
   }
-  const core::ScenarioParams scenario = core::LoadScenarioFile(
+  const core::ScenarioParams scenario = config::LoadScenarioFile(
       scenario_file, config, options.leave_out_unfitted ? &left_out : nullptr);
-  for (const core::LeftOutLane& lane : left_out) {
+  for (const config::LeftOutLane& lane : left_out) {
     log.warn("{}: lane '{}' left out: {}; {}", scenario.name, lane.lane, lane.error.what(),
              MissingFitHint(lane.error));
   }

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "stiction/cli/process_group.h"
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config_writers.h"
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::cli {
@@ -34,14 +34,14 @@ std::vector<std::string> LaneColours(const Report& report) {
   static const char* const kSpare[] = {"#ff7f0e", "#9467bd", "#e377c2", "#17becf"};
   constexpr std::size_t kKindCount = sizeof(kKinds) / sizeof(kKinds[0]);
   constexpr std::size_t kSpareCount = sizeof(kSpare) / sizeof(kSpare[0]);
-  const std::vector<core::CompensatorKind>& kinds = core::RegisteredCompensators();
+  const std::vector<config::CompensatorKind>& kinds = config::RegisteredCompensators();
   std::vector<std::string> colours;
   std::set<std::string> coloured_kinds;
   std::size_t spares = 0;
   for (const LaneReport& lane : report.lanes) {
-    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const core::CompensatorKind& k) {
-      return lane.compensator == k.name;
-    });
+    const auto kind =
+        std::find_if(kinds.begin(), kinds.end(),
+                     [&](const config::CompensatorKind& k) { return lane.compensator == k.name; });
     const auto index = static_cast<std::size_t>(kind - kinds.begin());
     if (index < kKindCount && coloured_kinds.insert(lane.compensator).second) {
       colours.emplace_back(kKinds[index]);
@@ -58,7 +58,7 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
   bool first = true;
   const std::vector<std::string> colours = LaneColours(report);
   if (with_desired && !report.lanes.empty()) {
-    plot += core::DoubleQuoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
+    plot += config::DoubleQuoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
             std::to_string(Column(core::LaneColumn::kTime)) + ":" +
             std::to_string(Column(core::LaneColumn::kDesiredPosition)) +
             " with lines lw 3 dt 2 lc rgb \"black\" title \"θd (desired)\"";
@@ -67,11 +67,11 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
   for (std::size_t i = 0; i < report.lanes.size(); ++i) {
     const LaneReport& lane = report.lanes[i];
     if (weights_only && std::isnan(lane.metrics.max_weight_norm)) continue;
-    plot += std::string(first ? "" : ", \\\n     ") + core::DoubleQuoted(lane.csv_file) +
+    plot += std::string(first ? "" : ", \\\n     ") + config::DoubleQuoted(lane.csv_file) +
             " skip 1" + every + " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
             std::to_string(y_column) + " with lines lw 1.5 lc rgb " +
-            core::DoubleQuoted(colours[i]) + " title " +
-            core::DoubleQuoted((with_desired ? "θ " : "") + lane.name);
+            config::DoubleQuoted(colours[i]) + " title " +
+            config::DoubleQuoted((with_desired ? "θ " : "") + lane.name);
     first = false;
   }
   return plot + "\n";
@@ -116,7 +116,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
          "th row is plotted (decimated for plotting only; edit `every` to change).\n";
   }
   s += "set terminal pngcairo size 1200,1500 font \"DejaVu Sans,11\" noenhanced\n";
-  s += "set output " + core::DoubleQuoted(png_file) + "\n";
+  s += "set output " + config::DoubleQuoted(png_file) + "\n";
   s += "set datafile separator \",\"\n";
   s += "set grid lc rgb \"#dddddd\"\n";
   s += "set key outside right top vertical samplen 2 width 1\n";
@@ -126,7 +126,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
        ", graph 1 nohead dt 3 lw 1.5 lc rgb \"#555555\"\n";
   s += "set format y \"%g\"\n";
   s += "set multiplot layout 4,1 title " +
-       core::DoubleQuoted(report.scenario + " — " + report.description + " [" + report.transport +
+       config::DoubleQuoted(report.scenario + " — " + report.description + " [" + report.transport +
                           "]") +
        " font \",13\"\n";
   s += "set title \"(a) desired position θd and joint position θ\"\n";

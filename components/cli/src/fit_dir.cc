@@ -7,21 +7,21 @@ namespace stiction::cli {
 void AddFitDirOption(CLI::App& cmd, std::string& fit_dir) {
   cmd.add_option("--fit-dir", fit_dir,
                  std::string("where compensators' `fit: NAME` files are (default: $") +
-                     core::kFitDirEnvironmentVariable + ", else " + core::kDefaultFitDir +
+                     config::kFitDirEnvironmentVariable + ", else " + config::kDefaultFitDir +
                      " under the working directory)");
 }
 
-core::ConfigOptions ConfigOptionsFor(const std::string& fit_dir_option) {
-  core::ConfigOptions options;
-  options.fit_dir = core::FitDirectory(fit_dir_option);
+config::ConfigOptions ConfigOptionsFor(const std::string& fit_dir_option) {
+  config::ConfigOptions options;
+  options.fit_dir = config::FitDirectory(fit_dir_option);
   return options;
 }
 
-std::string AbsoluteFitDir(const core::ConfigOptions& options) {
+std::string AbsoluteFitDir(const config::ConfigOptions& options) {
   return std::filesystem::absolute(options.fit_dir).lexically_normal().string();
 }
 
-std::string MissingFitHint(const core::MissingFitError& error) {
+std::string MissingFitHint(const config::MissingFitError& error) {
   const std::filesystem::path file(error.fit_file());
   std::string dir = file.parent_path().string();
   if (dir.empty()) dir = ".";
@@ -39,10 +39,10 @@ std::string MissingFitHint(const core::MissingFitError& error) {
   const std::string data = stribeck ? " --data " + dir + "/velocity_sweep.csv --model stribeck"
                                     : " --data " + dir + "/velocity_sweep.csv --data " + dir +
                                           "/presliding.csv --model lugre";
-  return std::string("make it with scripts/identify.sh (writes ") + core::kDefaultFitDir +
+  return std::string("make it with scripts/identify.sh (writes ") + config::kDefaultFitDir +
          "/), or `stiction excite --experiment all --out " + dir + " && stiction fit" + data +
          " --out " + dir + "/" + name + "`; or give --fit-dir DIR (or " +
-         core::kFitDirEnvironmentVariable + ") where it is";
+         config::kFitDirEnvironmentVariable + ") where it is";
 }
 
 }  // namespace stiction::cli

@@ -18,7 +18,7 @@
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/drive_log.h"
 #include "stiction/identification/excitation_plan.h"
@@ -65,10 +65,10 @@ void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
   const std::string scenarios_dir = options.out_dir + "/scenarios";
   CreateOutputDirectory(scenarios_dir);
   const std::string scenario_file = scenarios_dir + "/" + stem + ".yaml";
-  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
-  WriteFileAtomically(scenario_file, core::RebasedScenarioYaml(source_file, options.joint_file,
-                                                               options.seed, config));
-  const core::ScenarioParams scenario = core::LoadScenarioFile(scenario_file, config);
+  const config::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
+  WriteFileAtomically(scenario_file, config::RebasedScenarioYaml(source_file, options.joint_file,
+                                                                 options.seed, config));
+  const core::ScenarioParams scenario = config::LoadScenarioFile(scenario_file, config);
   DdsRunOptions dds;
   dds.fit_dir = AbsoluteFitDir(config);
   dds.realtime = false;
@@ -108,8 +108,8 @@ core::FrictionModelType ModelType(const std::string& name) {
 // `excite --plan`: the shipped sweep and presliding experiments as CSVs for
 // a real drive.
 void WritePlan(const ExciteOptions& options, const std::string& dir) {
-  const core::ScenarioParams sweep = core::LoadScenarioFile(dir + "/velocity_sweep.yaml");
-  const core::ScenarioParams presliding = core::LoadScenarioFile(dir + "/presliding.yaml");
+  const core::ScenarioParams sweep = config::LoadScenarioFile(dir + "/velocity_sweep.yaml");
+  const core::ScenarioParams presliding = config::LoadScenarioFile(dir + "/presliding.yaml");
   if (identification::ExperimentName(sweep) != "velocity-sweep" ||
       identification::ExperimentName(presliding) != "presliding") {
     throw core::ConfigError(dir + ": velocity_sweep.yaml and presliding.yaml must be the " +
@@ -167,7 +167,8 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
   for (const Experiment& e : kExperiments) {
     if (!all && options.experiment != e.name) continue;
     const std::string file = dir + "/" + e.file + ".yaml";
-    core::ScenarioParams scenario = core::LoadScenarioFile(file, ConfigOptionsFor(options.fit_dir));
+    core::ScenarioParams scenario =
+        config::LoadScenarioFile(file, ConfigOptionsFor(options.fit_dir));
     if (scenario.lanes.size() != 1) {
       throw core::ConfigError(file + ": an identification scenario has exactly one lane, not " +
                               std::to_string(scenario.lanes.size()));
@@ -177,7 +178,7 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
                               " experiment, expected " + e.name);
     }
     if (!options.joint_file.empty()) {
-      scenario.joint = core::LoadJointFile(options.joint_file);
+      scenario.joint = config::LoadJointFile(options.joint_file);
       core::InheritScenarioJointAndTrajectory(scenario);
     }
     scenario.seed = options.seed;

@@ -16,7 +16,7 @@
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/subcommand.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 
 namespace {
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     for (const Subcommand& command : commands) {
       if (command.app->parsed()) return command.run(*log);
     }
-  } catch (const stiction::core::MissingFitError& e) {
+  } catch (const stiction::config::MissingFitError& e) {
     std::fprintf(stderr, "stiction: error: %s; %s\n", e.what(), MissingFitHint(e).c_str());
     return kExitUsage;
   } catch (const stiction::core::ConfigError& e) {

@@ -16,9 +16,10 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_files.h"
 #include "stiction/controller/controller_node.h"
 #include "stiction/controller/ros2_controller_node.h"
-#include "stiction/core/config.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/error.h"
 #include "stiction/dds/qos_profiles.h"
@@ -193,11 +194,11 @@ void AddStallOptions(CLI::App& cmd, StallCliOptions& o) {
 // does not need that fit.
 core::ScenarioParams LoadNodeScenario(const NodeCliOptions& node, bool own_lane_needs_it,
                                       spdlog::logger& log) {
-  std::vector<core::LeftOutLane> left_out;
+  std::vector<config::LeftOutLane> left_out;
   core::ScenarioParams scenario =
-      core::LoadScenarioFile(node.config_file, ConfigOptionsFor(node.fit_dir), &left_out);
+      config::LoadScenarioFile(node.config_file, ConfigOptionsFor(node.fit_dir), &left_out);
   const std::string listed = "," + node.lanes + ",";
-  for (const core::LeftOutLane& lane : left_out) {
+  for (const config::LeftOutLane& lane : left_out) {
     const bool own =
         lane.lane == node.lane || listed.find("," + lane.lane + ",") != std::string::npos;
     if (own && own_lane_needs_it) throw lane.error;
@@ -645,7 +646,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   std::vector<std::string> feedback_kinds;
   std::string default_files;
-  for (const core::CompensatorKind& kind : core::RegisteredCompensators()) {
+  for (const config::CompensatorKind& kind : config::RegisteredCompensators()) {
     if (!kind.feedback_control) continue;
     feedback_kinds.push_back(kind.name);
     if (*kind.default_file != '\0') {
@@ -653,7 +654,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     }
   }
   cmd->add_option("--compensator", st->compensator,
-                  core::CompensatorNames(true) +
+                  config::CompensatorNames(true) +
                       ": must match the lane's compensator, or, for a lane not in the scenario, "
                       "picks its shipped config/compensators/ file (" +
                       default_files + ")")
@@ -711,15 +712,15 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
            const core::LaneSpec* lane = FindLane(o.scenario, st->node.lane);
            controller::ControllerLaneOptions one{st->node.lane, {}};
            if (!st->compensator_file.empty()) {
-             one.compensator = core::LoadCompensatorFile(st->compensator_file,
-                                                         ConfigOptionsFor(st->node.fit_dir));
+             one.compensator = config::LoadCompensatorFile(st->compensator_file,
+                                                           ConfigOptionsFor(st->node.fit_dir));
            } else if (lane != nullptr) {
              one.compensator = lane->compensator;
-           } else if (const core::CompensatorKind* kind =
-                          core::FindCompensatorKind(st->compensator);
+           } else if (const config::CompensatorKind* kind =
+                          config::FindCompensatorKind(st->compensator);
                       kind != nullptr && *kind->default_file != '\0') {
-             one.compensator = core::LoadCompensatorFile(DefaultConfigDir() + "/compensators/" +
-                                                         kind->default_file);
+             one.compensator = config::LoadCompensatorFile(DefaultConfigDir() + "/compensators/" +
+                                                           kind->default_file);
            } else {
              throw core::ConfigError("--lane " + st->node.lane + " is not a lane of " +
                                      st->node.config_file + " (" + LaneNames(o.scenario) +

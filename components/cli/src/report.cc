@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "stiction/config/config_files.h"
 #include "stiction/core/atomic_file.h"
-#include "stiction/core/config.h"
 #include "stiction/core/lane_csv.h"
 
 namespace stiction::cli {

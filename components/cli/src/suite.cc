@@ -14,8 +14,8 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/scenario_run.h"
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_files.h"
 #include "stiction/identification/tune.h"
 
 namespace stiction::cli {
@@ -107,7 +107,7 @@ core::ScenarioParams WithTunedLanes(const SuiteScenario& s, const std::string& d
                             " tuned by `stiction compare --suite` (stiction tune's search, "
                             "defaults, seed " +
                             std::to_string(options.seed) + "): " + tuned.stop_reason + "\n" +
-                            core::CompensatorYaml(tuned.tuned, dir));
+                            config::CompensatorYaml(tuned.tuned, dir));
     log.info("suite {}: tuned lane '{}': {} simulations in {:.1f} s, peak {} rad (as shipped {})",
              s.name, name, tuned.simulations, wall_s, FormatScientific(tuned.best.objective_rad),
              FormatScientific(tuned.shipped.objective_rad));

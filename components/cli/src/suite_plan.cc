@@ -7,9 +7,9 @@
 
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/report.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
+#include "stiction/config/strict_yaml.h"
 #include "stiction/core/errors.h"
-#include "stiction/core/strict_yaml.h"
 #include "stiction/identification/tune.h"
 
 namespace stiction::cli {
@@ -38,11 +38,11 @@ struct SuiteEntry {
   int tune_line{0};
 };
 
-int LineOfKey(core::StrictMap& map, const std::string& key) {
+int LineOfKey(config::StrictMap& map, const std::string& key) {
   return map.context().line_of_key[map.Key(key)];
 }
 
-double PositiveNumber(core::StrictMap& map, const std::string& key) {
+double PositiveNumber(config::StrictMap& map, const std::string& key) {
   const double value = map.Number(key);
   if (!std::isfinite(value) || value <= 0.0) {
     map.context().Fail(LineOfKey(map, key),
@@ -53,20 +53,20 @@ double PositiveNumber(core::StrictMap& map, const std::string& key) {
 
 // A list under `key` whose items `read` reads (each a StrictMap or a node).
 template <typename Read>
-void ForEachItem(core::StrictMap& map, const std::string& key, Read read) {
+void ForEachItem(config::StrictMap& map, const std::string& key, Read read) {
   const YAML::Node list = map.Required(key);
   if (!list.IsSequence() || list.size() == 0) {
-    map.context().Fail(core::LineOf(list), map.Key(key) + " must be a non-empty list");
+    map.context().Fail(config::LineOf(list), map.Key(key) + " must be a non-empty list");
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     read(list[i], map.Key(key) + "[" + std::to_string(i) + "]");
   }
 }
 
-std::vector<SweepPeriod> ReadPeriods(core::StrictMap& sweep) {
+std::vector<SweepPeriod> ReadPeriods(config::StrictMap& sweep) {
   std::vector<SweepPeriod> periods;
   ForEachItem(sweep, "periods", [&](const YAML::Node& node, const std::string& key) {
-    core::StrictMap item(node, sweep.context(), key, core::LineOf(node));
+    config::StrictMap item(node, sweep.context(), key, config::LineOf(node));
     SweepPeriod period;
     period.period_s = PositiveNumber(item, "period_s");
     period.duration_s = PositiveNumber(item, "duration_s");
@@ -76,9 +76,9 @@ std::vector<SweepPeriod> ReadPeriods(core::StrictMap& sweep) {
   return periods;
 }
 
-SuiteEntry ReadEntry(core::StrictMap item, const std::string& file) {
+SuiteEntry ReadEntry(config::StrictMap item, const std::string& file) {
   SuiteEntry entry;
-  entry.scenario_file = core::ResolveRelativeTo(file, item.String("scenario"));
+  entry.scenario_file = config::ResolveRelativeTo(file, item.String("scenario"));
   if (item.Has("transport")) {
     const std::string name = item.String("transport");
     const std::optional<Transport> transport = ParseTransport(name);
@@ -106,7 +106,7 @@ SuiteEntry ReadEntry(core::StrictMap item, const std::string& file) {
     }
   }
   if (item.Has("sweep")) {
-    core::StrictMap sweep = item.PresentSection("sweep");
+    config::StrictMap sweep = item.PresentSection("sweep");
     // A DDS node loads the scenario file itself; it cannot see a sweep's
     // amplitude and period.
     if (IsDds(entry.transport)) {
@@ -158,11 +158,11 @@ std::vector<SuiteEntry> ReadSuiteFile(const std::string& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw core::ConfigError("cannot open suite file '" + file + "' (give --scenarios DIR)");
   }
-  core::YamlFileContext context{file, {}, {}};
-  core::StrictMap root(core::LoadYaml(file), context, "", 1);
+  config::YamlFileContext context{file, {}, {}};
+  config::StrictMap root(config::LoadYaml(file), context, "", 1);
   std::vector<SuiteEntry> entries;
   ForEachItem(root, "suite", [&](const YAML::Node& node, const std::string& key) {
-    entries.push_back(ReadEntry(core::StrictMap(node, context, key, core::LineOf(node)), file));
+    entries.push_back(ReadEntry(config::StrictMap(node, context, key, config::LineOf(node)), file));
   });
   root.Finish();
   return entries;
@@ -175,13 +175,13 @@ struct LoadedScenario {
   std::vector<SkippedLane> skipped;
 };
 
-// core::LoadScenarioFile, except that a lane whose fitted friction file does
+// config::LoadScenarioFile, except that a lane whose fitted friction file does
 // not exist yet is left out, with the reason and what to run to make it.
 LoadedScenario LoadScenarioSkippingUnfitted(const std::string& path,
-                                            const core::ConfigOptions& config) {
-  std::vector<core::LeftOutLane> left_out;
-  LoadedScenario loaded{core::LoadScenarioFile(path, config, &left_out), {}};
-  for (const core::LeftOutLane& lane : left_out) {
+                                            const config::ConfigOptions& config) {
+  std::vector<config::LeftOutLane> left_out;
+  LoadedScenario loaded{config::LoadScenarioFile(path, config, &left_out), {}};
+  for (const config::LeftOutLane& lane : left_out) {
     loaded.skipped.push_back(
         {lane.lane, std::string(lane.error.what()) + "; " + MissingFitHint(lane.error)});
   }
@@ -255,7 +255,7 @@ std::string SuiteFile(const SuiteOptions& options) {
 std::vector<SuiteScenario> PlanSuite(const SuiteOptions& options) {
   const std::string suite_file = SuiteFile(options);
   const std::vector<SuiteEntry> entries = ReadSuiteFile(suite_file);
-  const core::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
+  const config::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
   std::vector<SuiteScenario> plan;
   for (const SuiteEntry& entry : entries) {
     LoadedScenario loaded = LoadScenarioSkippingUnfitted(entry.scenario_file, config);

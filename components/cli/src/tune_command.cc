@@ -11,8 +11,8 @@
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/tune.h"
 
@@ -117,16 +117,17 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
       out += "\n";
     }
   }
-  return out + core::CompensatorYaml(r.tuned, directory);
+  return out + config::CompensatorYaml(r.tuned, directory);
 }
 
 int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
-  const core::ConfigOptions config = ConfigOptionsFor(o.fit_dir);
+  const config::ConfigOptions config = ConfigOptionsFor(o.fit_dir);
   // A lane whose fit is missing is left out (with a warning) unless it is the
   // lane to tune.
-  std::vector<core::LeftOutLane> left_out;
-  const core::ScenarioParams scenario = core::LoadScenarioFile(o.scenario_file, config, &left_out);
-  for (const core::LeftOutLane& lane : left_out) {
+  std::vector<config::LeftOutLane> left_out;
+  const core::ScenarioParams scenario =
+      config::LoadScenarioFile(o.scenario_file, config, &left_out);
+  for (const config::LeftOutLane& lane : left_out) {
     if (lane.lane == o.lane) throw lane.error;
     log.warn("{}: lane '{}' left out: {}; {}", scenario.name, lane.lane, lane.error.what(),
              MissingFitHint(lane.error));

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <mutex>
 
-#include "stiction/core/compensator_registry.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/clock.h"
 #include "stiction/dds/error.h"

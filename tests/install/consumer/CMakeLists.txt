@@ -6,4 +6,5 @@ project(stiction_consumer LANGUAGES CXX)
 find_package(stiction 0.1 REQUIRED)
 
 add_executable(stiction_consumer main.cc)
-target_link_libraries(stiction_consumer PRIVATE stiction::core stiction::identification)
+target_link_libraries(stiction_consumer PRIVATE stiction::core stiction::config
+                                                         stiction::identification)

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/friction.h"
 #include "stiction/core/scenario.h"
 #include "stiction/identification/experiments.h"
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   }
   const std::string config_dir = argv[1];
   namespace core = stiction::core;
+  namespace config = stiction::config;
   namespace id = stiction::identification;
 
   // LuGre sliding at 0.1 rad/s settles on the Stribeck curve:
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
 
   // One step of the paper's SRWNN (weights from zero, so f̂ = 0): τ = kv·r.
   const auto srwnn = core::MakeCompensator(
-      core::LoadCompensatorFile(config_dir + "/compensators/srwnn_paper.yaml"));
+      config::LoadCompensatorFile(config_dir + "/compensators/srwnn_paper.yaml"));
   core::ControlInput in;
   in.desired.position_rad = 0.01;
   const core::ControlOutput out = srwnn->Update(in, 1e-3);

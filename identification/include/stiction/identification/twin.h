@@ -28,7 +28,7 @@ struct TwinOptions {
 /// (the `friction:` section of FittedYaml, verbatim), the given torque limit
 /// and encoder resolution. A fitted constant load is a scenario's, not the
 /// joint's: it is named in a comment. The text loads with
-/// core::LoadJointFile. Throws core::ConfigError when the result is not
+/// config::LoadJointFile. Throws core::ConfigError when the result is not
 /// usable, there is no inertia, the torque limit is not positive, or K or C
 /// came out negative beyond their error.
 std::string TwinJointYaml(const FitResult& result, const TwinOptions& options);

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "stiction/controller/lane_controller.h"
-#include "stiction/core/compensator_registry.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/fault_injection.h"
 #include "stiction/dds/lane_topics.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/compensator_registry.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/metrics.h"
 #include "stiction/core/trajectory.h"

@@ -1,10 +1,24 @@
 #include <algorithm>
 
-#include "stiction/core/config_readers.h"
-#include "stiction/core/config_writers.h"
+#include "stiction/config/config_readers.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/srwnn.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::InputScaling;
+using core::InputScalingNameEntry;
+using core::kInputScalingNames;
+using core::kNetworkInputNames;
+using core::NetworkInput;
+using core::NetworkInputNameEntry;
+using core::RobustTermParams;
+using core::SrwnnAdaptationParams;
+using core::SrwnnCompensator;
+using core::SrwnnNetworkParams;
+using core::SrwnnParams;
 
 namespace {
 
@@ -158,4 +172,4 @@ CompensatorKind SrwnnKind() {
           WriteSrwnn};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

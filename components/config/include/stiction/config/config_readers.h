@@ -1,11 +1,11 @@
 #pragma once
 
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/strict_yaml.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/compensator_registry.h"
 #include "stiction/core/friction.h"
-#include "stiction/core/strict_yaml.h"
 
-namespace stiction::core {
+namespace stiction::config {
 
 /// The section readers that the config files share, on the one strict reader
 /// (strict_yaml.h). Each reads its keys and finishes its map; values are
@@ -14,11 +14,11 @@ namespace stiction::core {
 
 /// A compensator's `feedback:` section (lambda_per_s, kv_nm_s_rad,
 /// error_rate_filter_hz).
-FeedbackParams ReadFeedback(StrictMap map);
+core::FeedbackParams ReadFeedback(StrictMap map);
 /// A `friction:` section (a joint's, a fitted file's or a model lane's).
-FrictionParams ReadFriction(StrictMap map);
+core::FrictionParams ReadFriction(StrictMap map);
 /// A compensator map (a config/compensators/*.yaml root, or a lane's inline
 /// `compensator:`): `type:` picks the registered kind, whose reader reads the rest.
-CompensatorParams ReadCompensator(StrictMap map);
+core::CompensatorParams ReadCompensator(StrictMap map);
 
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -13,7 +13,7 @@
 #include "stiction/core/errors.h"
 #include "stiction/core/validate.h"
 
-namespace stiction::core {
+namespace stiction::config {
 
 /// One YAML file being read: its name, where each key was found (so that a
 /// ValidationError raised later by a Validate() becomes "FILE:LINE: ..."),
@@ -26,7 +26,7 @@ struct YamlFileContext {
   /// Throws ConfigError "FILE:LINE: message".
   [[noreturn]] void Fail(int line, const std::string& message) const;
   /// Throws `error` as a ConfigError at the line of its key's longest known prefix.
-  [[noreturn]] void Rethrow(const ValidationError& error) const;
+  [[noreturn]] void Rethrow(const core::ValidationError& error) const;
 };
 
 /// The 1-based line of a node.
@@ -50,7 +50,7 @@ class StrictMap {
   StrictMap(const YAML::Node& node, YamlFileContext& context, std::string path, int line);
 
   /// `key` with this map's path: "lanes[0].compensator.feedback".
-  std::string Key(const std::string& key) const { return JoinKey(path_, key); }
+  std::string Key(const std::string& key) const { return core::JoinKey(path_, key); }
   bool Has(const std::string& key) const;
 
   /// The value of `key` (an empty node if absent), marked as taken.
@@ -90,10 +90,10 @@ class StrictMap {
 
   /// The same from an enum's name table (enum_names.h).
   template <typename Enum, std::size_t N>
-  Enum Choice(const std::string& key, const EnumName<Enum> (&table)[N],
+  Enum Choice(const std::string& key, const core::EnumName<Enum> (&table)[N],
               const Enum* fallback = nullptr) {
     std::vector<std::pair<const char*, Enum>> options;
-    for (const EnumName<Enum>& row : table) options.emplace_back(row.name, row.value);
+    for (const core::EnumName<Enum>& row : table) options.emplace_back(row.name, row.value);
     return Choice(key, options, fallback);
   }
 
@@ -125,11 +125,11 @@ T ReadYamlFile(const std::string& path, const std::string& fit_dir, Reader reade
   if (validate) {
     try {
       params.Validate(prefix_for_validate);
-    } catch (const ValidationError& e) {
+    } catch (const core::ValidationError& e) {
       context.Rethrow(e);
     }
   }
   return params;
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

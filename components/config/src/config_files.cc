@@ -1,4 +1,4 @@
-#include "stiction/core/config.h"
+#include "stiction/config/config_files.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,12 +11,42 @@
 #include <optional>
 #include <vector>
 
-#include "stiction/core/config_readers.h"
+#include "stiction/config/config_readers.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/input_file.h"
 #include "stiction/core/validate.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::ConfigError;
+using core::DriftEvent;
+using core::EncoderParams;
+using core::FormatValue;
+using core::FrictionModelType;
+using core::FrictionParams;
+using core::FrictionRipple;
+using core::FrictionThermalParams;
+using core::JointFrictionModelType;
+using core::JointParams;
+using core::kFrictionModelNames;
+using core::kJointFrictionModelNames;
+using core::kTrajectoryNames;
+using core::LaneSpec;
+using core::LoadParams;
+using core::LoadStep;
+using core::MaxwellSlipElement;
+using core::MaxwellSlipParams;
+using core::NegativeDirectionLevels;
+using core::RippleHarmonic;
+using core::ScenarioParams;
+using core::SineComponent;
+using core::TrajectoryParams;
+using core::TrajectoryType;
+using core::UnmodelledFrictionParams;
+using core::ValidationError;
+using core::VelocitySweepProfile;
 
 namespace {
 
@@ -488,4 +518,4 @@ std::string RebasedScenarioYaml(const std::string& path, const std::string& join
   return std::string("# Rebased from ") + absolute(path) + "\n" + out.c_str() + "\n";
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -1,8 +1,11 @@
-#include "stiction/core/config_writers.h"
+#include "stiction/config/config_writers.h"
 
 #include <cstdio>
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::FeedbackParams;
 
 std::string YamlNumber(double value) {
   char buffer[32];
@@ -35,4 +38,4 @@ std::string WriteFeedback(const FeedbackParams& feedback) {
          "  error_rate_filter_hz: " + YamlNumber(feedback.error_rate_filter_hz) + "\n";
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

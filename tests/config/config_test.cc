@@ -1,8 +1,6 @@
-// Tests of the strict YAML loaders (stiction/core/config.h): every bad input
+// Tests of the strict YAML loaders (stiction/config/config_files.h): every bad input
 // gives one line naming the file, the line, the key, the value and the
 // violated constraint; the shipped config files load to the documented values.
-
-#include "stiction/core/config.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,14 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/model_compensator.h"
 #include "stiction/core/srwnn.h"
 #include "stiction/core/trajectory.h"
 #include "temp_dir.h"
 
-namespace stiction::core {
+namespace stiction::config {
 namespace {
+
+using namespace ::stiction::core;  // NOLINT: the params structs the files are read into
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -1118,4 +1120,4 @@ TEST(NetworkInputNames, EveryNameReadsBackAsItsInput) {
 }
 
 }  // namespace
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -1,4 +1,4 @@
-#include "stiction/core/strict_yaml.h"
+#include "stiction/config/strict_yaml.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -10,7 +10,12 @@
 
 #include "stiction/core/input_file.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::ConfigError;
+using core::RequireRegularFileIfExists;
+using core::ValidationError;
 
 void YamlFileContext::Fail(int line, const std::string& message) const {
   throw ConfigError(file + ":" + std::to_string(line) + ": " + message);
@@ -231,4 +236,4 @@ std::string StrictMap::ToString(const std::string& key, const YAML::Node& child)
   return child.Scalar();
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

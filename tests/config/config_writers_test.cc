@@ -9,14 +9,16 @@
 #include <fstream>
 #include <string>
 
-#include "stiction/core/compensator_registry.h"
-#include "stiction/core/config.h"
+#include "stiction/config/compensator_registry.h"
+#include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/model_compensator.h"
 #include "stiction/core/srwnn.h"
 
-namespace stiction::core {
+namespace stiction::config {
 namespace {
+
+using namespace ::stiction::core;  // NOLINT: the params structs the files are read into
 
 namespace fs = std::filesystem;
 const std::string kConfigDir = STICTION_CONFIG_DIR;
@@ -133,4 +135,4 @@ TEST_F(CompensatorYamlTest, KindsWithoutAWriterAreRefused) {
 }
 
 }  // namespace
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -1,7 +1,12 @@
-#include "stiction/core/config_readers.h"
+#include "stiction/config/config_readers.h"
 #include "stiction/core/pd_coulomb.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::PdCoulombCompensator;
+using core::PdCoulombParams;
 
 CompensatorKind PdCoulombKind() {
   return {PdCoulombCompensator::kType,
@@ -19,4 +24,4 @@ CompensatorKind PdCoulombKind() {
           nullptr};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

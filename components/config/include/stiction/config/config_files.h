@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/compensator_registry.h"
+#include "stiction/core/compensator_params.h"
 #include "stiction/core/errors.h"
 #include "stiction/core/joint.h"
 #include "stiction/core/scenario.h"
 
-namespace stiction::core {
+namespace stiction::config {
 
 /// Where fitted friction files (`stiction fit --out`) live when nothing else
 /// is said: relative to the working directory. scripts/identify.sh writes here.
@@ -32,10 +32,10 @@ struct ConfigOptions {
 /// A compensator names a fitted friction file that does not exist (yet): the
 /// identification has not been run, or the fit directory is another one.
 /// `fit_file()` is the path that was looked for.
-class MissingFitError : public ConfigError {
+class MissingFitError : public core::ConfigError {
  public:
   MissingFitError(const std::string& message, std::string fit_file)
-      : ConfigError(message), fit_file_(std::move(fit_file)) {}
+      : core::ConfigError(message), fit_file_(std::move(fit_file)) {}
   const std::string& fit_file() const { return fit_file_; }
 
  private:
@@ -54,7 +54,7 @@ std::string ResolveRelativeTo(const std::string& base_file, const std::string& r
 /// Nothing is clamped or ignored.
 
 /// config/joints/*.yaml (see nominal.yaml for the keys).
-JointParams LoadJointFile(const std::string& path);
+core::JointParams LoadJointFile(const std::string& path);
 
 /// config/compensators/*.yaml: `type: pd`, `type: srwnn` or `type: model`
 /// (keys feedback, inertia_kg_m2, observer: lugre|static, observer_substeps
@@ -62,12 +62,13 @@ JointParams LoadJointFile(const std::string& path);
 /// directory (options.fit_dir / NAME) —, `friction_file: PATH` — a fitted.yaml
 /// relative to the file that names it —, or an inline `friction:` map).
 /// A fitted file that does not exist throws MissingFitError.
-CompensatorParams LoadCompensatorFile(const std::string& path, const ConfigOptions& options = {});
+core::CompensatorParams LoadCompensatorFile(const std::string& path,
+                                            const ConfigOptions& options = {});
 
 /// A friction file as `stiction fit` writes it (fitted.yaml): `friction:` with
 /// the keys of a joint file's friction section, and an optional `fit:` map of
 /// metadata that is accepted (it must be a map) and not interpreted.
-FrictionParams LoadFrictionFile(const std::string& path);
+core::FrictionParams LoadFrictionFile(const std::string& path);
 
 /// A lane LoadScenarioFile left out because its compensator's fitted friction
 /// file does not exist; `error` says which file and where it is named.
@@ -87,8 +88,8 @@ struct LeftOutLane {
 /// is validated as a whole. A lane whose fitted friction file is missing throws
 /// MissingFitError, or, if `left_out` is given, is left out of the result and
 /// listed there (if that leaves no lane, the first lane's error is thrown).
-ScenarioParams LoadScenarioFile(const std::string& path, const ConfigOptions& options = {},
-                                std::vector<LeftOutLane>* left_out = nullptr);
+core::ScenarioParams LoadScenarioFile(const std::string& path, const ConfigOptions& options = {},
+                                      std::vector<LeftOutLane>* left_out = nullptr);
 
 /// The YAML text of scenario `path` (loaded and validated first; throws
 /// ConfigError like LoadScenarioFile) made independent of where it lives: the
@@ -102,4 +103,4 @@ ScenarioParams LoadScenarioFile(const std::string& path, const ConfigOptions& op
 std::string RebasedScenarioYaml(const std::string& path, const std::string& joint_file,
                                 std::uint64_t seed, const ConfigOptions& options = {});
 
-}  // namespace stiction::core
+}  // namespace stiction::config

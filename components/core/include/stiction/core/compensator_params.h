@@ -4,13 +4,15 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "stiction/core/compensator.h"
 
 namespace stiction::core {
 
-class StrictMap;
+// A compensator's configuration as a value: which kind (its class's kType) and
+// its validated settings. The kinds that config files can name, and their
+// YAML readers and writers, are registered in stiction::config
+// (stiction/config/compensator_registry.h); the core knows only the classes.
 
 /// The settings of one compensator, of whichever kind (internal: see
 /// CompensatorParams::Of).
@@ -49,7 +51,7 @@ struct TunedMark {
 /// kind's name and its settings. Immutable once made; copies share the
 /// settings. Empty (no type) when default-constructed.
 struct CompensatorParams {
-  std::string type;  // a registered name: "pd", "srwnn", ... (RegisteredCompensators)
+  std::string type;  // the class's kType: "pd", "srwnn", ... (config files name it `type:`)
   std::shared_ptr<const CompensatorSettings> settings;
   /// Set when the file carries a `tuned:` map (TunedMark); empty otherwise.
   std::optional<TunedMark> tuned;
@@ -80,41 +82,5 @@ struct CompensatorParams {
 
 /// Validates and builds the compensator.
 std::unique_ptr<Compensator> MakeCompensator(const CompensatorParams& params);
-
-/// One kind of compensator that config files can name (`type: NAME`).
-/// A new compensator is its own files (the class, with `kType`, `Params`,
-/// `ValidateParams`; its config reader returning this) and one line in
-/// RegisteredCompensators() (compensator_registry.cc).
-struct CompensatorKind {
-  const char* name;     // `type:` in config files; the class's kType
-  const char* summary;  // one line: the control law, for --help and the README
-  /// A closed-loop compensator that `stiction control` can run (not an
-  /// open-loop identification profile).
-  bool feedback_control;
-  /// config/compensators/ file `stiction control --compensator NAME` uses for
-  /// a lane that is not in the scenario ("": none, the lane must be named).
-  const char* default_file;
-  /// Reads the keys of a compensator map other than `type` (the caller
-  /// finishes the map).
-  CompensatorParams (*read)(StrictMap& map);
-  /// The keys `read` takes, as YAML text in the shape of the shipped files
-  /// (after `type:`; paths relative to `directory`, where the file will be).
-  /// Null: this kind cannot be written (nor tuned).
-  std::string (*write)(const CompensatorParams& params, const std::string& directory);
-};
-
-/// A compensator file's YAML text: `type:`, the `tuned:` map if set, then the
-/// kind's keys (CompensatorKind::write), in the shape of config/compensators/
-/// so that LoadCompensatorFile reads it back to the same parameters.
-/// `directory`: where the file will be written (paths in it are relative to
-/// it). std::invalid_argument if the kind has no writer.
-std::string CompensatorYaml(const CompensatorParams& params, const std::string& directory);
-
-/// Every compensator kind, in the order the docs and --help list them.
-const std::vector<CompensatorKind>& RegisteredCompensators();
-/// The kind named `name`, or null.
-const CompensatorKind* FindCompensatorKind(const std::string& name);
-/// "pd, srwnn, ...": the registered names (only feedback controllers if asked).
-std::string CompensatorNames(bool feedback_control_only = false);
 
 }  // namespace stiction::core

@@ -1,7 +1,12 @@
+#include "stiction/config/config_readers.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/config_readers.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::TorqueProfileCompensator;
+using core::TorqueProfileParams;
 
 CompensatorKind TorqueProfileKind() {
   return {TorqueProfileCompensator::kType,
@@ -22,4 +27,4 @@ CompensatorKind TorqueProfileKind() {
           nullptr};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

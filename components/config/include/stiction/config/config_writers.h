@@ -5,7 +5,7 @@
 
 #include "stiction/core/compensator.h"
 
-namespace stiction::core {
+namespace stiction::config {
 
 /// The section writers of the compensator files, the counterparts of
 /// config_readers.h: each writes the keys its reader takes, as YAML text in
@@ -22,6 +22,6 @@ std::string DoubleQuoted(const std::string& text);
 std::string YamlNumberList(const std::vector<double>& values);
 /// `feedback:` with lambda_per_s, kv_nm_s_rad, error_rate_filter_hz (two-space
 /// indented keys).
-std::string WriteFeedback(const FeedbackParams& feedback);
+std::string WriteFeedback(const core::FeedbackParams& feedback);
 
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -3,12 +3,19 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/config.h"
-#include "stiction/core/config_readers.h"
-#include "stiction/core/config_writers.h"
+#include "stiction/config/config_files.h"
+#include "stiction/config/config_readers.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/model_compensator.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::FrictionObserverType;
+using core::kFrictionObserverNames;
+using core::ModelCompensator;
+using core::ModelCompensatorParams;
 
 namespace {
 
@@ -101,4 +108,4 @@ CompensatorKind ModelKind() {
           WriteModel};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

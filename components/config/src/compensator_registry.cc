@@ -1,12 +1,16 @@
-#include "stiction/core/compensator_registry.h"
+#include "stiction/config/compensator_registry.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "stiction/core/config_readers.h"
-#include "stiction/core/config_writers.h"
+#include "stiction/config/config_readers.h"
+#include "stiction/config/config_writers.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::TunedMark;
 
 // Each kind's reader, in src/compensators/<kind>_config.cc.
 CompensatorKind PdKind();
@@ -36,19 +40,6 @@ std::string CompensatorNames(bool feedback_control_only) {
     names += (names.empty() ? "" : ", ") + std::string(kind.name);
   }
   return names;
-}
-
-void CompensatorParams::Validate(const std::string& prefix) const {
-  if (settings == nullptr) {
-    throw ValidationError(JoinKey(prefix, "type"),
-                          JoinKey(prefix, "type") + ": no compensator is configured");
-  }
-  settings->Validate(prefix);
-}
-
-std::unique_ptr<Compensator> MakeCompensator(const CompensatorParams& params) {
-  params.Validate();
-  return params.settings->Make();
 }
 
 CompensatorParams ReadCompensator(StrictMap map) {
@@ -90,4 +81,4 @@ std::string CompensatorYaml(const CompensatorParams& params, const std::string& 
   return out + kind->write(params, directory);
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config

@@ -1,8 +1,13 @@
+#include "stiction/config/config_readers.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/compensator.h"
-#include "stiction/core/config_readers.h"
-#include "stiction/core/config_writers.h"
 
-namespace stiction::core {
+namespace stiction::config {
+
+// The core names this file uses (config fills core's params structs).
+using core::CompensatorParams;
+using core::FeedbackParams;
+using core::PdCompensator;
 
 FeedbackParams ReadFeedback(StrictMap map) {
   FeedbackParams p;
@@ -26,4 +31,4 @@ CompensatorKind PdKind() {
           }};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::config
