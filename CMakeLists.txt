@@ -55,6 +55,7 @@ if(STICTION_TSAN_CLOCKLOCK_SHIM)
   link_libraries($<BUILD_INTERFACE:stiction_tsan_clocklock_shim>)
 endif()
 add_subdirectory(components/core)
+add_subdirectory(components/io)
 add_subdirectory(components/config)
 add_subdirectory(identification)
 
@@ -76,19 +77,21 @@ add_subdirectory(components/cli)
 
 # `cmake --install`: the `stiction` binary, config/ (the binary finds it as
 # PREFIX/share/stiction/config) and the CMake package `stiction` with
-# stiction::core, stiction::config and stiction::identification. The DDS
-# libraries are static and internal to the binary.
+# stiction::core, stiction::io, stiction::config and stiction::identification.
+# The DDS libraries are static and internal to the binary.
 include(CMakePackageConfigHelpers)
 set_target_properties(stiction_core PROPERTIES EXPORT_NAME core)
 set_target_properties(stiction_config PROPERTIES EXPORT_NAME config)
+set_target_properties(stiction_io PROPERTIES EXPORT_NAME io)
 set_target_properties(stiction_identification PROPERTIES EXPORT_NAME identification)
 install(TARGETS stiction RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS stiction_core stiction_config stiction_identification
+install(TARGETS stiction_core stiction_io stiction_config stiction_identification
         EXPORT stictionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY components/core/include/ components/config/include/ identification/include/
+install(DIRECTORY components/core/include/ components/io/include/ components/config/include/
+                  identification/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY config/ DESTINATION ${STICTION_INSTALL_CONFIG_DIR})
 set(stiction_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stiction)

@@ -33,7 +33,7 @@ target_compile_definitions(stiction_cli PRIVATE
   STICTION_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   STICTION_INSTALL_CONFIG_DIR="${STICTION_INSTALL_CONFIG_DIR}")
 target_link_libraries(stiction_cli
-  PUBLIC stiction_core stiction_config stiction_identification stiction_joint stiction_controller
+  PUBLIC stiction_core stiction_config stiction_io stiction_identification stiction_joint stiction_controller
          stiction_recorder stiction_process_group spdlog::spdlog CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp stiction_warnings)
 

@@ -1,8 +1,9 @@
 # stiction::config — the configuration files: the strict YAML reader
 # (StrictMap: unknown keys, duplicates, types, FILE:LINE errors), the loaders
 # of config/ (joints, compensators, scenarios, fitted friction files), the
-# section readers and writers, and the fit directory. Depends on core: it fills
-# core's params structs and reports their Validate() errors at the key's line.
+# section readers and writers, and the fit directory. Depends on core (it fills
+# core's params structs and reports their Validate() errors at the key's line)
+# and on io (the input-path check).
 #
 # The compensator registry lives here. A compensator is split along the same
 # line as the rest: its class, Params and ValidateParams are core
@@ -29,5 +30,5 @@ target_include_directories(stiction_config PUBLIC
 target_compile_features(stiction_config PUBLIC cxx_std_17)
 # yaml-cpp is public: strict_yaml.h, the section readers' header, includes it.
 target_link_libraries(stiction_config PUBLIC stiction_core yaml-cpp
-                                      PRIVATE $<BUILD_INTERFACE:stiction_warnings>)
+                                      PRIVATE stiction_io $<BUILD_INTERFACE:stiction_warnings>)
 set_target_properties(stiction_config PROPERTIES POSITION_INDEPENDENT_CODE ON)

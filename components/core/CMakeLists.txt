@@ -1,15 +1,13 @@
 # stiction::core — pure computation: parameters, friction, the joint plant,
 # trajectories, compensators (their params and Validate()), metrics and the
-# in-process runner. No DDS, no YAML, no clock, no threads, no logging sinks.
-# Configuration files are read and written by stiction::config
-# (components/config), which depends on this target, never the other way.
+# in-process runner. No DDS, no files, no YAML, no clock, no threads, no
+# logging sinks. Configuration files are read and written by stiction::config
+# (components/config), CSV and atomic files by stiction::io (components/io);
+# both depend on this target, never the other way.
 add_library(stiction_core
-  src/atomic_file.cc
   src/compensator.cc
   src/compensator_params.cc
-  src/csv_table.cc
   src/friction.cc
-  src/input_file.cc
   src/joint.cc
   src/metrics.cc
   src/model_compensator.cc

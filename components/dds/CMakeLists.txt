@@ -14,4 +14,4 @@ target_include_directories(stiction_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_compile_features(stiction_dds PUBLIC cxx_std_17)
 target_link_libraries(stiction_dds
   PUBLIC stiction_idl fastrtps spdlog::spdlog
-  PRIVATE stiction_core stiction_warnings)
+  PRIVATE stiction_io stiction_warnings)  # io: the wire CSVs are written atomically

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "stiction/core/errors.h"
-#include "stiction/core/input_file.h"
 #include "stiction/core/metrics.h"
 #include "stiction/core/validate.h"
+#include "stiction/io/input_file.h"
 
 namespace stiction::identification {
 
@@ -98,7 +98,7 @@ struct Raw {
 };
 
 Raw ReadColumns(const std::string& path, const DriveLogColumns& columns) {
-  core::RequireRegularFileIfExists(path, "data");
+  io::RequireRegularFileIfExists(path, "data");
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     throw core::ConfigError("cannot open data file '" + path + "': " + std::strerror(errno));

@@ -9,14 +9,14 @@
 #include <sstream>
 
 #include "stiction/core/errors.h"
-#include "stiction/core/input_file.h"
-#include "stiction/core/lane_csv.h"
+#include "stiction/io/input_file.h"
+#include "stiction/io/lane_csv.h"
 
 namespace stiction::identification {
 
 namespace {
 
-using core::LaneColumn;
+using io::LaneColumn;
 
 constexpr std::array<LaneColumn, 6> kRequiredColumns = {LaneColumn::kTime,
                                                         LaneColumn::kDesiredPosition,
@@ -57,7 +57,7 @@ std::string Recording::Where(std::size_t i) const {
 }
 
 Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
-  core::RequireRegularFileIfExists(path, "data");
+  io::RequireRegularFileIfExists(path, "data");
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {
     throw core::ConfigError("cannot open data file '" + path + "': " + std::strerror(errno));
@@ -87,18 +87,18 @@ Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
   std::size_t begin = 0;
   std::size_t end = 0;
   if (!next_line(begin, end)) {
-    Fail(path, 1, core::LaneColumnName(LaneColumn::kTime), "the file is empty (no header row)");
+    Fail(path, 1, io::LaneColumnName(LaneColumn::kTime), "the file is empty (no header row)");
   }
   std::vector<std::string> header;
   SplitCells(text, begin, end, header);
   // column_of[c] = index in the file of lane column c, or -1 if absent.
-  std::array<int, core::kLaneColumnCount> column_of;
+  std::array<int, io::kLaneColumnCount> column_of;
   column_of.fill(-1);
   std::vector<int> lane_column_at(header.size(), -1);
   for (std::size_t i = 0; i < header.size(); ++i) {
     int found = -1;
-    for (std::size_t c = 0; c < core::kLaneColumnCount; ++c) {
-      if (header[i] == core::kLaneColumnNames[c]) found = static_cast<int>(c);
+    for (std::size_t c = 0; c < io::kLaneColumnCount; ++c) {
+      if (header[i] == io::kLaneColumnNames[c]) found = static_cast<int>(c);
     }
     if (found < 0) {
       Fail(path, 1, header[i],
@@ -111,14 +111,14 @@ Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
   }
   for (LaneColumn c : kRequiredColumns) {
     if (column_of[static_cast<std::size_t>(c)] < 0) {
-      Fail(path, 1, core::LaneColumnName(c), "missing column (the fits need it)");
+      Fail(path, 1, io::LaneColumnName(c), "missing column (the fits need it)");
     }
   }
 
   Recording r;
   r.source = path;
   std::vector<std::string> cells;
-  std::array<double, core::kLaneColumnCount> values;
+  std::array<double, io::kLaneColumnCount> values;
   const std::size_t weight_norm = static_cast<std::size_t>(LaneColumn::kWeightNorm);
   while (next_line(begin, end)) {
     SplitCells(text, begin, end, cells);
@@ -159,7 +159,7 @@ Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
       message.precision(17);
       message << t << " does not come after the previous row's " << r.time_s.back()
               << " (time must increase strictly)";
-      Fail(path, line_number, core::LaneColumnName(LaneColumn::kTime), message.str());
+      Fail(path, line_number, io::LaneColumnName(LaneColumn::kTime), message.str());
     }
     r.time_s.push_back(t);
     r.desired_position_rad.push_back(
@@ -174,7 +174,7 @@ Recording ReadLaneCsv(const std::string& path, const CsvReadOptions& options) {
     r.line.push_back(line_number);
   }
   if (r.size() < options.min_samples) {
-    Fail(path, line_number + 1, core::LaneColumnName(LaneColumn::kTime),
+    Fail(path, line_number + 1, io::LaneColumnName(LaneColumn::kTime),
          "too few samples: " + std::to_string(r.size()) + " data rows, at least " +
              std::to_string(options.min_samples) + " needed");
   }

@@ -16,7 +16,7 @@
 
 namespace stiction::cli::test_support {
 
-// The largest |a − b| over every cell of two tables (core::CsvTable: `rows` of
+// The largest |a − b| over every cell of two tables (io::CsvTable: `rows` of
 // doubles) of the same shape (NaN in both counts as equal; NaN in one is
 // infinitely different). The tables' columns and row counts are the caller's
 // to check first. A template, so that this header needs no library.

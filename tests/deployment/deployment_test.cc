@@ -26,7 +26,6 @@
 #include "stiction/cli/dds_compare.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/config/config_files.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/error.h"
 #include "stiction/dds/lane_topics.h"
@@ -36,6 +35,7 @@
 #include "stiction/dds/test_ids.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/dds/writer.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction {
 namespace {
@@ -308,8 +308,8 @@ class Deployment : public ::testing::Test {
     const fs::path dds_csv = dir_ / "dds_lane.csv";
     cli::LaneFromRecording(params, params.lanes.at(0), (dir_ / "nodes").string(), dds_csv.string(),
                            false);
-    const core::CsvTable a = core::ReadCsvTable(InProcessLane(scenario).string());
-    const core::CsvTable b = core::ReadCsvTable(dds_csv.string());
+    const io::CsvTable a = io::ReadCsvTable(InProcessLane(scenario).string());
+    const io::CsvTable b = io::ReadCsvTable(dds_csv.string());
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), params.Cycles());
     ASSERT_EQ(b.rows.size(), a.rows.size());
@@ -350,8 +350,8 @@ class Security : public Deployment {
   // controller's answer to a resent state is a rejected duplicate too.
   int RogueTracesAtJoint() {
     int traces = 0;
-    const core::CsvTable states =
-        core::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), kLane));
+    const io::CsvTable states =
+        io::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), kLane));
     const std::size_t applied = states.Column("applied_torque_nm");
     const std::size_t commanded = states.Column("commanded_torque_nm");
     for (const std::vector<double>& row : states.rows) {

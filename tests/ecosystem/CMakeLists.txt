@@ -23,7 +23,7 @@ target_link_libraries(cyclone_joint_states_reader PRIVATE stiction_cyclone_ros2_
 set_target_properties(cyclone_joint_states_reader PROPERTIES C_STANDARD 11)
 
 add_executable(cyclone_interop_test cyclone_interop_test.cc)
-target_link_libraries(cyclone_interop_test PRIVATE stiction_process_group stiction_core stiction_joint GTest::gtest_main
+target_link_libraries(cyclone_interop_test PRIVATE stiction_process_group stiction_io stiction_joint GTest::gtest_main
                                                    stiction_warnings)
 target_compile_definitions(cyclone_interop_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"

@@ -16,8 +16,8 @@
 
 #include "../support/realtime_host.h"
 #include "stiction/cli/process_group.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/dds/test_ids.h"
+#include "stiction/io/csv_table.h"
 #include "stiction/joint/ros_joint_states.h"
 
 namespace stiction {
@@ -76,8 +76,8 @@ class CycloneInterop : public ::testing::Test {
   // What one run produced: the reader's output and the joint's own record.
   struct Run {
     std::string reader_log;
-    core::CsvTable record;                          // of the first lane
-    std::map<std::string, core::CsvTable> records;  // every lane's
+    io::CsvTable record;                            // of the first lane
+    std::map<std::string, io::CsvTable> records;    // every lane's
     std::int64_t wall_start_ns{0};                  // system clock before the joint started
     std::int64_t wall_end_ns{0};                    // and after every process ended
   };
@@ -175,7 +175,7 @@ class CycloneInterop : public ::testing::Test {
     EXPECT_TRUE(status["reader"] == 0 || status["reader"] == 1) << run.reader_log;
     for (const std::string& lane : lanes) {
       run.records[lane] =
-          core::ReadCsvTable((dir_ / "record" / (lane + ".joint_state.csv")).string());
+          io::ReadCsvTable((dir_ / "record" / (lane + ".joint_state.csv")).string());
     }
     run.record = run.records[lanes.front()];
     return run;
@@ -193,9 +193,9 @@ class CycloneInterop : public ::testing::Test {
   // of `decimation`. Returns the number of samples checked.
   static std::uint64_t CheckSamples(const Run& run, std::int64_t epoch_ns, std::uint64_t decimation,
                                     const std::string& frame_id, const std::string& name,
-                                    const core::CsvTable* lane_record = nullptr,
+                                    const io::CsvTable* lane_record = nullptr,
                                     bool only_this_name = false) {
-    const core::CsvTable& record = lane_record != nullptr ? *lane_record : run.record;
+    const io::CsvTable& record = lane_record != nullptr ? *lane_record : run.record;
     const std::size_t time_col = record.Column("time_s");
     const std::size_t seq_col = record.Column("sequence");
     const std::size_t measured_col = record.Column("measured_position_rad");
@@ -294,7 +294,7 @@ TEST_F(CycloneInterop, OneMessageCarriesEveryLaneOfTheProcessInLaneOrder) {
   EXPECT_GE(i / 3, expected * 90 / 100) << "of " << expected << " mirrored states";
   for (std::size_t lane = 0; lane < 3; ++lane) {
     SCOPED_TRACE(names[lane]);
-    const core::CsvTable& record = run.records.at("j" + std::to_string(lane + 1));
+    const io::CsvTable& record = run.records.at("j" + std::to_string(lane + 1));
     ASSERT_EQ(record.rows.size(), 3001u);
     EXPECT_EQ(CheckSamples(run, 0, 10, "", names[lane], &record, true), i / 3);
   }

@@ -18,5 +18,5 @@ function(stiction_fuzz_target name)
 endfunction()
 
 stiction_fuzz_target(fuzz_config_yaml stiction_config)
-stiction_fuzz_target(fuzz_lane_csv stiction_identification stiction_core)
+stiction_fuzz_target(fuzz_lane_csv stiction_identification stiction_io)
 stiction_fuzz_target(fuzz_joint_command stiction_command_gate stiction_core stiction_idl)

@@ -1,6 +1,6 @@
 // libFuzzer target: arbitrary bytes as a CSV file, through the strict lane
 // CSV reader the fits use (identification::ReadLaneCsv) and the generic
-// numeric table reader (core::ReadCsvTable). Each must return data that keeps
+// numeric table reader (io::ReadCsvTable). Each must return data that keeps
 // its documented guarantees or throw core::ConfigError.
 
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <string>
 
 #include "fuzz_input_file.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/recording.h"
+#include "stiction/io/csv_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static stiction::fuzz::FuzzInputFile file("lane.csv");
@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const stiction::core::ConfigError&) {
   }
   try {
-    const stiction::core::CsvTable table = stiction::core::ReadCsvTable(path);
+    const stiction::io::CsvTable table = stiction::io::ReadCsvTable(path);
     for (const auto& row : table.rows) {
       if (row.size() != table.columns.size()) std::abort();
     }

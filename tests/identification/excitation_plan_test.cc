@@ -15,8 +15,8 @@
 
 #include "stiction/cli/identify_commands.h"
 #include "stiction/config/config_files.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/errors.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction::identification {
 namespace {
@@ -36,7 +36,7 @@ Shipped Load() {
               .compensator.Get<core::TorqueProfileCompensator>()};
 }
 
-core::CsvTable Table(const std::string& text, const std::string& name) {
+io::CsvTable Table(const std::string& text, const std::string& name) {
   const std::string path =
       (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".csv"))
           .string();
@@ -44,12 +44,12 @@ core::CsvTable Table(const std::string& text, const std::string& name) {
     std::ofstream out(path);
     out << text;
   }
-  core::CsvTable table = core::ReadCsvTable(path);
+  io::CsvTable table = io::ReadCsvTable(path);
   std::filesystem::remove(path);
   return table;
 }
 
-double PeakAbs(const core::CsvTable& t, const std::string& column) {
+double PeakAbs(const io::CsvTable& t, const std::string& column) {
   const std::size_t c = t.Column(column);
   double peak = 0.0;
   for (const std::vector<double>& row : t.rows) peak = std::max(peak, std::abs(row[c]));
@@ -60,7 +60,7 @@ TEST(PlanExcitation, WithoutLimitsIsTheShippedExperimentSampledAtOneKilohertz) {
   const Shipped shipped = Load();
   const ExcitationPlan plan = PlanExcitation(shipped.sweep, shipped.presliding, {});
   EXPECT_TRUE(plan.adjustments.empty());
-  const core::CsvTable sweep = Table(SweepReferenceCsv(plan), "plan_sweep");
+  const io::CsvTable sweep = Table(SweepReferenceCsv(plan), "plan_sweep");
   ASSERT_EQ(sweep.columns, (std::vector<std::string>{"time_s", "position_rad", "velocity_rad_s",
                                                      "acceleration_rad_s2"}));
   EXPECT_EQ(sweep.rows.size(),
@@ -70,7 +70,7 @@ TEST(PlanExcitation, WithoutLimitsIsTheShippedExperimentSampledAtOneKilohertz) {
   EXPECT_NEAR(PeakAbs(sweep, "acceleration_rad_s2"), shipped.sweep.max_acceleration_rad_s2, 1e-9);
   // Forward then backward at each speed: it ends where it started.
   EXPECT_NEAR(sweep.rows.back()[1], 0.0, 1e-6);
-  const core::CsvTable torque = Table(PreslidingTorqueCsv(plan), "plan_torque");
+  const io::CsvTable torque = Table(PreslidingTorqueCsv(plan), "plan_torque");
   ASSERT_EQ(torque.columns, (std::vector<std::string>{"time_s", "torque_nm"}));
   EXPECT_NEAR(PeakAbs(torque, "torque_nm"), shipped.presliding.peak_torque_nm, 1e-9);
   EXPECT_EQ(torque.rows.front()[1], 0.0);
@@ -86,9 +86,9 @@ TEST(PlanExcitation, MeetsTheDrivesSpeedTorqueAndDurationLimits) {
   const ExcitationPlan plan = PlanExcitation(shipped.sweep, shipped.presliding, limits);
   EXPECT_LE(plan.sweep.Duration(), 60.0);
   EXPECT_GT(plan.sweep.Duration(), 30.0);  // thinned, not emptied
-  const core::CsvTable sweep = Table(SweepReferenceCsv(plan), "plan_sweep_limited");
+  const io::CsvTable sweep = Table(SweepReferenceCsv(plan), "plan_sweep_limited");
   EXPECT_NEAR(PeakAbs(sweep, "velocity_rad_s"), 0.5, 1e-9);
-  const core::CsvTable torque = Table(PreslidingTorqueCsv(plan), "plan_torque_limited");
+  const io::CsvTable torque = Table(PreslidingTorqueCsv(plan), "plan_torque_limited");
   EXPECT_NEAR(PeakAbs(torque, "torque_nm"), 0.4, 1e-9);
   EXPECT_DOUBLE_EQ(plan.presliding.step_torque_nm, 0.2);
   EXPECT_EQ(plan.adjustments.size(), 3u);  // speed, torque, sweep length

@@ -2,7 +2,7 @@
 # participants, each test with its own pid-based domain id and topic suffix,
 # every process stopped by the test (ProcessGroup), every wait bounded.
 add_executable(nodes_test nodes_test.cc)
-target_link_libraries(nodes_test PRIVATE stiction_process_group stiction_core stiction_dds nlohmann_json::nlohmann_json
+target_link_libraries(nodes_test PRIVATE stiction_process_group stiction_io stiction_dds nlohmann_json::nlohmann_json
                                          GTest::gtest_main stiction_warnings)
 target_compile_definitions(nodes_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
@@ -16,7 +16,7 @@ gtest_discover_tests(nodes_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integrati
 # Faults on the wire (issue 6): killed peers, injected loss, a rogue writer.
 # Scenarios with pd lanes only: no fitted friction needed.
 add_executable(fault_test fault_test.cc)
-target_link_libraries(fault_test PRIVATE stiction_process_group stiction_config stiction_dds nlohmann_json::nlohmann_json
+target_link_libraries(fault_test PRIVATE stiction_process_group stiction_config stiction_io stiction_dds nlohmann_json::nlohmann_json
                                          GTest::gtest_main stiction_warnings)
 target_compile_definitions(fault_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
@@ -33,7 +33,7 @@ gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integrati
 # whole machine (README "Real-time capacity"). The sanitizer presets leave
 # them out by name (^Recovery): 5–15× slower code cannot keep a 1 ms period.
 add_executable(recovery_test recovery_test.cc)
-target_link_libraries(recovery_test PRIVATE stiction_process_group stiction_config stiction_dds GTest::gtest_main
+target_link_libraries(recovery_test PRIVATE stiction_process_group stiction_config stiction_io stiction_dds GTest::gtest_main
                                             stiction_warnings)
 target_compile_definitions(recovery_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"
@@ -49,7 +49,7 @@ gtest_discover_tests(recovery_test DISCOVERY_TIMEOUT 30
 # beside another test, the lanes that keep their controller applied 97.5 %
 # of their commands instead of 99.9 %).
 add_executable(multilane_test multilane_test.cc)
-target_link_libraries(multilane_test PRIVATE stiction_process_group stiction_core stiction_dds
+target_link_libraries(multilane_test PRIVATE stiction_process_group stiction_io stiction_dds
                                              nlohmann_json::nlohmann_json GTest::gtest_main
                                              stiction_warnings)
 target_compile_definitions(multilane_test PRIVATE
@@ -63,7 +63,7 @@ gtest_discover_tests(multilane_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integ
 # --interface ros2` beside the native real-time loop, and fed bad ROS 2
 # effort commands. Two real-time processes at a time: the real-time lock.
 add_executable(ros2_joint_test ros2_joint_test.cc)
-target_link_libraries(ros2_joint_test PRIVATE stiction_process_group stiction_core stiction_dds
+target_link_libraries(ros2_joint_test PRIVATE stiction_process_group stiction_io stiction_dds
                                               stiction_ros2_idl nlohmann_json::nlohmann_json
                                               GTest::gtest_main stiction_warnings)
 target_compile_definitions(ros2_joint_test PRIVATE

@@ -21,11 +21,11 @@
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
 #include "stiction/config/config_files.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/qos_profiles.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/dds/writer.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction {
 namespace {
@@ -42,7 +42,7 @@ bool Safe(const wire::JointState& s) { return Has(s.fault_flags(), wire::kFaultS
 
 // The joint's --record file as columns of numbers.
 struct JointRecord {
-  explicit JointRecord(const std::string& path) : table(core::ReadCsvTable(path)) {}
+  explicit JointRecord(const std::string& path) : table(io::ReadCsvTable(path)) {}
   double At(std::size_t row, const std::string& column) const {
     return table.rows[row][table.Column(column)];
   }
@@ -50,7 +50,7 @@ struct JointRecord {
     return static_cast<std::uint64_t>(At(row, "fault_flags"));
   }
   std::size_t size() const { return table.rows.size(); }
-  core::CsvTable table;
+  io::CsvTable table;
 };
 
 // Tracking error θd − θ of a record row for the paper sine of Scenario().

@@ -15,8 +15,8 @@
 
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/dds/qos_profiles.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction {
 namespace {
@@ -49,8 +49,8 @@ class MultiLane : public nodetest::NodeTest {
 // Every column of two node records equal, except the wall-clock ones.
 void ExpectSameRecord(const fs::path& a, const fs::path& b) {
   SCOPED_TRACE(a.filename().string());
-  const core::CsvTable x = core::ReadCsvTable(a.string());
-  const core::CsvTable y = core::ReadCsvTable(b.string());
+  const io::CsvTable x = io::ReadCsvTable(a.string());
+  const io::CsvTable y = io::ReadCsvTable(b.string());
   ASSERT_EQ(x.columns, y.columns);
   ASSERT_EQ(x.rows.size(), y.rows.size());
   ASSERT_GT(x.rows.size(), 0u);

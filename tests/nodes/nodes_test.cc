@@ -13,8 +13,8 @@
 #include "../cli/cli_test_support.h"
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/dds/qos_profiles.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction {
 namespace {
@@ -43,8 +43,8 @@ TEST_F(Nodes, LockstepOverDdsEqualsInProcess) {
       << Log("dds");
   for (const std::string lane : {"pd", "srwnn"}) {
     SCOPED_TRACE(lane);
-    const core::CsvTable a = core::ReadCsvTable((inproc / (lane + ".csv")).string());
-    const core::CsvTable b = core::ReadCsvTable((dds / (lane + ".csv")).string());
+    const io::CsvTable a = io::ReadCsvTable((inproc / (lane + ".csv")).string());
+    const io::CsvTable b = io::ReadCsvTable((dds / (lane + ".csv")).string());
     ASSERT_EQ(a.columns, b.columns);
     ASSERT_EQ(a.rows.size(), 3000u);
     ASSERT_EQ(b.rows.size(), a.rows.size());

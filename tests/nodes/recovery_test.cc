@@ -34,9 +34,9 @@
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
 #include "stiction/config/config_files.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/scenario.h"
 #include "stiction/dds/wire_csv.h"
+#include "stiction/io/csv_table.h"
 #include "stiction/wire/stiction.h"
 
 namespace stiction {
@@ -194,8 +194,7 @@ class Recovery : public nodetest::NodeTest {
       if (spec.name == lane)
         r.inproc_peak_error_rad = core::RunLane(params, spec).metrics.peak_error_rad;
     }
-    const core::CsvTable t =
-        core::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), lane));
+    const io::CsvTable t = io::ReadCsvTable(dds::JointStateCsv((dir_ / "nodes").string(), lane));
     const std::size_t time = t.Column("time_s");
     const std::size_t pos = t.Column("true_position_rad");
     const std::size_t flags = t.Column("fault_flags");

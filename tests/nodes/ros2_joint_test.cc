@@ -19,9 +19,9 @@
 
 #include "../support/realtime_host.h"
 #include "node_test_support.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/dds/qos_profiles.h"
 #include "stiction/dds/writer.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction::nodetest {
 namespace {
@@ -43,7 +43,7 @@ const std::string kLanes = "pd,srwnn";  // paper.yaml's PD law alone and the def
 // (states published before the controller's reader matched are lost on the
 // best-effort reader).
 double PeakErrorFromRecord(const fs::path& csv, bool from_first_command) {
-  const core::CsvTable table = core::ReadCsvTable(csv.string());
+  const io::CsvTable table = io::ReadCsvTable(csv.string());
   const std::size_t t = table.Column("time_s");
   const std::size_t theta = table.Column("measured_position_rad");
   const std::size_t applied = table.Column("applied_commands");

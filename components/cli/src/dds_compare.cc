@@ -19,10 +19,10 @@
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/shutdown_signal.h"
 #include "stiction/dds/wire_csv.h"
+#include "stiction/io/csv_table.h"
 #include "stiction/wire/stiction.h"
 
 namespace stiction::cli {
@@ -30,7 +30,7 @@ namespace stiction::cli {
 namespace {
 
 // Rows of one recorded topic, indexed by sequence number (null: none).
-std::vector<const std::vector<double>*> IndexBySequence(const core::CsvTable& table,
+std::vector<const std::vector<double>*> IndexBySequence(const io::CsvTable& table,
                                                         const char* sequence_column,
                                                         std::uint64_t expected, bool require_all,
                                                         const std::string& lane,
@@ -137,9 +137,9 @@ core::LaneResult LaneFromRecording(const core::ScenarioParams& scenario, const c
                                    const std::string& wire_dir, const std::string& csv_path,
                                    bool realtime) {
   const std::uint64_t cycles = scenario.Cycles();
-  const core::CsvTable states = core::ReadCsvTable(dds::JointStateCsv(wire_dir, lane.name));
-  const core::CsvTable commands = core::ReadCsvTable(dds::TorqueCommandCsv(wire_dir, lane.name));
-  const core::CsvTable diagnostics = core::ReadCsvTable(dds::DiagnosticsCsv(wire_dir, lane.name));
+  const io::CsvTable states = io::ReadCsvTable(dds::JointStateCsv(wire_dir, lane.name));
+  const io::CsvTable commands = io::ReadCsvTable(dds::TorqueCommandCsv(wire_dir, lane.name));
+  const io::CsvTable diagnostics = io::ReadCsvTable(dds::DiagnosticsCsv(wire_dir, lane.name));
   // Every state is needed. Lockstep also answers every state; in real time a
   // cycle may have no answer (missing, or superseded) and the diagnostics of
   // the last answered cycle hold.
@@ -423,7 +423,7 @@ DdsRunResult RunLanesOverDds(const core::ScenarioParams& scenario, const DdsRunO
     // The recorder's copy is a check of the wire, not the report's source: a
     // recorder that falls behind a keep-last-1 writer loses samples (see
     // config/qos/control_loop.xml), and it must say how many.
-    const core::CsvTable seen = core::ReadCsvTable(dds::JointStateCsv(wire_dir, lane.name));
+    const io::CsvTable seen = io::ReadCsvTable(dds::JointStateCsv(wire_dir, lane.name));
     log.info("lane {}: the recorder saw {} of {} joint states", lane.name, seen.rows.size(),
              scenario.Cycles() + 1);
   }

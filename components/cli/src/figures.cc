@@ -16,14 +16,14 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/config/compensator_registry.h"
 #include "stiction/config/config_writers.h"
-#include "stiction/core/lane_csv.h"
+#include "stiction/io/lane_csv.h"
 
 namespace stiction::cli {
 
 namespace {
 
 // gnuplot column numbers (1-based) of the lane CSV.
-int Column(core::LaneColumn column) { return static_cast<int>(column) + 1; }
+int Column(io::LaneColumn column) { return static_cast<int>(column) + 1; }
 
 // One colour per kind of compensator (its place in the registry), the same in
 // every scenario's figure; a second lane of a kind (srwnn-tuned beside srwnn)
@@ -59,8 +59,8 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
   const std::vector<std::string> colours = LaneColours(report);
   if (with_desired && !report.lanes.empty()) {
     plot += config::DoubleQuoted(report.lanes.front().csv_file) + " skip 1" + every + " using " +
-            std::to_string(Column(core::LaneColumn::kTime)) + ":" +
-            std::to_string(Column(core::LaneColumn::kDesiredPosition)) +
+            std::to_string(Column(io::LaneColumn::kTime)) + ":" +
+            std::to_string(Column(io::LaneColumn::kDesiredPosition)) +
             " with lines lw 3 dt 2 lc rgb \"black\" title \"θd (desired)\"";
     first = false;
   }
@@ -68,7 +68,7 @@ std::string PlotCommand(const Report& report, int y_column, bool weights_only,
     const LaneReport& lane = report.lanes[i];
     if (weights_only && std::isnan(lane.metrics.max_weight_norm)) continue;
     plot += std::string(first ? "" : ", \\\n     ") + config::DoubleQuoted(lane.csv_file) +
-            " skip 1" + every + " using " + std::to_string(Column(core::LaneColumn::kTime)) + ":" +
+            " skip 1" + every + " using " + std::to_string(Column(io::LaneColumn::kTime)) + ":" +
             std::to_string(y_column) + " with lines lw 1.5 lc rgb " +
             config::DoubleQuoted(colours[i]) + " title " +
             config::DoubleQuoted((with_desired ? "θ " : "") + lane.name);
@@ -101,12 +101,12 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
        png_file +
        ")\n"
        "# Lane CSV columns used: " +
-       std::to_string(Column(core::LaneColumn::kTime)) + " time_s, " +
-       std::to_string(Column(core::LaneColumn::kDesiredPosition)) + " desired_position_rad, " +
-       std::to_string(Column(core::LaneColumn::kPosition)) + " position_rad, " +
-       std::to_string(Column(core::LaneColumn::kTrackingError)) + " tracking_error_rad, " +
-       std::to_string(Column(core::LaneColumn::kCommandedTorque)) + " commanded_torque_nm, " +
-       std::to_string(Column(core::LaneColumn::kWeightNorm)) +
+       std::to_string(Column(io::LaneColumn::kTime)) + " time_s, " +
+       std::to_string(Column(io::LaneColumn::kDesiredPosition)) + " desired_position_rad, " +
+       std::to_string(Column(io::LaneColumn::kPosition)) + " position_rad, " +
+       std::to_string(Column(io::LaneColumn::kTrackingError)) + " tracking_error_rad, " +
+       std::to_string(Column(io::LaneColumn::kCommandedTorque)) + " commanded_torque_nm, " +
+       std::to_string(Column(io::LaneColumn::kWeightNorm)) +
        " weight_norm.\n"
        "# The dotted line marks the start of the steady-state window of the report's\n"
        "# error and torque figures (" +
@@ -131,10 +131,10 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
        " font \",13\"\n";
   s += "set title \"(a) desired position θd and joint position θ\"\n";
   s += "set xlabel \"\"\nset ylabel \"θ [rad]\"\n";
-  s += PlotCommand(report, Column(core::LaneColumn::kPosition), false, every, true);
+  s += PlotCommand(report, Column(io::LaneColumn::kPosition), false, every, true);
   s += "set title \"(b) tracking error e = θd − θ\"\n";
   s += "set ylabel \"e [rad]\"\n";
-  s += PlotCommand(report, Column(core::LaneColumn::kTrackingError), false, every, false);
+  s += PlotCommand(report, Column(io::LaneColumn::kTrackingError), false, every, false);
   // The start-up transient (θ̇d(0) ≠ 0 against a joint at rest) can be many
   // times the steady-state torque: the panel is scaled to the window's peak.
   double peak_torque_nm = 0.0;
@@ -146,12 +146,12 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
   s += "set title \"(c) controller torque τ (commanded; axis at 1.25× the steady-state peak)\"\n";
   s += "set ylabel \"τ [N·m]\"\n";
   s += "set yrange [-" + torque_range + ":" + torque_range + "]\n";
-  s += PlotCommand(report, Column(core::LaneColumn::kCommandedTorque), false, every, false);
+  s += PlotCommand(report, Column(io::LaneColumn::kCommandedTorque), false, every, false);
   s += "set yrange [*:*]\n";
   s += "set title \"(d) weight norm ‖Ŵ‖ (L2, adapted SRWNN weights)\"\n";
   s += "set xlabel \"time t [s]\"\nset ylabel \"‖Ŵ‖ [N·m]\"\n";
   if (any_weights) {
-    s += PlotCommand(report, Column(core::LaneColumn::kWeightNorm), true, every, false);
+    s += PlotCommand(report, Column(io::LaneColumn::kWeightNorm), true, every, false);
   } else {
     s += "set yrange [0:1]\nset label 1 \"no lane of this scenario adapts weights\" at graph "
          "0.5, graph 0.5 center\nunset arrow 1\nplot NaN notitle\n";

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "stiction/config/config_files.h"
-#include "stiction/core/atomic_file.h"
-#include "stiction/core/lane_csv.h"
+#include "stiction/io/atomic_file.h"
+#include "stiction/io/lane_csv.h"
 
 namespace stiction::cli {
 
@@ -256,7 +256,7 @@ void RequireWritableDirectory(const std::string& dir, const std::string& flag) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
-  core::AtomicFileWriter file(path);
+  io::AtomicFileWriter file(path);
   file.Write(content);
   file.Commit();
 }
@@ -270,7 +270,7 @@ const char* LaneCsvWriter::Header() {
   // Built once from the single definition of the format (core/lane_csv.h).
   static const std::string header = [] {
     std::string h;
-    for (const char* name : core::kLaneColumnNames) {
+    for (const char* name : io::kLaneColumnNames) {
       if (!h.empty()) h.push_back(',');
       h += name;
     }
@@ -283,7 +283,7 @@ const char* LaneCsvWriter::Header() {
 void LaneCsvWriter::Write(const core::LaneSample& s) {
   line_.clear();
   bool first = true;
-  for (double v : core::LaneCsvValues(s)) {
+  for (double v : io::LaneCsvValues(s)) {
     if (!first) line_.push_back(',');
     first = false;
     if (std::isnan(v)) continue;  // empty cell: no value (e.g. no weights)

@@ -13,7 +13,6 @@
 
 #include "stiction/config/config_readers.h"
 #include "stiction/core/errors.h"
-#include "stiction/core/input_file.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::config {

@@ -8,13 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "stiction/core/input_file.h"
+#include "stiction/io/input_file.h"
 
 namespace stiction::config {
 
 // The core names this file uses (config fills core's params structs).
 using core::ConfigError;
-using core::RequireRegularFileIfExists;
 using core::ValidationError;
 
 void YamlFileContext::Fail(int line, const std::string& message) const {
@@ -44,7 +43,7 @@ std::string Quote(const YAML::Node& node) {
 }
 
 YAML::Node LoadYaml(const std::string& path) {
-  RequireRegularFileIfExists(path, "config");
+  io::RequireRegularFileIfExists(path, "config");
   std::ifstream stream(path);
   if (!stream) {
     throw ConfigError("cannot open config file '" + path + "': " + std::strerror(errno));

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "stiction/core/atomic_file.h"
+#include "stiction/io/atomic_file.h"
 
 namespace stiction::dds {
 
@@ -45,7 +45,7 @@ std::string DiagnosticsCsv(const std::string& dir, const std::string& lane) {
 }
 
 void WriteJointStateCsv(const std::string& path, const std::vector<JointState>& states) {
-  core::AtomicFileWriter csv(path);
+  io::AtomicFileWriter csv(path);
   csv.Write(
       "time_s,sequence,measured_position_rad,true_position_rad,true_velocity_rad_s,"
       "applied_torque_nm,commanded_torque_nm,friction_torque_nm,bristle_state_rad,load_torque_nm,"
@@ -79,7 +79,7 @@ void WriteJointStateCsv(const std::string& path, const std::vector<JointState>& 
 void WriteTorqueCommandCsv(const std::string& path, const std::vector<TorqueCommand>& commands,
                            double servo_period_s) {
   const double ts = servo_period_s;
-  core::AtomicFileWriter csv(path);
+  io::AtomicFileWriter csv(path);
   csv.Write("time_s,answers_sequence,torque_nm,source_stamp_ns\n");
   std::string line;
   for (const TorqueCommand& c : commands) {
@@ -98,7 +98,7 @@ void WriteDiagnosticsCsv(const std::string& path,
                          const std::vector<CompensatorDiagnostics>& diagnostics,
                          double servo_period_s) {
   const double ts = servo_period_s;
-  core::AtomicFileWriter csv(path);
+  io::AtomicFileWriter csv(path);
   csv.Write(
       "time_s,answers_sequence,friction_estimate_nm,filtered_error_rad_s,weight_norm,"
       "desired_position_rad,desired_velocity_rad_s,compute_time_ns,rejected_inputs\n");

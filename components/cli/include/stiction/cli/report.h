@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "stiction/core/atomic_file.h"
 #include "stiction/core/scenario.h"
+#include "stiction/io/atomic_file.h"
 
 namespace stiction::cli {
 
@@ -99,7 +99,7 @@ class LaneCsvWriter {
   static const char* Header();
 
  private:
-  core::AtomicFileWriter file_;
+  io::AtomicFileWriter file_;
   std::string line_;
 };
 

@@ -1,10 +1,10 @@
-#include "stiction/core/atomic_file.h"
+#include "stiction/io/atomic_file.h"
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
-namespace stiction::core {
+namespace stiction::io {
 
 AtomicFileWriter::AtomicFileWriter(std::string path)
     : path_(std::move(path)), partial_path_(path_ + ".partial") {
@@ -31,4 +31,4 @@ void AtomicFileWriter::Commit() {
   }
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::io

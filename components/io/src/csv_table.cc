@@ -1,4 +1,4 @@
-#include "stiction/core/csv_table.h"
+#include "stiction/io/csv_table.h"
 
 #include <cerrno>
 #include <charconv>
@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "stiction/core/errors.h"
-#include "stiction/core/input_file.h"
+#include "stiction/io/input_file.h"
 
-namespace stiction::core {
+namespace stiction::io {
 
 namespace {
 std::vector<std::string> SplitCells(const std::string& line) {
@@ -31,17 +31,18 @@ std::size_t CsvTable::Column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == name) return i;
   }
-  throw ConfigError(path + ": missing column '" + name + "'");
+  throw core::ConfigError(path + ": missing column '" + name + "'");
 }
 
 CsvTable ReadCsvTable(const std::string& path) {
   RequireRegularFileIfExists(path, "CSV");
   std::ifstream in(path);
-  if (!in) throw ConfigError("cannot open CSV file '" + path + "': " + std::strerror(errno));
+  if (!in) throw core::ConfigError("cannot open CSV file '" + path + "': " + std::strerror(errno));
   CsvTable table;
   table.path = path;
   std::string line;
-  if (!std::getline(in, line)) throw ConfigError(path + ": empty file, expected a header row");
+  if (!std::getline(in, line))
+    throw core::ConfigError(path + ": empty file, expected a header row");
   table.columns = SplitCells(line);
   int line_number = 1;
   while (std::getline(in, line)) {
@@ -49,9 +50,9 @@ CsvTable ReadCsvTable(const std::string& path) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = SplitCells(line);
     if (cells.size() != table.columns.size()) {
-      throw ConfigError(path + ":" + std::to_string(line_number) + ": " +
-                        std::to_string(cells.size()) + " cells, the header has " +
-                        std::to_string(table.columns.size()));
+      throw core::ConfigError(path + ":" + std::to_string(line_number) + ": " +
+                              std::to_string(cells.size()) + " cells, the header has " +
+                              std::to_string(table.columns.size()));
     }
     std::vector<double> row(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -62,8 +63,8 @@ CsvTable ReadCsvTable(const std::string& path) {
       }
       const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), row[i]);
       if (result.ec != std::errc() || result.ptr != cell.data() + cell.size()) {
-        throw ConfigError(path + ":" + std::to_string(line_number) + ": column '" +
-                          table.columns[i] + "' = '" + cell + "' is not a number");
+        throw core::ConfigError(path + ":" + std::to_string(line_number) + ": column '" +
+                                table.columns[i] + "' = '" + cell + "' is not a number");
       }
     }
     table.rows.push_back(std::move(row));
@@ -71,4 +72,4 @@ CsvTable ReadCsvTable(const std::string& path) {
   return table;
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::io

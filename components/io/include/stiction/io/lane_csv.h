@@ -9,7 +9,7 @@
 
 #include "stiction/core/scenario.h"
 
-namespace stiction::core {
+namespace stiction::io {
 
 /// Column index of each signal in a lane CSV row.
 enum class LaneColumn : std::size_t {
@@ -58,7 +58,7 @@ inline constexpr const char* LaneColumnName(LaneColumn column) {
 
 /// The values of one row, in column order. NaN means an empty cell (only
 /// weight_norm is ever NaN: a compensator without weights).
-inline std::array<double, kLaneColumnCount> LaneCsvValues(const LaneSample& s) {
+inline std::array<double, kLaneColumnCount> LaneCsvValues(const core::LaneSample& s) {
   return {s.time_s,
           s.desired.position_rad,
           s.desired.velocity_rad_s,
@@ -77,4 +77,4 @@ inline std::array<double, kLaneColumnCount> LaneCsvValues(const LaneSample& s) {
           s.weight_norm};
 }
 
-}  // namespace stiction::core
+}  // namespace stiction::io

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace stiction::core {
+namespace stiction::io {
 
 /// Writes a file so that no reader ever sees it half written: the content goes
 /// to PATH.partial, and Commit() flushes, closes and renames it into place. A
@@ -27,4 +27,4 @@ class AtomicFileWriter {
   std::FILE* file_{nullptr};
 };
 
-}  // namespace stiction::core
+}  // namespace stiction::io

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace stiction::core {
+namespace stiction::io {
 
 /// A numeric CSV file read whole: a header row of column names, then rows of
 /// numbers. An empty cell reads as NaN.
@@ -21,4 +21,4 @@ struct CsvTable {
 /// cell is not a number.
 CsvTable ReadCsvTable(const std::string& path);
 
-}  // namespace stiction::core
+}  // namespace stiction::io

@@ -2,7 +2,7 @@
 
 #include <string>
 
-namespace stiction::core {
+namespace stiction::io {
 
 /// Refuses an input path that exists but is not a regular file, before it is
 /// opened: a directory cannot be read, a FIFO would block the command in
@@ -12,4 +12,4 @@ namespace stiction::core {
 /// A missing path is left to the caller's open(), whose error names it.
 void RequireRegularFileIfExists(const std::string& path, const std::string& kind);
 
-}  // namespace stiction::core
+}  // namespace stiction::io
