@@ -32,7 +32,7 @@ std::string MissingFitHint(const config::MissingFitError& error) {
     if (name != std::string("fitted_") + joint + ".yaml") continue;
     return std::string("make it with `bash scripts/identify.sh build inproc ") + dir +
            " mismatch` (excites config/joints/" + joint + ".yaml and fits it); or give --fit-dir " +
-           "DIR (or " + core::kFitDirEnvironmentVariable + ") where it is";
+           "DIR (or " + config::kFitDirEnvironmentVariable + ") where it is";
   }
   // A static (Stribeck) fit needs the sweep only; LuGre the presliding run too.
   const bool stribeck = name.find("stribeck") != std::string::npos;

@@ -140,7 +140,7 @@ SuiteEntry ReadEntry(config::StrictMap item, const std::string& file) {
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!list[i].IsScalar()) {
-        item.context().Fail(core::LineOf(list[i]),
+        item.context().Fail(config::LineOf(list[i]),
                             item.Key("tune") + "[" + std::to_string(i) + "] must be a lane name");
       }
       entry.tune.push_back(list[i].as<std::string>());
