@@ -31,7 +31,12 @@ rm -rf "$out"
 mkdir -p "$out"
 domain=$((120 + $$ % 100))
 
-# scenario N FILE: N srwnn lanes j1..jN on the nominal joint.
+# scenario N FILE: N srwnn lanes j1..jN on the nominal joint. The paper's
+# fixed-scale network (srwnn_paper.yaml), kept so that the capacity table is
+# comparable across sessions; on this trajectory and joint it is the right
+# scale. The self-scaling srwnn.yaml costs about 2 % more per step
+# (`build/bin/core_bench --benchmark_filter=Srwnn --benchmark_repetitions=5`:
+# median CPU 199 ns against 195 ns, session 10, host busy with builds).
 scenario() {
   {
     echo "name: lanes-$1"

@@ -16,6 +16,12 @@
 # heaviest compensator per step (wavelet network and weight update), so it is
 # the honest load for a real-time capacity run; pd would understate it, and
 # model lanes would need per-joint fits that do not exist yet (see arm.yaml).
+# It is srwnn.yaml, the default srwnn lane, whose inputs scale themselves:
+# these joints differ in inertia and friction by up to ×6, which the fixed
+# scale of srwnn_paper.yaml (written for the nominal joint) does not cover.
+# Measured in process (`stiction compare --scenario config/scenarios/cell16.yaml`):
+# peak error 4.5e-5–4.0e-4 rad, 2.1–2.8× lower than with srwnn_paper.yaml on
+# every lane, at the same peak torque.
 # Trajectory: θd = 0.05 sin(2πt/6 + φ) + offset rad with offset = −0.05 sin φ,
 # so θd(0) = 0: left arm joint k φ = (k−1)·60°, right arm the same + 180°
 # (mirrored), base joint k φ = (k−1)·90°. Lanes override only phase_rad and
@@ -34,27 +40,27 @@ lanes:
   - name: left-j1
     joint: ../joints/arm_j1.yaml
     trajectory: {phase_rad: 0.000000, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: left-j2
     joint: ../joints/arm_j2.yaml
     trajectory: {phase_rad: 1.047198, offset_rad: -0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: left-j3
     joint: ../joints/arm_j3.yaml
     trajectory: {phase_rad: 2.094395, offset_rad: -0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: left-j4
     joint: ../joints/arm_j4.yaml
     trajectory: {phase_rad: 3.141593, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: left-j5
     joint: ../joints/arm_j5.yaml
     trajectory: {phase_rad: 4.188790, offset_rad: 0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: left-j6
     joint: ../joints/arm_j6.yaml
     trajectory: {phase_rad: 5.235988, offset_rad: 0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j1
     joint:  # arm_j1.yaml with friction ×1.15
       inertia_kg_m2: 0.6057
@@ -68,7 +74,7 @@ lanes:
         static_nm: 0.4082
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 3.141593, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j2
     joint:  # arm_j2.yaml with friction ×1.15
       inertia_kg_m2: 0.6057
@@ -82,7 +88,7 @@ lanes:
         static_nm: 0.6520
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 4.188790, offset_rad: 0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j3
     joint:  # arm_j3.yaml with friction ×1.15
       inertia_kg_m2: 0.4625
@@ -96,7 +102,7 @@ lanes:
         static_nm: 0.4789
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 5.235988, offset_rad: 0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j4
     joint:  # arm_j4.yaml with friction ×1.15
       inertia_kg_m2: 0.4625
@@ -110,7 +116,7 @@ lanes:
         static_nm: 0.9564
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 0.000000, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j5
     joint:  # arm_j5.yaml with friction ×1.15
       inertia_kg_m2: 0.2055
@@ -124,7 +130,7 @@ lanes:
         static_nm: 0.6272
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 1.047198, offset_rad: -0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: right-j6
     joint:  # arm_j6.yaml with friction ×1.15
       inertia_kg_m2: 0.2055
@@ -138,7 +144,7 @@ lanes:
         static_nm: 0.2265
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 2.094395, offset_rad: -0.043301}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: base-j1
     joint:  # arm_j1.yaml scaled ×2
       inertia_kg_m2: 1.2114
@@ -152,7 +158,7 @@ lanes:
         static_nm: 0.7100
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 0.000000, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: base-j2
     joint:  # arm_j2.yaml scaled ×2
       inertia_kg_m2: 1.2114
@@ -166,7 +172,7 @@ lanes:
         static_nm: 1.1339
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 1.570796, offset_rad: -0.050000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: base-j3
     joint:  # arm_j3.yaml scaled ×2
       inertia_kg_m2: 0.9249
@@ -180,7 +186,7 @@ lanes:
         static_nm: 0.8329
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 3.141593, offset_rad: 0.000000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml
   - name: base-j4
     joint:  # arm_j4.yaml scaled ×2
       inertia_kg_m2: 0.9249
@@ -194,4 +200,4 @@ lanes:
         static_nm: 1.6632
         stribeck_velocity_rad_s: 0.01
     trajectory: {phase_rad: 4.712389, offset_rad: 0.050000}
-    compensator: ../compensators/srwnn_paper.yaml
+    compensator: ../compensators/srwnn.yaml

@@ -7,6 +7,11 @@
 # with its in-process run.
 # 5 joints + 5 controllers + a recorder at 1 kHz on 2 cores; as root the
 # nodes run SCHED_FIFO (see README "Real-time capacity").
+# The srwnn lane here is the paper's fixed-scale network (srwnn_paper.yaml),
+# not the suite's default self-scaling srwnn.yaml: the recovery matrix and its
+# measured history (README "Recovery", sessions 5–9) are for that network, and
+# on this one trajectory (A = 0.05 rad, T = 6 s, the nominal joint) its fixed
+# scale is the right one. srwnn-tuned is the tuned variant of the same network.
 name: recovery
 description: "Paper sine in real time, every lane, for stall and restart recovery."
 servo_period_s: 0.001
