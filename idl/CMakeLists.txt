@@ -79,3 +79,31 @@ target_compile_features(stiction_ros2_idl PUBLIC cxx_std_17)
 target_include_directories(stiction_ros2_idl SYSTEM
                            PUBLIC $<BUILD_INTERFACE:${stiction_ros2_include_dir}>)
 target_link_libraries(stiction_ros2_idl PUBLIC fastcdr fastrtps PRIVATE stiction_warnings)
+
+# Keyed variants of JointState and TorqueCommand (lane_id as the key), for
+# `stiction bench topics` only: the benchmark of per-lane topics against one
+# keyed topic per kind (issue 15). A separate target, so the nodes' wire types
+# above stay as they are.
+set(stiction_bench_idl_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/keyed_lanes.idl)
+set(stiction_bench_idl_include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated_bench)
+set(stiction_bench_idl_out_dir ${stiction_bench_idl_include_dir}/stiction/bench_wire)
+set(stiction_bench_idl_outputs
+    ${stiction_bench_idl_out_dir}/keyed_lanes.h
+    ${stiction_bench_idl_out_dir}/keyed_lanes.cxx
+    ${stiction_bench_idl_out_dir}/keyed_lanesPubSubTypes.h
+    ${stiction_bench_idl_out_dir}/keyed_lanesPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${stiction_bench_idl_outputs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${stiction_bench_idl_out_dir}
+  COMMAND ${STICTION_FASTDDSGEN} -replace -d ${stiction_bench_idl_out_dir} ${stiction_bench_idl_source}
+  DEPENDS ${stiction_bench_idl_source}
+  COMMENT "fastddsgen: generating the benchmark's keyed types from keyed_lanes.idl"
+  VERBATIM)
+
+add_library(stiction_bench_idl STATIC ${stiction_bench_idl_outputs})
+add_library(stiction::bench_idl ALIAS stiction_bench_idl)
+set_target_properties(stiction_bench_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(stiction_bench_idl PUBLIC cxx_std_17)
+target_include_directories(stiction_bench_idl SYSTEM
+                           PUBLIC $<BUILD_INTERFACE:${stiction_bench_idl_include_dir}>)
+target_link_libraries(stiction_bench_idl PUBLIC fastcdr fastrtps PRIVATE stiction_warnings)

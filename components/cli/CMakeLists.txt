@@ -11,6 +11,7 @@ target_link_libraries(stiction_process_group PRIVATE stiction_warnings)
 
 add_library(stiction_cli
   src/bench_command.cc
+  src/bench_topics.cc
   src/compare_command.cc
   src/figures.cc
   src/fit_dir.cc
@@ -35,7 +36,7 @@ target_compile_definitions(stiction_cli PRIVATE
 target_link_libraries(stiction_cli
   PUBLIC stiction_core stiction_config stiction_io stiction_identification stiction_joint stiction_controller
          stiction_recorder stiction_process_group spdlog::spdlog CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp stiction_warnings)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp stiction_bench_idl stiction_warnings)
 
 add_executable(stiction src/main.cc)
 target_compile_definitions(stiction PRIVATE STICTION_VERSION="${PROJECT_VERSION}")

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "stiction/cli/bench_topics.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
@@ -67,26 +68,6 @@ struct ReferenceRound {
 
 using core::Median;
 
-// Waits for every child of `group` (bounded by timeout_s); a child that fails
-// stops the others and throws with the last line of its log.
-void WaitForGroup(ProcessGroup& group, double timeout_s, const std::string& what) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (group.running() > 0) {
-    for (const ProcessGroup::Exit& e : group.Poll()) {
-      if (e.status != 0) {
-        group.StopAll();
-        throw std::runtime_error(e.name + " failed (exit " + std::to_string(e.status) +
-                                 "): " + LastLogLine(e.log_path));
-      }
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      group.StopAll();
-      throw std::runtime_error(what + " did not finish within " + std::to_string(timeout_s) + " s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
 LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int priority) {
   const std::string self = SelfExecutable();
   const std::string stats = dir + "/joint_stats.json";
@@ -121,7 +102,7 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
                   o.control_netns,
                   with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile)),
               dir + "/control.log");
-  WaitForGroup(group, o.timeout_s, "bench latency");
+  WaitForGroupOrThrow(group, o.timeout_s, "bench latency");
   std::ifstream in(stats);
   const nlohmann::json j = nlohmann::json::parse(in);
   LoopRound r;
@@ -200,7 +181,7 @@ ReferenceRound RunReferenceRound(const LatencyOptions& o, const std::string& dds
                           {ddsperf, "-i", domain, "-D", seconds, "-Qminmatch:1", "-Qinitwait:10",
                            "ping", "size", "64", "waitset"}),
              dir + "/ddsperf_ping.log");
-  WaitForGroup(ping, o.timeout_s, "ddsperf ping");
+  WaitForGroupOrThrow(ping, o.timeout_s, "ddsperf ping");
   group.StopAll();
   return ParsePing(dir + "/ddsperf_ping.log");
 }
@@ -440,6 +421,8 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->check(CLI::Range(0, 99));
   wakeup->add_option("--out", w->out_file, "also write the result as JSON to FILE");
   list.push_back({wakeup, [w](spdlog::logger& log) { return RunWakeup(*w, log); }});
+
+  AddBenchTopicsCommands(bench, list);
 }
 
 }  // namespace stiction::cli

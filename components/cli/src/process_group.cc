@@ -169,4 +169,22 @@ std::string LastLogLine(const std::string& path) {
   return last;
 }
 
+void WaitForGroupOrThrow(ProcessGroup& group, double timeout_s, const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (group.running() > 0) {
+    for (const ProcessGroup::Exit& e : group.Poll()) {
+      if (e.status != 0) {
+        group.StopAll();
+        throw std::runtime_error(e.name + " failed (exit " + std::to_string(e.status) +
+                                 "): " + LastLogLine(e.log_path));
+      }
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      group.StopAll();
+      throw std::runtime_error(what + " did not finish within " + std::to_string(timeout_s) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
 }  // namespace stiction::cli

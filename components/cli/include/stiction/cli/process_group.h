@@ -84,4 +84,10 @@ std::vector<std::string> InNetworkNamespace(const std::string& netns,
 /// The last non-empty line of a log file ("" if none), for error messages.
 std::string LastLogLine(const std::string& path);
 
+/// Waits (polling every 20 ms, at most `timeout_s`) until every child of
+/// `group` has exited. A child that exits non-zero stops the others and
+/// throws std::runtime_error with its name, status and the last line of its
+/// log; so does the timeout ("<what> did not finish within ... s").
+void WaitForGroupOrThrow(ProcessGroup& group, double timeout_s, const std::string& what);
+
 }  // namespace stiction::cli

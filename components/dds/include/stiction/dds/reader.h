@@ -19,6 +19,7 @@
 #include "stiction/dds/error.h"
 #include "stiction/dds/latest_box.h"
 #include "stiction/dds/participant.h"
+#include "stiction/dds/writer.h"  // SizeForInstances
 
 namespace stiction::dds {
 
@@ -53,6 +54,9 @@ struct ReaderOptions {
   /// stored what it needs (a loop that polls its own box).
   std::function<void(const void* sample, const eprosima::fastdds::dds::SampleInfo& info)>
       on_sample_info;
+  /// > 0: a keyed topic carrying this many instances (see
+  /// WriterOptions::max_instances and SizeForInstances in writer.h).
+  std::int32_t max_instances{0};
 };
 
 /// A 64-bit identity of the writer that sent a sample (FNV-1a of its
@@ -163,8 +167,13 @@ class Reader {
                        "' (no loaded <data_reader> profile of that name) for reader on topic '" +
                        topic_name + "'");
       }
-      reader_ =
-          subscriber.create_datareader_with_profile(&topic, options.profile, &listener_, mask);
+      if (options.max_instances > 0) {
+        SizeForInstances(qos, options.max_instances);
+        reader_ = subscriber.create_datareader(&topic, qos, &listener_, mask);
+      } else {
+        reader_ =
+            subscriber.create_datareader_with_profile(&topic, options.profile, &listener_, mask);
+      }
     }
     if (reader_ == nullptr) {
       participant_.ReleaseTopic(topic);

@@ -24,7 +24,22 @@ struct WriterOptions {
   std::string profile;
   /// Optional hook for status events (see EndpointEventHook).
   EndpointEventHook on_event;
+  /// > 0: a keyed topic carrying this many instances. The profile's QoS is
+  /// taken with its resource limits sized for them (max_instances, and
+  /// max_samples = max_instances × the KEEP_LAST depth); Fast DDS's default
+  /// of 10 instances would refuse the 11th. 0: the profile as it is.
+  std::int32_t max_instances{0};
 };
+
+/// The resource limits a keyed endpoint of `max_instances` instances needs
+/// under the KEEP_LAST QoS `qos` (DataWriterQos or DataReaderQos).
+template <typename EndpointQos>
+void SizeForInstances(EndpointQos& qos, std::int32_t max_instances) {
+  const std::int32_t depth = qos.history().depth > 0 ? qos.history().depth : 1;
+  qos.resource_limits().max_instances = max_instances;
+  qos.resource_limits().max_samples_per_instance = depth;
+  qos.resource_limits().max_samples = max_instances * depth;
+}
 
 /// RAII typed DataWriter for the fastddsgen type `PubSubType` (e.g.
 /// stiction::wire::JointStatePubSubType) on the topic `topic_name`.
@@ -60,7 +75,13 @@ class Writer {
                        "' (no loaded <data_writer> profile of that name) for writer on topic '" +
                        topic_name + "'");
       }
-      writer_ = publisher.create_datawriter_with_profile(&topic, options.profile, &listener_, mask);
+      if (options.max_instances > 0) {
+        SizeForInstances(qos, options.max_instances);
+        writer_ = publisher.create_datawriter(&topic, qos, &listener_, mask);
+      } else {
+        writer_ =
+            publisher.create_datawriter_with_profile(&topic, options.profile, &listener_, mask);
+      }
     }
     if (writer_ == nullptr) {
       participant_.ReleaseTopic(topic);
