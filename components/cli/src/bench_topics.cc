@@ -12,9 +12,10 @@
 // started the process to all of the process's endpoints matched), the CPU
 // time of each process over the measured cycles (getrusage, every thread),
 // and the round trip of each cycle (every lane's state written -> every
-// lane's answer in). The layouts alternate (per-lane, keyed, per-lane, ...)
-// and the summary is the median over the repetitions and the ratio
-// keyed / per-lane. The peers are `stiction bench topics-peer` (hidden).
+// lane's answer in). A third layout is the control: per-lane topics with
+// data-sharing off (see Layout). The layouts alternate (per-lane, keyed,
+// control, per-lane, ...) and the summary is the median over the
+// repetitions and the ratio keyed / per-lane. The peers are `stiction bench topics-peer` (hidden).
 
 #include <sched.h>
 #include <sys/resource.h>
@@ -54,12 +55,30 @@ namespace stiction::cli {
 
 namespace {
 
-enum class Layout { kPerLane, kKeyed };
+// kPerLaneNoDataSharing is the control: per-lane topics with data-sharing
+// off. Fast DDS 2.9 never uses data-sharing for a keyed type (its AUTO mode
+// falls back to the transports for a type with a key), so the keyed layout
+// runs over the shared-memory transport; the control tells what of the
+// difference is the keys and what is the delivery path.
+enum class Layout { kPerLane, kKeyed, kPerLaneNoDataSharing };
+constexpr Layout kLayouts[] = {Layout::kPerLane, Layout::kKeyed, Layout::kPerLaneNoDataSharing};
 
-const char* LayoutName(Layout layout) { return layout == Layout::kKeyed ? "keyed" : "per-lane"; }
+const char* LayoutName(Layout layout) {
+  switch (layout) {
+    case Layout::kKeyed:
+      return "keyed";
+    case Layout::kPerLaneNoDataSharing:
+      return "per-lane-no-data-sharing";
+    case Layout::kPerLane:
+      break;
+  }
+  return "per-lane";
+}
 
 Layout LayoutOf(const std::string& name) {
-  return name == "keyed" ? Layout::kKeyed : Layout::kPerLane;
+  for (const Layout l : kLayouts)
+    if (name == LayoutName(l)) return l;
+  return Layout::kPerLane;
 }
 
 // One side of one run (`stiction bench topics-peer`).
@@ -230,6 +249,7 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
     dds::WriterOptions wo;
     wo.profile = qos.writer_profile;
     wo.max_instances = instances;
+    wo.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
     writers.push_back(std::make_unique<dds::Writer<StatePubSub>>(participant, topic, wo));
   }
   Answers answers(lanes);
@@ -239,6 +259,7 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
     ro.profile = qos.reader_profile;
     ro.mode = dds::ReceiveMode::kCallback;
     ro.max_instances = instances;
+    ro.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
     ro.on_sample = [&answers, &ids, keyed, r](const void* sample, std::uint64_t /*source*/) {
       const Command& c = *static_cast<const Command*>(sample);
       answers.Answer(keyed ? IndexOf(ids, c.lane_id()) : r, c.answers_sequence());
@@ -391,6 +412,7 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
     dds::WriterOptions wo;
     wo.profile = qos.writer_profile;
     wo.max_instances = instances;
+    wo.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
     writers.push_back(std::make_unique<dds::Writer<CommandPubSub>>(participant, topic, wo));
   }
   Progress progress(lanes, static_cast<std::uint64_t>(o.warmup),
@@ -402,6 +424,7 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
     ro.profile = qos.reader_profile;
     ro.mode = dds::ReceiveMode::kCallback;
     ro.max_instances = instances;
+    ro.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
     ro.on_sample = [&, r](const void* sample, std::uint64_t /*source*/) {
       const State& s = *static_cast<const State*>(sample);
       progress.OnState(s.sequence());
@@ -476,7 +499,8 @@ nlohmann::json RunPair(const TopicsOptions& o, Layout layout, int repetition,
                        const std::string& dir, int priority) {
   const std::string self = SelfExecutable();
   const std::string suffix = o.topic_suffix + "_topics_" + std::to_string(getpid()) + "_" +
-                             std::to_string(repetition) + (layout == Layout::kKeyed ? "k" : "p");
+                             std::to_string(repetition) + "_" +
+                             std::to_string(static_cast<int>(layout));
   const auto argv = [&](const std::string& role) {
     return std::vector<std::string>{self,
                                     "--log-level",
@@ -571,7 +595,7 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
       o.lanes, o.warmup, o.cycles, o.repetitions, o.profile, o.qos_file, priority);
   nlohmann::json runs = nlohmann::json::array();
   for (int rep = 1; rep <= o.repetitions; ++rep) {
-    for (const Layout layout : {Layout::kPerLane, Layout::kKeyed}) {
+    for (const Layout layout : kLayouts) {
       const std::string dir =
           o.out_dir + "/runs/" + std::to_string(rep) + "-" + LayoutName(layout);
       std::filesystem::create_directories(dir, ec);
@@ -585,7 +609,7 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
     }
   }
   nlohmann::json summary = nlohmann::json::object();
-  for (const Layout layout : {Layout::kPerLane, Layout::kKeyed}) {
+  for (const Layout layout : kLayouts) {
     nlohmann::json s = nlohmann::json::object();
     for (const Metric& m : kMetrics) {
       std::vector<double> values;
@@ -597,9 +621,11 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
     summary[LayoutName(layout)] = s;
   }
   nlohmann::json ratio = nlohmann::json::object();
+  nlohmann::json control_ratio = nlohmann::json::object();
   for (const Metric& m : kMetrics) {
-    ratio[m.key] =
-        summary["keyed"][m.key].get<double>() / summary["per-lane"][m.key].get<double>();
+    const double per_lane = summary["per-lane"][m.key].get<double>();
+    ratio[m.key] = summary["keyed"][m.key].get<double>() / per_lane;
+    control_ratio[m.key] = summary["per-lane-no-data-sharing"][m.key].get<double>() / per_lane;
   }
   const nlohmann::json result = {
       {"lanes", o.lanes},
@@ -611,11 +637,15 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
       {"sched_fifo_priority", priority},
       {"median", summary},
       {"ratio_keyed_over_per_lane", ratio},
+      {"ratio_per_lane_no_data_sharing_over_per_lane", control_ratio},
       {"runs", runs},
       {"what",
        "two processes (joint, controller), one participant each, lockstep over every lane; "
        "per-lane: a JointState and a TorqueCommand topic per lane; keyed: one topic per kind, "
-       "lane_id the key (resource limits sized for the lanes, otherwise the same profile); "
+       "lane_id the key (resource limits sized for the lanes, otherwise the same profile; Fast "
+       "DDS 2.9 uses no data-sharing for keyed types, so these samples go over the shared-memory "
+       "transport); per-lane-no-data-sharing: the per-lane topics with data-sharing off, the "
+       "control for that; "
        "discovery from the starter's clock at process start to all of a process's endpoints "
        "matched (the later of the two); CPU getrusage over the measured cycles; round trip "
        "every lane's state written to every lane's answer in; medians over the repetitions"}};
@@ -627,19 +657,23 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
      << o.cycles << " measured cycles after " << o.warmup << ", profile `" << o.profile
      << "` (" << o.qos_file << "), SCHED_FIFO " << priority << "; medians of " << o.repetitions
      << " interleaved repetitions.\n\n"
-     << "| | per-lane (" << 2 * o.lanes << " topics) | keyed (2 topics) | keyed / per-lane |\n"
-     << "|---|---:|---:|---:|\n";
-  char line[256];
+     << "| | per-lane (" << 2 * o.lanes
+     << " topics) | keyed (2 topics) | keyed / per-lane | per-lane, data-sharing off | "
+        "its ratio to per-lane |\n"
+     << "|---|---:|---:|---:|---:|---:|\n";
+  char line[512];
   for (const Metric& m : kMetrics) {
-    std::snprintf(line, sizeof(line), "| %s | %.3g | %.3g | %.2f |\n", m.label,
+    std::snprintf(line, sizeof(line), "| %s | %.4g | %.4g | %.2f | %.4g | %.2f |\n", m.label,
                   summary["per-lane"][m.key].get<double>(), summary["keyed"][m.key].get<double>(),
-                  ratio[m.key].get<double>());
+                  ratio[m.key].get<double>(),
+                  summary["per-lane-no-data-sharing"][m.key].get<double>(),
+                  control_ratio[m.key].get<double>());
     md << line;
   }
   md << "\n| repetition | layout | discovery [ms] | CPU joint [s] | CPU controller [s] | "
         "round trip median [µs] | p99 [µs] | resends |\n|---:|---|---:|---:|---:|---:|---:|---:|\n";
   std::ostringstream dat;
-  dat << "# repetition layout(0 per-lane, 1 keyed) discovery_ms cpu_per_cycle_us "
+  dat << "# repetition layout(0 per-lane, 1 keyed, 2 per-lane-no-data-sharing) discovery_ms cpu_per_cycle_us "
          "round_trip_median_us round_trip_p99_us\n";
   for (const nlohmann::json& r : runs) {
     std::snprintf(line, sizeof(line), "| %d | %s | %.1f | %.3f | %.3f | %.0f | %.0f | %llu |\n",
@@ -651,7 +685,8 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
                   r.at("resends").get<unsigned long long>());
     md << line;
     std::snprintf(line, sizeof(line), "%d %d %.3f %.3f %.1f %.1f\n", r.at("repetition").get<int>(),
-                  r.at("layout") == "keyed" ? 1 : 0, r.at("discovery_ms").get<double>(),
+                  static_cast<int>(LayoutOf(r.at("layout").get<std::string>())),
+                  r.at("discovery_ms").get<double>(),
                   r.at("cpu_per_cycle_us").get<double>(),
                   r.at("round_trip_median_us").get<double>(),
                   r.at("round_trip_p99_us").get<double>());
@@ -662,7 +697,8 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
   std::printf(
       "bench topics (%d lanes, %d cycles, median of %d): discovery %.1f / %.1f ms, CPU per cycle "
       "%.1f / %.1f us, round trip median %.0f / %.0f us, p99 %.0f / %.0f us (per-lane / keyed); "
-      "keyed/per-lane %.2f, %.2f, %.2f, %.2f -> %s/topics.json\n",
+      "keyed/per-lane %.2f, %.2f, %.2f, %.2f; per-lane without data-sharing: CPU per cycle "
+      "%.1f us, round trip median %.0f us, p99 %.0f us -> %s/topics.json\n",
       o.lanes, o.cycles, o.repetitions, summary["per-lane"]["discovery_ms"].get<double>(),
       summary["keyed"]["discovery_ms"].get<double>(),
       summary["per-lane"]["cpu_per_cycle_us"].get<double>(),
@@ -672,7 +708,10 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
       summary["per-lane"]["round_trip_p99_us"].get<double>(),
       summary["keyed"]["round_trip_p99_us"].get<double>(), ratio["discovery_ms"].get<double>(),
       ratio["cpu_per_cycle_us"].get<double>(), ratio["round_trip_median_us"].get<double>(),
-      ratio["round_trip_p99_us"].get<double>(), o.out_dir.c_str());
+      ratio["round_trip_p99_us"].get<double>(),
+      summary["per-lane-no-data-sharing"]["cpu_per_cycle_us"].get<double>(),
+      summary["per-lane-no-data-sharing"]["round_trip_median_us"].get<double>(),
+      summary["per-lane-no-data-sharing"]["round_trip_p99_us"].get<double>(), o.out_dir.c_str());
   std::fflush(stdout);
   return kExitOk;
 }
@@ -685,7 +724,8 @@ void AddBenchTopicsCommands(CLI::App* bench, SubcommandList& list) {
   CLI::App* topics = bench->add_subcommand(
       "topics",
       "Per-lane topics against one keyed topic per kind (the lane as the key): N lanes in\n"
-      "lockstep between a joint and a controller process, the layouts interleaved;\n"
+      "lockstep between a joint and a controller process, the layouts interleaved (and\n"
+      "per-lane with data-sharing off, the control: Fast DDS uses none for keyed types);\n"
       "writes DIR/topics.json, topics.md and topics.dat (discovery time, CPU of each\n"
       "process, cycle round trip; medians and the ratio keyed / per-lane).\n"
       "Example:\n"
@@ -721,7 +761,9 @@ void AddBenchTopicsCommands(CLI::App* bench, SubcommandList& list) {
   CLI::App* peer = bench->add_subcommand("topics-peer", "one side of `stiction bench topics`");
   peer->group("");  // started by `bench topics`, not listed in the help
   peer->add_option("--role", p->role)->check(CLI::IsMember({"joint", "controller"}))->required();
-  peer->add_option("--layout", p->layout)->check(CLI::IsMember({"per-lane", "keyed"}))->required();
+  peer->add_option("--layout", p->layout)
+      ->check(CLI::IsMember({"per-lane", "keyed", "per-lane-no-data-sharing"}))
+      ->required();
   peer->add_option("--lanes", p->lanes)->check(CLI::Range(1, 256));
   peer->add_option("--cycles", p->cycles)->check(CLI::Range(1, 10000000));
   peer->add_option("--warmup", p->warmup)->check(CLI::Range(0, 10000000));

@@ -57,6 +57,8 @@ struct ReaderOptions {
   /// > 0: a keyed topic carrying this many instances (see
   /// WriterOptions::max_instances and SizeForInstances in writer.h).
   std::int32_t max_instances{0};
+  /// true: the profile's QoS with data-sharing off (see WriterOptions).
+  bool data_sharing_off{false};
 };
 
 /// A 64-bit identity of the writer that sent a sample (FNV-1a of its
@@ -167,8 +169,9 @@ class Reader {
                        "' (no loaded <data_reader> profile of that name) for reader on topic '" +
                        topic_name + "'");
       }
-      if (options.max_instances > 0) {
-        SizeForInstances(qos, options.max_instances);
+      if (options.max_instances > 0 || options.data_sharing_off) {
+        if (options.max_instances > 0) SizeForInstances(qos, options.max_instances);
+        if (options.data_sharing_off) qos.data_sharing().off();
         reader_ = subscriber.create_datareader(&topic, qos, &listener_, mask);
       } else {
         reader_ =

@@ -29,6 +29,10 @@ struct WriterOptions {
   /// max_samples = max_instances × the KEEP_LAST depth); Fast DDS's default
   /// of 10 instances would refuse the 11th. 0: the profile as it is.
   std::int32_t max_instances{0};
+  /// true: the profile's QoS with data-sharing off, so the transports (shared
+  /// memory, UDP) carry the samples (`stiction bench topics` compares the
+  /// two). false: the profile as it is.
+  bool data_sharing_off{false};
 };
 
 /// The resource limits a keyed endpoint of `max_instances` instances needs
@@ -75,8 +79,9 @@ class Writer {
                        "' (no loaded <data_writer> profile of that name) for writer on topic '" +
                        topic_name + "'");
       }
-      if (options.max_instances > 0) {
-        SizeForInstances(qos, options.max_instances);
+      if (options.max_instances > 0 || options.data_sharing_off) {
+        if (options.max_instances > 0) SizeForInstances(qos, options.max_instances);
+        if (options.data_sharing_off) qos.data_sharing().off();
         writer_ = publisher.create_datawriter(&topic, qos, &listener_, mask);
       } else {
         writer_ =
