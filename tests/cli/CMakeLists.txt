@@ -62,6 +62,14 @@ target_compile_definitions(bench_latency_test PRIVATE STICTION_BINARY="$<TARGET_
 add_dependencies(bench_latency_test stiction)
 gtest_discover_tests(bench_latency_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180)
 
+# `stiction bench topics` (issue 15): per-lane against keyed topics, two processes per layout.
+add_executable(bench_topics_test bench_topics_test.cc)
+target_link_libraries(bench_topics_test PRIVATE stiction_dds stiction_bench_idl nlohmann_json::nlohmann_json
+                                                GTest::gtest_main stiction_warnings)
+target_compile_definitions(bench_topics_test PRIVATE STICTION_BINARY="$<TARGET_FILE:stiction>")
+add_dependencies(bench_topics_test stiction)
+gtest_discover_tests(bench_topics_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 180)
+
 # `stiction tune` on paper.yaml (issue 18): the tuned lanes read back by compare.
 add_executable(tune_command_test tune_command_test.cc)
 target_link_libraries(tune_command_test PRIVATE stiction_config nlohmann_json::nlohmann_json GTest::gmock
