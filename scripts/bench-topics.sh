@@ -34,10 +34,10 @@ domain=$((120 + $$ % 100))
 cat "$out/topics.md"
 
 cat >"$out/topics.gp" <<GP
-set terminal pngcairo size 1200,420
+set terminal pngcairo size 1260,480
 set output '$out/topics.png'
 set multiplot layout 1,3 title "${lanes} lanes in lockstep, joint + controller process, ${cycles} cycles per run, $(nproc) cores (points: runs)"
-set key top left
+set key below
 set grid
 set xlabel 'repetition'
 set xtics 1
@@ -50,7 +50,7 @@ set ylabel 'CPU of both processes per cycle [us]'
 plot '$out/topics.dat' using (\$2==0?\$1:1/0):4 pt 7 title 'per-lane', \
      '' using (\$2==1?\$1:1/0):4 pt 5 title 'keyed', \
      '' using (\$2==2?\$1:1/0):4 pt 9 title 'per-lane, no data-sharing'
-set ylabel 'cycle round trip [us] (filled: median, open: p99)'
+set ylabel 'round trip [us] (filled: median, open: p99)'
 plot '$out/topics.dat' using (\$2==0?\$1:1/0):5 pt 7 lc 1 title 'per-lane', \
      '' using (\$2==0?\$1:1/0):6 pt 6 lc 1 notitle, \
      '' using (\$2==1?\$1:1/0):5 pt 5 lc 2 title 'keyed', \

@@ -36,26 +36,16 @@ class BenchTopics : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::vector<std::string> Args(std::vector<std::string> extra) const {
     // Bounded everywhere: each run (--timeout), and the whole command below.
-    std::vector<std::string> args = {"bench",
-                                     "topics",
-                                     "--out",
-                                     (dir_ / "out").string(),
-                                     "--lanes",
-                                     "4",
-                                     "--cycles",
-                                     "60",
-                                     "--warmup",
-                                     "10",
-                                     "--repetitions",
-                                     "1",
-                                     "--rt-priority",
-                                     "0",
-                                     "--timeout",
-                                     "40",
-                                     "--domain",
-                                     std::to_string(dds::PidBasedDomainId(17)),
-                                     "--topic-suffix",
-                                     dds::PidTopicSuffix()};
+    std::vector<std::string> args = {"bench",          "topics",
+                                     "--out",          (dir_ / "out").string(),
+                                     "--lanes",        "4",
+                                     "--cycles",       "60",
+                                     "--warmup",       "10",
+                                     "--repetitions",  "1",
+                                     "--rt-priority",  "0",
+                                     "--timeout",      "40",
+                                     "--domain",       std::to_string(dds::PidBasedDomainId(17)),
+                                     "--topic-suffix", dds::PidTopicSuffix()};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   }

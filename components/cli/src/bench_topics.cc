@@ -17,6 +17,8 @@
 // control, per-lane, ...) and the summary is the median over the
 // repetitions and the ratio keyed / per-lane. The peers are `stiction bench topics-peer` (hidden).
 
+#include "stiction/cli/bench_topics.h"
+
 #include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -39,7 +41,6 @@
 #include <vector>
 
 #include "stiction/bench_wire/keyed_lanesPubSubTypes.h"
-#include "stiction/cli/bench_topics.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
@@ -439,8 +440,7 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
       answered.fetch_add(1, std::memory_order_relaxed);
       progress.OnAnswered(lane, s.sequence());
     };
-    readers.push_back(
-        std::make_unique<dds::Reader<StatePubSub>>(participant, topics.state[r], ro));
+    readers.push_back(std::make_unique<dds::Reader<StatePubSub>>(participant, topics.state[r], ro));
   }
   const std::int64_t matched_ns = WaitForMatch(
       [&] {
@@ -456,7 +456,8 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
                              std::to_string(o.timeout_s) + " s");
   }
   // The last answers reach the joint before this participant goes.
-  for (auto& w : writers) w->entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  for (auto& w : writers)
+    w->entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   readers.clear();  // no callback runs past this point
   return {{"role", "controller"},
           {"layout", o.layout},
@@ -596,8 +597,7 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
   nlohmann::json runs = nlohmann::json::array();
   for (int rep = 1; rep <= o.repetitions; ++rep) {
     for (const Layout layout : kLayouts) {
-      const std::string dir =
-          o.out_dir + "/runs/" + std::to_string(rep) + "-" + LayoutName(layout);
+      const std::string dir = o.out_dir + "/runs/" + std::to_string(rep) + "-" + LayoutName(layout);
       std::filesystem::create_directories(dir, ec);
       if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
       runs.push_back(RunPair(o, layout, rep, dir, priority));
@@ -654,8 +654,8 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
   std::ostringstream md;
   md << "# Per-lane topics against one keyed topic per kind\n\n"
      << o.lanes << " lanes in lockstep, joint and controller processes (one participant each), "
-     << o.cycles << " measured cycles after " << o.warmup << ", profile `" << o.profile
-     << "` (" << o.qos_file << "), SCHED_FIFO " << priority << "; medians of " << o.repetitions
+     << o.cycles << " measured cycles after " << o.warmup << ", profile `" << o.profile << "` ("
+     << o.qos_file << "), SCHED_FIFO " << priority << "; medians of " << o.repetitions
      << " interleaved repetitions.\n\n"
      << "| | per-lane (" << 2 * o.lanes
      << " topics) | keyed (2 topics) | keyed / per-lane | per-lane, data-sharing off | "
@@ -673,21 +673,20 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
   md << "\n| repetition | layout | discovery [ms] | CPU joint [s] | CPU controller [s] | "
         "round trip median [µs] | p99 [µs] | resends |\n|---:|---|---:|---:|---:|---:|---:|---:|\n";
   std::ostringstream dat;
-  dat << "# repetition layout(0 per-lane, 1 keyed, 2 per-lane-no-data-sharing) discovery_ms cpu_per_cycle_us "
+  dat << "# repetition layout(0 per-lane, 1 keyed, 2 per-lane-no-data-sharing) discovery_ms "
+         "cpu_per_cycle_us "
          "round_trip_median_us round_trip_p99_us\n";
   for (const nlohmann::json& r : runs) {
-    std::snprintf(line, sizeof(line), "| %d | %s | %.1f | %.3f | %.3f | %.0f | %.0f | %llu |\n",
-                  r.at("repetition").get<int>(), r.at("layout").get<std::string>().c_str(),
-                  r.at("discovery_ms").get<double>(), r.at("cpu_joint_s").get<double>(),
-                  r.at("cpu_controller_s").get<double>(),
-                  r.at("round_trip_median_us").get<double>(),
-                  r.at("round_trip_p99_us").get<double>(),
-                  r.at("resends").get<unsigned long long>());
+    std::snprintf(
+        line, sizeof(line), "| %d | %s | %.1f | %.3f | %.3f | %.0f | %.0f | %llu |\n",
+        r.at("repetition").get<int>(), r.at("layout").get<std::string>().c_str(),
+        r.at("discovery_ms").get<double>(), r.at("cpu_joint_s").get<double>(),
+        r.at("cpu_controller_s").get<double>(), r.at("round_trip_median_us").get<double>(),
+        r.at("round_trip_p99_us").get<double>(), r.at("resends").get<unsigned long long>());
     md << line;
     std::snprintf(line, sizeof(line), "%d %d %.3f %.3f %.1f %.1f\n", r.at("repetition").get<int>(),
                   static_cast<int>(LayoutOf(r.at("layout").get<std::string>())),
-                  r.at("discovery_ms").get<double>(),
-                  r.at("cpu_per_cycle_us").get<double>(),
+                  r.at("discovery_ms").get<double>(), r.at("cpu_per_cycle_us").get<double>(),
                   r.at("round_trip_median_us").get<double>(),
                   r.at("round_trip_p99_us").get<double>());
     dat << line;
@@ -731,7 +730,9 @@ void AddBenchTopicsCommands(CLI::App* bench, SubcommandList& list) {
       "Example:\n"
       "  stiction bench topics --out out/bench-topics --lanes 16 --repetitions 5");
   topics->add_option("--out", o->out_dir, "output directory")->capture_default_str();
-  topics->add_option("--lanes", o->lanes, "lanes")->check(CLI::Range(1, 256))->capture_default_str();
+  topics->add_option("--lanes", o->lanes, "lanes")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   topics->add_option("--cycles", o->cycles, "measured lockstep cycles per run")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
