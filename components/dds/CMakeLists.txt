@@ -3,6 +3,7 @@
 add_library(stiction_dds
   src/endpoint_status.cc
   src/lane_topics.cc
+  src/loop_timing.cc
   src/participant.cc
   src/qos_profiles.cc
   src/shutdown_signal.cc

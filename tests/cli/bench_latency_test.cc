@@ -81,6 +81,44 @@ TEST_F(BenchLatency, WithoutDdsperfItSaysSoAndStillWritesItsOwnFigures) {
   EXPECT_NE(j.at("reference_problem").get<std::string>().find("not found"), std::string::npos);
 }
 
+// The breakdown of the round trip (the nodes' --timing stamps joined by
+// sequence number): every segment is there, none is negative, and together
+// they are the round trip.
+TEST_F(BenchLatency, BreaksTheRoundTripIntoSegmentsThatSumToIt) {
+  const auto run = RunProgram(STICTION_BINARY, dir_, Args({"--rounds", "1"}), 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = Latency();
+  const std::vector<std::string> names = {
+      "plant_step",       "state_fill",       "state_delivery", "controller_entry",
+      "compensator_step", "command_delivery", "joint_gate"};
+  ASSERT_EQ(j.at("segments").size(), names.size()) << j.at("segments").dump();
+  double sum_of_means = 0.0;
+  double sum_of_medians = 0.0;
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const nlohmann::json& s = j.at("segments").at(name);
+    EXPECT_GE(s.at("min_us").get<double>(), 0.0) << "stamps of one monotonic clock";
+    EXPECT_LE(s.at("median_us").get<double>(), s.at("p99_us").get<double>());
+    sum_of_means += s.at("mean_us").get<double>();
+    sum_of_medians += s.at("median_us").get<double>();
+    EXPECT_TRUE(j.at("rounds")[0].at("segments").contains(name));
+  }
+  const nlohmann::json& rt = j.at("segments_round_trip");
+  // 2 s of 1 ms cycles, cycle 0 left out.
+  EXPECT_GE(j.at("cycles").get<double>(), 2000.0);
+  // The parts partition each cycle's round trip: the means add up exactly.
+  EXPECT_NEAR(sum_of_means, rt.at("mean_us").get<double>(), 1e-6 * rt.at("mean_us").get<double>());
+  // Medians do not add, but the sum of the parts' medians is near the whole's,
+  // and the joined round trip is the one the joint measures itself.
+  EXPECT_GT(sum_of_medians, 0.5 * rt.at("median_us").get<double>());
+  EXPECT_LT(sum_of_medians, 1.5 * rt.at("median_us").get<double>());
+  EXPECT_NEAR(rt.at("median_us").get<double>(), j.at("median_us").get<double>(),
+              0.1 * j.at("median_us").get<double>());
+  EXPECT_GT(j.at("write_calls").at("state_write_call").at("median_us").get<double>(), 0.0);
+  EXPECT_NE(run.out.find("round trip in parts ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  state delivery "), std::string::npos) << run.out;
+}
+
 }  // namespace
 }  // namespace stiction::cli
 

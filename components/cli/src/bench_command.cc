@@ -22,7 +22,9 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/core/csv_table.h"
 #include "stiction/core/metrics.h"
+#include "stiction/dds/loop_timing.h"
 #include "stiction/dds/wakeup_probe.h"
 
 namespace stiction::cli {
@@ -46,13 +48,155 @@ struct LatencyOptions {
   int rounds{0};                   // 0: 3 with a reference, else 1
 };
 
-// One measurement of the stiction loop (the joint's --stats).
+// The parts of one lockstep round trip, in the order they happen. The round
+// trip of cycle k runs from the joint's acceptance of the command answering
+// state k-1 to its acceptance of the one answering state k; these segments
+// partition it (their sum is the round trip of the cycle, exactly).
+struct SegmentSpec {
+  const char* name;
+  const char* label;  // printed
+  const char* what;   // latency.json
+};
+constexpr SegmentSpec kSegments[] = {
+    {"plant_step", "plant step", "joint: command accepted -> every plant stepped"},
+    {"state_fill", "state fill", "joint: plants stepped -> state write starts"},
+    {"state_delivery", "state delivery",
+     "joint's state write starts -> controller's listener has the sample (write call, "
+     "transport, wake-up of the delivery thread, take)"},
+    {"controller_entry", "controller entry", "controller: listener -> compensator starts"},
+    {"compensator_step", "compensator step", "controller: the lane controller's update"},
+    {"command_delivery", "command delivery",
+     "controller's command write starts -> joint's listener has the sample"},
+    {"joint_gate", "joint gate", "joint: listener -> command screened and accepted"},
+};
+constexpr std::size_t kSegmentCount = sizeof(kSegments) / sizeof(kSegments[0]);
+
+// The write calls, which overlap the deliveries (the peer may take the sample
+// before write() returns): not part of the partition.
+constexpr SegmentSpec kWriteCalls[] = {
+    {"state_write_call", "state write()", "joint: DataWriter::write of the state"},
+    {"command_write_call", "command write()", "controller: DataWriter::write of the command"},
+};
+constexpr std::size_t kWriteCallCount = sizeof(kWriteCalls) / sizeof(kWriteCalls[0]);
+
+// Per-cycle durations [us] of one or more rounds: segments[s][c], and the
+// cycle's round trip (their sum).
+struct Breakdown {
+  std::vector<std::vector<double>> segments = std::vector<std::vector<double>>(kSegmentCount);
+  std::vector<std::vector<double>> write_calls = std::vector<std::vector<double>>(kWriteCallCount);
+  std::vector<double> round_trips;
+
+  void Append(const Breakdown& other) {
+    for (std::size_t i = 0; i < kSegmentCount; ++i) {
+      segments[i].insert(segments[i].end(), other.segments[i].begin(), other.segments[i].end());
+    }
+    for (std::size_t i = 0; i < kWriteCallCount; ++i) {
+      write_calls[i].insert(write_calls[i].end(), other.write_calls[i].begin(),
+                            other.write_calls[i].end());
+    }
+    round_trips.insert(round_trips.end(), other.round_trips.begin(), other.round_trips.end());
+  }
+};
+
+struct Quantiles {
+  double median_us{0.0};
+  double p99_us{0.0};
+  double mean_us{0.0};
+  double min_us{0.0};
+  double max_us{0.0};
+};
+
+Quantiles QuantilesOf(std::vector<double> v) {
+  Quantiles q;
+  if (v.empty()) return q;
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double f) {
+    return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))];
+  };
+  q.median_us = at(0.5);
+  q.p99_us = at(0.99);
+  q.min_us = v.front();
+  q.max_us = v.back();
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  q.mean_us = sum / static_cast<double>(v.size());
+  return q;
+}
+
+nlohmann::json QuantilesJson(const Quantiles& q, const char* what) {
+  return {{"median_us", q.median_us}, {"p99_us", q.p99_us}, {"mean_us", q.mean_us},
+          {"min_us", q.min_us},       {"max_us", q.max_us}, {"what", what}};
+}
+
+// Joins the joint's and the controller's --timing files of `lane` in `dir`
+// by sequence number (both stamp CLOCK_MONOTONIC of this host).
+Breakdown ReadBreakdown(const std::string& dir, const std::string& lane) {
+  const core::CsvTable joint = core::ReadCsvTable(dds::JointTimingCsv(dir, lane));
+  const core::CsvTable control = core::ReadCsvTable(dds::ControlTimingCsv(dir, lane));
+  const std::size_t j_seq = joint.Column("sequence");
+  const std::size_t j_write = joint.Column("state_write_ns");
+  const std::size_t j_written = joint.Column("state_written_ns");
+  const std::size_t j_received = joint.Column("command_received_ns");
+  const std::size_t j_taken = joint.Column("command_taken_ns");
+  const std::size_t j_stepped = joint.Column("stepped_ns");
+  const std::size_t c_seq = control.Column("sequence");
+  const std::size_t c_received = control.Column("state_received_ns");
+  const std::size_t c_start = control.Column("compute_start_ns");
+  const std::size_t c_stop = control.Column("compute_stop_ns");
+  const std::size_t c_written = control.Column("command_written_ns");
+  // Sequences are 0..N-1, each once: index the controller's rows by them.
+  std::vector<const std::vector<double>*> by_sequence;
+  for (const std::vector<double>& row : control.rows) {
+    const auto k = static_cast<std::size_t>(row[c_seq]);
+    if (k >= by_sequence.size()) by_sequence.resize(k + 1, nullptr);
+    by_sequence[k] = &row;
+  }
+  Breakdown b;
+  const auto us = [](double from_ns, double to_ns) { return (to_ns - from_ns) * 1e-3; };
+  for (std::size_t r = 1; r < joint.rows.size(); ++r) {
+    const std::vector<double>& prev = joint.rows[r - 1];
+    const std::vector<double>& j = joint.rows[r];
+    const auto k = static_cast<std::size_t>(j[j_seq]);
+    if (static_cast<std::size_t>(prev[j_seq]) + 1 != k || k >= by_sequence.size() ||
+        by_sequence[k] == nullptr) {
+      continue;
+    }
+    const std::vector<double>& c = *by_sequence[k];
+    const double parts[kSegmentCount] = {
+        us(prev[j_taken], prev[j_stepped]), us(prev[j_stepped], j[j_write]),
+        us(j[j_write], c[c_received]),      us(c[c_received], c[c_start]),
+        us(c[c_start], c[c_stop]),          us(c[c_stop], j[j_received]),
+        us(j[j_received], j[j_taken])};
+    for (std::size_t i = 0; i < kSegmentCount; ++i) b.segments[i].push_back(parts[i]);
+    b.write_calls[0].push_back(us(j[j_write], j[j_written]));
+    b.write_calls[1].push_back(us(c[c_stop], c[c_written]));
+    b.round_trips.push_back(us(prev[j_taken], j[j_taken]));
+  }
+  if (b.round_trips.empty()) {
+    throw std::runtime_error("no cycle of " + dir + "'s timing files joins (joint " +
+                             std::to_string(joint.rows.size()) + " rows, controller " +
+                             std::to_string(control.rows.size()) + ")");
+  }
+  return b;
+}
+
+nlohmann::json BreakdownJson(const Breakdown& b) {
+  nlohmann::json segments = nlohmann::json::object();
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    segments[kSegments[i].name] = QuantilesJson(QuantilesOf(b.segments[i]), kSegments[i].what);
+  }
+  return segments;
+}
+
+// One measurement of the stiction loop (the joint's --stats), and its
+// breakdown (the nodes' --timing).
 struct LoopRound {
   double median_us{0.0};
   double p99_us{0.0};
   double max_us{0.0};
   double rate_hz{0.0};
   unsigned long long cycles{0};
+  Breakdown breakdown;
 };
 
 // One measurement of Cyclone's ddsperf ping/pong. ddsperf prints percentiles
@@ -113,13 +257,14 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
   ProcessGroup group;
   group.Start(
       "joint",
-      InNetworkNamespace(o.joint_netns,
-                         with({"joint", "--mode", "lockstep", "--stats", stats}, o.profile)),
+      InNetworkNamespace(
+          o.joint_netns,
+          with({"joint", "--mode", "lockstep", "--stats", stats, "--timing", dir}, o.profile)),
       dir + "/joint.log");
   group.Start("control",
-              InNetworkNamespace(
-                  o.control_netns,
-                  with({"control", "--mode", "lockstep", "--idle-exit", "10"}, control_profile)),
+              InNetworkNamespace(o.control_netns, with({"control", "--mode", "lockstep",
+                                                        "--idle-exit", "10", "--timing", dir},
+                                                       control_profile)),
               dir + "/control.log");
   WaitForGroup(group, o.timeout_s, "bench latency");
   std::ifstream in(stats);
@@ -130,6 +275,7 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
   r.max_us = j.at("round_trip_max_us").get<double>();
   r.rate_hz = j.at("rate_hz").get<double>();
   r.cycles = j.at("cycles").get<unsigned long long>();
+  r.breakdown = ReadBreakdown(dir, "pd");
   return r;
 }
 
@@ -238,7 +384,8 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
     loop.push_back(RunLoopRound(o, dir, priority));
     nlohmann::json round = {{"median_us", loop.back().median_us},
                             {"p99_us", loop.back().p99_us},
-                            {"rate_hz", loop.back().rate_hz}};
+                            {"rate_hz", loop.back().rate_hz},
+                            {"segments", BreakdownJson(loop.back().breakdown)}};
     if (!ddsperf.empty()) {
       reference.push_back(RunReferenceRound(o, ddsperf, dir, priority));
       round["reference_median_us"] = reference.back().median_us;
@@ -262,12 +409,31 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
     cycles += x.cycles;
   }
   const double rate_hz = median_of(loop, [](const LoopRound& x) { return x.rate_hz; });
+  Breakdown all;
+  for (const LoopRound& x : loop) all.Append(x.breakdown);
+  nlohmann::json write_calls = nlohmann::json::object();
+  for (std::size_t i = 0; i < kWriteCallCount; ++i) {
+    write_calls[kWriteCalls[i].name] =
+        QuantilesJson(QuantilesOf(all.write_calls[i]), kWriteCalls[i].what);
+  }
+  const Quantiles joined = QuantilesOf(all.round_trips);
   nlohmann::json result = {{"median_us", median_us},
                            {"p99_us", p99_us},
                            {"max_us", max_us},
                            {"rate_hz", rate_hz},
                            {"cycles", cycles},
                            {"rounds", per_round},
+                           {"segments", BreakdownJson(all)},
+                           {"segments_round_trip",
+                            QuantilesJson(joined,
+                                          "the round trip of the cycles the segments cover (their "
+                                          "sum), from the same stamps")},
+                           {"segments_what",
+                            "one lockstep round trip in parts, from the nodes' --timing stamps "
+                            "(steady clock) joined by sequence number, over every cycle of "
+                            "every round (cycle 0 left out); the parts partition the round "
+                            "trip: their means sum to segments_round_trip.mean_us"},
+                           {"write_calls", write_calls},
                            {"profile", o.profile},
                            {"control_profile", control_profile},
                            {"joint_netns", o.joint_netns},
@@ -313,6 +479,20 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
       "lockstep round trip: median %.1f us, p99 %.1f us, max %.1f us; %.0f cycles/s "
       "(%llu cycles) -> %s/latency.json\n",
       median_us, p99_us, max_us, rate_hz, cycles, o.out_dir.c_str());
+  std::printf("round trip in parts (%zu cycles), median / p99 us:\n", all.round_trips.size());
+  double sum_of_medians = 0.0;
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    const Quantiles q = QuantilesOf(all.segments[i]);
+    sum_of_medians += q.median_us;
+    std::printf("  %-17s %8.1f / %8.1f\n", kSegments[i].label, q.median_us, q.p99_us);
+  }
+  std::printf("  %-17s %8.1f (round trip of these cycles: median %.1f, p99 %.1f)\n",
+              "sum of medians", sum_of_medians, joined.median_us, joined.p99_us);
+  for (std::size_t i = 0; i < kWriteCallCount; ++i) {
+    const Quantiles q = QuantilesOf(all.write_calls[i]);
+    std::printf("  (%s %.1f / %.1f, overlaps the delivery)\n", kWriteCalls[i].label, q.median_us,
+                q.p99_us);
+  }
   if (!reference.empty()) {
     std::printf(
         "ddsperf ping/pong (64 B, reliable): median %.1f us, p99 %.1f us; ratio %.2f (p99 "

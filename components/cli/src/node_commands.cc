@@ -324,6 +324,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     double drain_timeout_s{2.0};
     double startup_timeout_s{30.0};
     std::string record_dir;
+    std::string timing_dir;
     std::string stats_file;
     int rt_priority{0};
     joint::RosMirrorOptions ros;
@@ -401,6 +402,9 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every published state to DIR/<lane>.joint_state.csv at the end");
+  cmd->add_option("--timing", st->timing_dir,
+                  "lockstep: stamp every cycle (state write, command receipt, plant step) and "
+                  "write DIR/<lane>.joint_timing.csv at the end");
   cmd->add_option("--stats", st->stats_file, "write the run summary as JSON to FILE");
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
@@ -440,6 +444,8 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
          joint::JointNodeOptions o;
          o.record_dir = st->record_dir;
          RequireWritableDirectory(o.record_dir, "--record");
+         o.timing_dir = st->timing_dir;
+         RequireWritableDirectory(o.timing_dir, "--timing");
          o.scenario = LoadNodeScenario(st->node, true, log);
          OverrideDuration(o.scenario, st->duration_s);
          o.lanes = NodeLanes(o.scenario, st->node, false);
@@ -599,6 +605,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     int command_readers{1};
     int diagnostics_readers{0};
     std::string record_dir;
+    std::string timing_dir;
     int rt_priority{0};
     StallCliOptions stall;
     std::string interface { "stiction" };
@@ -685,6 +692,9 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--record", st->record_dir,
                   "write every command and diagnostics sample to DIR/<lane>.{torque_command,"
                   "diagnostics}.csv at the end");
+  cmd->add_option("--timing", st->timing_dir,
+                  "stamp every answered state (receipt, compensator, command write) and write "
+                  "DIR/<lane>.control_timing.csv at the end");
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
@@ -695,6 +705,8 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.inject_stall = st->stall.ToInjection();
          o.record_dir = st->record_dir;
          RequireWritableDirectory(o.record_dir, "--record");
+         o.timing_dir = st->timing_dir;
+         RequireWritableDirectory(o.timing_dir, "--timing");
          o.scenario = LoadNodeScenario(st->node, st->compensator_file.empty(), log);
          OverrideDuration(o.scenario, st->duration_s);
          if (!st->node.lanes.empty()) {

@@ -12,6 +12,7 @@
 #include "stiction/controller/lane_controller.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/clock.h"
+#include "stiction/dds/loop_timing.h"
 #include "stiction/dds/participant.h"
 #include "stiction/dds/reader.h"
 #include "stiction/dds/wire_csv.h"
@@ -100,6 +101,11 @@ class AnsweringLane {
       recorded_commands_.reserve(options.scenario.Cycles());
       recorded_diagnostics_.reserve(options.scenario.Cycles());
     }
+    if (!options.timing_dir.empty()) {
+      timing_ = dds::LoopTimingLog(
+          {"state_received_ns", "compute_start_ns", "compute_stop_ns", "command_written_ns"},
+          options.scenario.Cycles());
+    }
   }
 
   // The reader goes first: its callback uses everything else here.
@@ -183,6 +189,7 @@ class AnsweringLane {
       dds::WriteDiagnosticsCsv(dds::DiagnosticsCsv(options_.record_dir, name_),
                                recorded_diagnostics_, ts);
     }
+    if (timing_.enabled()) timing_.Write(dds::ControlTimingCsv(options_.timing_dir, name_));
     return s;
   }
 
@@ -196,14 +203,15 @@ class AnsweringLane {
 
  private:
   void OnState(const JointState& s, std::uint64_t source_id) {
+    const std::int64_t received_ns = timing_.enabled() ? dds::SteadyClockNs() : 0;
     std::lock_guard<std::mutex> lock(answering_);
     if (stopped_.load() || completed_.load()) return;
-    Handle(s, source_id);
+    Handle(s, source_id, received_ns);
     last_state_ns_.store(dds::SteadyClockNs());
     seen_state_.store(true);
   }
 
-  void Handle(const JointState& s, std::uint64_t source_id) {
+  void Handle(const JointState& s, std::uint64_t source_id, std::int64_t received_ns) {
     if (s.lane_id() != lane_id_) {
       ++ignored_other_lane_;
       return;
@@ -239,6 +247,7 @@ class AnsweringLane {
     command_.torque_nm(answer.torque_nm);
     command_.source_stamp_ns(stop);
     command_writer_.Write(command_);
+    if (timing_.enabled()) timing_.Add(k, {received_ns, start, stop, dds::SteadyClockNs()});
 
     diagnostics_.answers_sequence(k);
     diagnostics_.lane_id(lane_id_);
@@ -272,6 +281,7 @@ class AnsweringLane {
   CompensatorDiagnostics diagnostics_;
   std::vector<TorqueCommand> recorded_commands_;
   std::vector<CompensatorDiagnostics> recorded_diagnostics_;
+  dds::LoopTimingLog timing_;  // --timing (else empty)
   std::uint64_t ignored_other_lane_{0};
   std::atomic<bool> stopped_{false};
   std::atomic<bool> completed_{false};

@@ -19,6 +19,7 @@
 
 #include "stiction/core/errors.h"
 #include "stiction/dds/clock.h"
+#include "stiction/dds/loop_timing.h"
 #include "stiction/dds/participant.h"
 #include "stiction/dds/reader.h"
 #include "stiction/dds/waiter.h"
@@ -106,6 +107,7 @@ class JointProcess {
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
       lanes_[i].FillState(states_[i], dds::SteadyClockNs());
       if (!state_writers_.empty()) state_writers_[i]->Write(states_[i]);
+      if (!state_written_ns_.empty()) state_written_ns_[i] = dds::SteadyClockNs();
       if (!records_.empty() && records_[i].size() < records_[i].capacity()) {
         records_[i].push_back(states_[i]);
       }
@@ -183,6 +185,8 @@ class JointProcess {
   std::vector<std::unique_ptr<dds::Reader<TorqueCommandPubSubType>>> command_readers_;
   JointRunSummary summary_;
   std::int64_t published_ns_{0};  // steady time of the last PublishAll()
+  // --timing: when each lane's last state write returned (else empty).
+  std::vector<std::int64_t> state_written_ns_;
   // --interface ros2: the box the effort listener fills, what the loop took
   // last, the counters, and the reader (last: it goes first, before anything
   // its listener touches).
@@ -210,10 +214,23 @@ class LockstepDriver {
         lane_round_trips_us_(process.lanes_.size()) {
     round_trips_us_.reserve(process.cycles());
     for (auto& r : lane_round_trips_us_) r.reserve(process.cycles());
+    if (!process.options_.timing_dir.empty()) {
+      const std::size_t n = process.lanes_.size();
+      p_.state_written_ns_.assign(n, 0);
+      received_ns_.assign(n, 0);
+      taken_ns_.assign(n, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        timing_.emplace_back(
+            std::vector<std::string>{"state_write_ns", "state_written_ns", "command_received_ns",
+                                     "command_taken_ns", "stepped_ns"},
+            process.cycles() + 1);
+      }
+    }
   }
 
   // Called on a delivery thread for every command of lane i.
   void OnCommand(std::size_t i, const TorqueCommand& cmd) {
+    const std::int64_t received_ns = timing_.empty() ? 0 : dds::SteadyClockNs();
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_ || !started_) return;
     CommandVerdict verdict = CommandVerdict::kAccept;
@@ -223,9 +240,22 @@ class LockstepDriver {
     const auto now = std::chrono::steady_clock::now();
     lane_round_trips_us_[i].push_back(MicrosSince(now));
     answered_[i] = 1;
+    if (!timing_.empty()) {
+      received_ns_[i] = received_ns;
+      taken_ns_[i] =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch()).count();
+    }
     if (++answered_count_ < answered_.size()) return;
     round_trips_us_.push_back(MicrosSince(now));
     p_.StepAll();
+    if (!timing_.empty()) {
+      const std::int64_t stepped_ns = dds::SteadyClockNs();
+      for (std::size_t j = 0; j < timing_.size(); ++j) {
+        const JointState& s = p_.states_[j];
+        timing_[j].Add(s.sequence(), {s.source_stamp_ns(), p_.state_written_ns_[j], received_ns_[j],
+                                      taken_ns_[j], stepped_ns});
+      }
+    }
     PublishCurrent(now);
     if (p_.finished()) {  // that was the final state N
       done_ = true;
@@ -281,6 +311,13 @@ class LockstepDriver {
     }
   }
 
+  // --timing: writes DIR/<lane>.joint_timing.csv of every lane (after Run()).
+  void WriteTiming(const std::string& dir) const {
+    for (std::size_t i = 0; i < timing_.size(); ++i) {
+      timing_[i].Write(dds::JointTimingCsv(dir, p_.lanes_[i].lane()));
+    }
+  }
+
  private:
   float MicrosSince(std::chrono::steady_clock::time_point now) const {
     return static_cast<float>(std::chrono::duration<double, std::micro>(now - sent_).count());
@@ -302,6 +339,10 @@ class LockstepDriver {
   }
 
   JointProcess& p_;
+  // --timing: one log per lane, and the current cycle's stamps of each lane.
+  std::vector<dds::LoopTimingLog> timing_;
+  std::vector<std::int64_t> received_ns_;
+  std::vector<std::int64_t> taken_ns_;
   std::mutex mutex_;
   std::condition_variable finished_;
   bool started_{false};
@@ -617,6 +658,9 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   if (options.lanes.empty()) throw core::ConfigError("a joint process needs at least one lane");
   const bool ros2 = options.interface == JointInterface::kRos2;
   if (ros2) ValidateRos2(options);
+  if (!options.timing_dir.empty() && options.mode != TimingMode::kLockstep) {
+    throw core::ConfigError("--timing stamps lockstep cycles only (--mode lockstep)");
+  }
   dds::Participant participant(  // outlives every endpoint of `p`
       {options.domain_id, options.qos.participant_profile, "", options.drop_data_percent}, log);
   JointProcess p(options, log);
@@ -768,6 +812,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
     log->warn("{}: fault injection dropped {} of {} outgoing DATA messages", name,
               loss.dropped_messages, loss.data_messages);
   }
+  if (lockstep && !options.timing_dir.empty()) lockstep->WriteTiming(options.timing_dir);
   for (std::size_t i = 0; i < p.lanes_.size(); ++i) {
     if (!p.records_.empty()) {
       dds::WriteJointStateCsv(dds::JointStateCsv(options.record_dir, options.lanes[i]),

@@ -45,6 +45,11 @@ struct ControllerNodeOptions {
   /// write DIR/<lane>.torque_command.csv and .diagnostics.csv of every lane
   /// at the end.
   std::string record_dir;
+  /// Non-empty: stamp every answered state of every lane (listener receipt,
+  /// compensator start and end, command write returned; dds::SteadyClockNs(),
+  /// preallocated, no I/O in the loop) and write
+  /// DIR/<lane>.control_timing.csv at the end (`bench latency`'s breakdown).
+  std::string timing_dir;
   RecoveryParams recovery;           // re-entry after the joint's safe state
   dds::StallInjection inject_stall;  // the answering thread stalls once
 };

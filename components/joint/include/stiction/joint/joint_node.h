@@ -72,6 +72,12 @@ struct JointNodeOptions {
   /// the loop) and write DIR/<lane>.joint_state.csv of every lane when the
   /// run ends.
   std::string record_dir;
+  /// Lockstep, non-empty: stamp every cycle of every lane (state write and
+  /// its return, the answering command's receipt and acceptance, the plant
+  /// step; dds::SteadyClockNs(), preallocated, no I/O in the loop) and write
+  /// DIR/<lane>.joint_timing.csv when the run ends (`bench latency`'s
+  /// breakdown). Refused in real time.
+  std::string timing_dir;
   /// The ROS 2 mirror (rate 0: off). Its stamp clock follows the mode:
   /// simulated time in lockstep, the system clock in real time.
   RosMirrorOptions ros;
