@@ -98,16 +98,19 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <!-- Deadline 5 ms = 5 servo periods at 1 ms: offering it lets a
-             reader detect (on_requested_deadline_missed) that its peer
-             stopped publishing, the trigger of the joint's safe state in
-             real-time mode. Readers must request >= 5 ms to match. -->
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No deadline (infinite, the default), on purpose. A finite one
+             makes every write restart the writer's deadline timer and every
+             reception the reader's, and each restart wakes the participant's
+             event thread: 2 of the 8 context switches of a lockstep cycle
+             (perf stat: 8.0 -> 6.2 per cycle). Interleaved A/B with ddsperf
+             (bench latency, 3 rounds of 5 s): median round trip 0.90x,
+             ratio to ddsperf 2.16 -> 1.57. Nothing in the nodes acts on a
+             missed deadline (it was only logged): the joint's safe state
+             comes from its own command timeout (--command-timeout-ms) and
+             the liveliness lease below, the controller's "joint lost" from
+             the lease and its silence timeout. A reader requesting a
+             deadline no longer matches these writers (other profiles keep
+             theirs; mix them only with readers that request none). -->
         <!-- AUTOMATIC liveliness with a 50 ms lease: a crashed or hung
              process is noticed by its readers within 50 ms (instead of the
              20 s participant lease), independently of how often it writes.
@@ -179,15 +182,8 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <!-- Requested deadline 5 ms: equal to what the writer offers
-             (requested >= offered is required to match); a miss means the
-             peer went silent for 5 servo periods. -->
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No requested deadline (see the writer: a timer restart, and an
+             event-thread wake-up, per received sample). -->
         <!-- Requested AUTOMATIC liveliness, lease 50 ms: equal to what the
              writer offers (requested lease >= offered is required), so
              on_liveliness_changed reports a lost peer within 50 ms. -->
