@@ -46,6 +46,8 @@ struct LatencyOptions {
   std::string reference{"none"};   // none | ddsperf
   std::string ddsperf{"ddsperf"};  // the program (PATH is searched)
   int rounds{0};                   // 0: 3 with a reference, else 1
+  int joint_cpu{-1};               // the joint's CPU (and ddsperf ping's); -1: any
+  int control_cpu{-1};             // the controller's CPU (and ddsperf pong's); -1: any
 };
 
 // The parts of one lockstep round trip, in the order they happen. The round
@@ -246,25 +248,28 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
     common.push_back(std::to_string(priority));
   }
   const std::string control_profile = o.control_profile.empty() ? o.profile : o.control_profile;
-  const auto with = [&](std::vector<std::string> head, const std::string& profile) {
+  const auto with = [&](std::vector<std::string> head, const std::string& profile, int cpu) {
     std::vector<std::string> all = {self, "--log-level", "warn"};
     all.insert(all.end(), head.begin(), head.end());
     all.insert(all.end(), common.begin(), common.end());
     all.push_back("--profile");
     all.push_back(profile);
+    if (cpu >= 0) {
+      all.push_back("--cpu");
+      all.push_back(std::to_string(cpu));
+    }
     return all;
   };
   ProcessGroup group;
-  group.Start(
-      "joint",
-      InNetworkNamespace(
-          o.joint_netns,
-          with({"joint", "--mode", "lockstep", "--stats", stats, "--timing", dir}, o.profile)),
-      dir + "/joint.log");
+  group.Start("joint",
+              InNetworkNamespace(o.joint_netns, with({"joint", "--mode", "lockstep", "--stats",
+                                                      stats, "--timing", dir},
+                                                     o.profile, o.joint_cpu)),
+              dir + "/joint.log");
   group.Start("control",
               InNetworkNamespace(o.control_netns, with({"control", "--mode", "lockstep",
                                                         "--idle-exit", "10", "--timing", dir},
-                                                       control_profile)),
+                                                       control_profile, o.control_cpu)),
               dir + "/control.log");
   WaitForGroup(group, o.timeout_s, "bench latency");
   std::ifstream in(stats);
@@ -287,6 +292,16 @@ std::vector<std::string> WithPriority(int priority, const std::string& chrt,
                                       std::vector<std::string> argv) {
   if (priority <= 0 || chrt.empty()) return argv;
   std::vector<std::string> all = {chrt, "-f", std::to_string(priority)};
+  all.insert(all.end(), argv.begin(), argv.end());
+  return all;
+}
+
+// ddsperf on the CPU of the node it stands for (taskset), when one is given.
+std::vector<std::string> OnCpu(int cpu, std::vector<std::string> argv) {
+  if (cpu < 0) return argv;
+  const std::string taskset = FindProgram("taskset");
+  if (taskset.empty()) throw std::runtime_error("--joint-cpu/--control-cpu: taskset not found");
+  std::vector<std::string> all = {taskset, "-c", std::to_string(cpu)};
   all.insert(all.end(), argv.begin(), argv.end());
   return all;
 }
@@ -336,15 +351,16 @@ ReferenceRound RunReferenceRound(const LatencyOptions& o, const std::string& dds
   // pong bounds itself too, in case this process is killed.
   group.Start(
       "ddsperf pong",
-      WithPriority(priority, chrt,
-                   {ddsperf, "-i", domain, "-D",
-                    std::to_string(static_cast<int>(o.duration_s) + 30), "pong", "waitset"}),
+      OnCpu(o.control_cpu,
+            WithPriority(priority, chrt,
+                         {ddsperf, "-i", domain, "-D",
+                          std::to_string(static_cast<int>(o.duration_s) + 30), "pong", "waitset"})),
       dir + "/ddsperf_pong.log");
   ProcessGroup ping;
   ping.Start("ddsperf ping",
-             WithPriority(priority, chrt,
-                          {ddsperf, "-i", domain, "-D", seconds, "-Qminmatch:1", "-Qinitwait:10",
-                           "ping", "size", "64", "waitset"}),
+             OnCpu(o.joint_cpu, WithPriority(priority, chrt,
+                                             {ddsperf, "-i", domain, "-D", seconds, "-Qminmatch:1",
+                                              "-Qinitwait:10", "ping", "size", "64", "waitset"})),
              dir + "/ddsperf_ping.log");
   WaitForGroup(ping, o.timeout_s, "ddsperf ping");
   group.StopAll();
@@ -439,6 +455,8 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                            {"joint_netns", o.joint_netns},
                            {"control_netns", o.control_netns},
                            {"sched_fifo_priority", priority},
+                           {"joint_cpu", o.joint_cpu},
+                           {"control_cpu", o.control_cpu},
                            {"qos_file", o.qos_file},
                            {"reference", o.reference},
                            {"what",
@@ -595,6 +613,14 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   latency->add_option("--rounds", o->rounds, "rounds (default: 3 with --reference, else 1)")
       ->check(CLI::Range(1, 100));
+  latency
+      ->add_option("--joint-cpu", o->joint_cpu,
+                   "run the joint (and ddsperf ping) on this CPU (the joint's --cpu; taskset)")
+      ->check(CLI::Range(0, 1023));
+  latency
+      ->add_option("--control-cpu", o->control_cpu,
+                   "run the controller (and ddsperf pong) on this CPU")
+      ->check(CLI::Range(0, 1023));
   latency->add_option("--timeout", o->timeout_s, "bound on each run [s]")
       ->check(PositiveNumber())
       ->capture_default_str();

@@ -87,6 +87,21 @@ void ApplyRealtimePriority(int priority, spdlog::logger& log) {
   log.info("running with SCHED_FIFO priority {}", priority);
 }
 
+// --cpu: every thread of the node on CPU `cpu`, set before any DDS entity
+// exists, so the Fast DDS threads created afterwards inherit it. -1: wherever
+// the kernel puts them.
+void ApplyCpu(int cpu, spdlog::logger& log) {
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0) {
+    throw core::ConfigError("--cpu " + std::to_string(cpu) + ": cannot run on that CPU (" +
+                            std::strerror(errno) + ")");
+  }
+  log.info("running on CPU {}", cpu);
+}
+
 // A bad QoS file or profile name is bad configuration: exit 2, like YAML.
 dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool reader) {
   try {
@@ -327,6 +342,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     std::string timing_dir;
     std::string stats_file;
     int rt_priority{0};
+    int cpu{-1};
     joint::RosMirrorOptions ros;
     std::string ros_qos_file;
     std::string ros_profile{"ros2_mirror"};
@@ -406,6 +422,9 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                   "lockstep: stamp every cycle (state write, command receipt, plant step) and "
                   "write DIR/<lane>.joint_timing.csv at the end");
   cmd->add_option("--stats", st->stats_file, "write the run summary as JSON to FILE");
+  cmd->add_option("--cpu", st->cpu,
+                  "run every thread of the node on this CPU (set before any DDS entity exists)")
+      ->check(CLI::Range(0, 1023));
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
@@ -469,6 +488,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
            o.ros_robot.reader_profile = RequireRosReaderProfile(st->ros_qos_file, st->ros_profile);
          }
          o.inject_stall = st->stall.ToInjection();
+         ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
          const joint::JointRunSummary s =
@@ -607,6 +627,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     std::string record_dir;
     std::string timing_dir;
     int rt_priority{0};
+    int cpu{-1};
     StallCliOptions stall;
     std::string interface { "stiction" };
     controller::RosControlOptions ros;
@@ -695,6 +716,9 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--timing", st->timing_dir,
                   "stamp every answered state (receipt, compensator, command write) and write "
                   "DIR/<lane>.control_timing.csv at the end");
+  cmd->add_option("--cpu", st->cpu,
+                  "run every thread of the node on this CPU (set before any DDS entity exists)")
+      ->check(CLI::Range(0, 1023));
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
@@ -755,6 +779,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.diagnostics_readers = st->diagnostics_readers;
          o.startup_timeout_s = st->startup_timeout_s;
          o.qos = LoadQosOrConfigError(st->node, true, true);
+         ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
          const controller::ControllerRunSummary s = controller::RunControllerNode(
