@@ -22,10 +22,10 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
-#include "stiction/core/csv_table.h"
 #include "stiction/core/metrics.h"
 #include "stiction/dds/loop_timing.h"
 #include "stiction/dds/wakeup_probe.h"
+#include "stiction/io/csv_table.h"
 
 namespace stiction::cli {
 
@@ -133,8 +133,8 @@ nlohmann::json QuantilesJson(const Quantiles& q, const char* what) {
 // Joins the joint's and the controller's --timing files of `lane` in `dir`
 // by sequence number (both stamp CLOCK_MONOTONIC of this host).
 Breakdown ReadBreakdown(const std::string& dir, const std::string& lane) {
-  const core::CsvTable joint = core::ReadCsvTable(dds::JointTimingCsv(dir, lane));
-  const core::CsvTable control = core::ReadCsvTable(dds::ControlTimingCsv(dir, lane));
+  const io::CsvTable joint = io::ReadCsvTable(dds::JointTimingCsv(dir, lane));
+  const io::CsvTable control = io::ReadCsvTable(dds::ControlTimingCsv(dir, lane));
   const std::size_t j_seq = joint.Column("sequence");
   const std::size_t j_write = joint.Column("state_write_ns");
   const std::size_t j_written = joint.Column("state_written_ns");

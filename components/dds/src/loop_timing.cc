@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "stiction/core/atomic_file.h"
+#include "stiction/io/atomic_file.h"
 
 namespace stiction::dds {
 
@@ -22,7 +22,7 @@ void LoopTimingLog::Add(std::uint64_t sequence,
 }
 
 void LoopTimingLog::Write(const std::string& path) const {
-  core::AtomicFileWriter csv(path);
+  io::AtomicFileWriter csv(path);
   std::string line = "sequence";
   for (const std::string& c : columns_) line += "," + c;
   line += "\n";
