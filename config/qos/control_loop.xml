@@ -109,8 +109,10 @@
              comes from its own command timeout (--command-timeout-ms) and
              the liveliness lease below, the controller's "joint lost" from
              the lease and its silence timeout. A reader requesting a
-             deadline no longer matches these writers (other profiles keep
-             theirs; mix them only with readers that request none). -->
+             deadline does not match these writers. The same holds for every
+             loop profile (control_loop_best_effort, udp_only,
+             discovery_client, secure, identification): none has a deadline,
+             so any two of them still match. -->
         <!-- AUTOMATIC liveliness with a 50 ms lease: a crashed or hung
              process is noticed by its readers within 50 ms (instead of the
              20 s participant lease), independently of how often it writes.

@@ -12,7 +12,7 @@
     - data-sharing OFF: with data-sharing a deep writer history stalls Fast
       DDS 2.9.1 when the shared pool wraps (see control_loop.xml); samples
       go through SHM/UDP and are copied into the recorder's own history.
-  Readers, deadline, liveliness and transports are as in control_loop.xml, so
+  Readers, deadline (none), liveliness and transports are as in control_loop.xml, so
   the joint's and the controller's fault handling is unchanged. Select with
   the QoS file config/qos/identification.xml, profile identification (excite does).
 -->
@@ -98,16 +98,9 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <!-- Deadline 5 ms = 5 servo periods at 1 ms: offering it lets a
-             reader detect (on_requested_deadline_missed) that its peer
-             stopped publishing, the trigger of the joint's safe state in
-             real-time mode. Readers must request >= 5 ms to match. -->
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No deadline (infinite), as control_loop.xml: a finite one woke the
+             event thread on every write and reception, and nothing acts on a miss
+             (the safe state comes from the command timeout and the lease). -->
         <!-- AUTOMATIC liveliness with a 50 ms lease: a crashed or hung
              process is noticed by its readers within 50 ms (instead of the
              20 s participant lease), independently of how often it writes.
@@ -175,15 +168,7 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <!-- Requested deadline 5 ms: equal to what the writer offers
-             (requested >= offered is required to match); a miss means the
-             peer went silent for 5 servo periods. -->
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No requested deadline, as control_loop.xml. -->
         <!-- Requested AUTOMATIC liveliness, lease 50 ms: equal to what the
              writer offers (requested lease >= offered is required), so
              on_liveliness_changed reports a lost peer within 50 ms. -->

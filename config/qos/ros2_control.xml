@@ -12,9 +12,8 @@
     (RELIABLE writer, KEEP_LAST; Fast DDS's default writer is also
     TRANSIENT_LOCAL), no deadline, no liveliness lease (AUTOMATIC, infinite).
     A node publishing with rclcpp's default QoS (depth 10) offers RELIABLE,
-    VOLATILE, KEEP_LAST 10. Either way: no deadline, no lease, so the control
-    loop's reader (5 ms deadline, 50 ms lease in control_loop.xml) would
-    never match it.
+    VOLATILE, KEEP_LAST 10. Either way: no lease, so the control loop's
+    reader (50 ms liveliness lease in control_loop.xml) would never match it.
   - <controller>/commands: forward_command_controller (the base of
     effort_controllers/JointGroupEffortController) subscribes with
     rclcpp::SystemDefaultsQoS().keep_last(depth), i.e. the DDS default

@@ -82,7 +82,9 @@
           <max_blocking_time><sec>0</sec><nanosec>1000000</nanosec></max_blocking_time>
         </reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
+        <!-- No deadline (infinite), as control_loop.xml: a finite one woke the
+             event thread on every write and reception, and nothing acts on a miss
+             (the safe state comes from the command timeout and the lease). -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>50000000</nanosec></lease_duration>
@@ -104,7 +106,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
+        <!-- No requested deadline, as control_loop.xml. -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>50000000</nanosec></lease_duration>
@@ -150,7 +152,9 @@
           <max_blocking_time><sec>0</sec><nanosec>1000000</nanosec></max_blocking_time>
         </reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
+        <!-- No deadline (infinite), as control_loop.xml: a finite one woke the
+             event thread on every write and reception, and nothing acts on a miss
+             (the safe state comes from the command timeout and the lease). -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>50000000</nanosec></lease_duration>
@@ -172,7 +176,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>5000000</nanosec></period></deadline>
+        <!-- No requested deadline, as control_loop.xml. -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>0</sec><nanosec>50000000</nanosec></lease_duration>

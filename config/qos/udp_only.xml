@@ -63,12 +63,9 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No deadline (infinite), as control_loop.xml: a finite one woke the
+             event thread on every write and reception, and nothing acts on a miss
+             (the safe state comes from the command timeout and the lease). -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration>
@@ -117,12 +114,7 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No requested deadline, as control_loop.xml. -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration>

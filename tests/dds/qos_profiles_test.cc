@@ -1,5 +1,7 @@
 #include "stiction/dds/qos_profiles.h"
 
+#include <fastrtps/attributes/PublisherAttributes.h>
+#include <fastrtps/attributes/SubscriberAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "stiction/dds/error.h"
 
@@ -95,6 +98,50 @@ TEST(LoadQosProfiles, ControlLoopLimitsIntraprocessToUserData) {
   EXPECT_EQ(
       eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings().intraprocess_delivery,
       eprosima::fastrtps::INTRAPROCESS_USER_DATA_ONLY);
+}
+
+// The rule for every control-loop profile (not the ros2_* ones, which follow
+// ROS 2's QoS): no deadline, offered or requested, so that no write and no
+// reception restarts a deadline timer (and wakes the event thread), and so
+// that any two loop profiles still match; a 50 ms automatic liveliness lease,
+// which with the joint's command timeout is what detects a lost peer.
+TEST(LoopProfiles, NoDeadlineAndA50MsLivelinessLease) {
+  namespace xml = eprosima::fastrtps::xmlparser;
+  const eprosima::fastrtps::Duration_t lease(0, 50'000'000);
+  const struct {
+    const char* file;
+    std::vector<const char*> writers;
+    std::vector<const char*> readers;
+  } files[] = {
+      {"control_loop.xml", {"control_loop_writer"}, {"control_loop_reader"}},
+      {"control_loop_best_effort.xml",
+       {"control_loop_best_effort_writer"},
+       {"control_loop_best_effort_reader"}},
+      {"udp_only.xml", {"udp_only_writer"}, {"udp_only_reader"}},
+      {"discovery_client.xml", {"discovery_client_writer"}, {"discovery_client_reader"}},
+      {"secure.xml",
+       {"secure_joint_writer", "secure_controller_writer"},
+       {"secure_joint_reader", "secure_controller_reader"}},
+      {"identification.xml", {"identification_writer"}, {"identification_reader"}},
+  };
+  for (const auto& f : files) {
+    ASSERT_NO_THROW(LoadQosProfiles(kQosDir + "/" + f.file)) << f.file;
+    for (const char* name : f.writers) {
+      eprosima::fastrtps::PublisherAttributes a;
+      ASSERT_EQ(xml::XMLProfileManager::fillPublisherAttributes(name, a), xml::XMLP_ret::XML_OK)
+          << name;
+      EXPECT_EQ(a.qos.m_deadline.period, eprosima::fastrtps::c_TimeInfinite) << name;
+      EXPECT_EQ(a.qos.m_liveliness.kind, eprosima::fastdds::dds::AUTOMATIC_LIVELINESS_QOS) << name;
+      EXPECT_EQ(a.qos.m_liveliness.lease_duration, lease) << name;
+    }
+    for (const char* name : f.readers) {
+      eprosima::fastrtps::SubscriberAttributes a;
+      ASSERT_EQ(xml::XMLProfileManager::fillSubscriberAttributes(name, a), xml::XMLP_ret::XML_OK)
+          << name;
+      EXPECT_EQ(a.qos.m_deadline.period, eprosima::fastrtps::c_TimeInfinite) << name;
+      EXPECT_EQ(a.qos.m_liveliness.lease_duration, lease) << name;
+    }
+  }
 }
 
 TEST(RequireQosProfile, UnknownProfileIsNamedWithFile) {

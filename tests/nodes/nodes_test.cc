@@ -101,7 +101,10 @@ TEST_F(Nodes, RealtimeLoopReportsLateAndMissingCounts) {
   EXPECT_NE(Log("joint").find("late"), std::string::npos);
 }
 
-TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {
+// The loop profiles offer no deadline QoS (config/qos/control_loop.xml): the
+// safe state comes from the joint's own command timeout (and the liveliness
+// lease), not from a missed deadline.
+TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinCommandTimeout) {
   STICTION_REQUIRE_REALTIME_HOST();
   dds::LoadQosProfiles(kConfig + "/qos/control_loop.xml");
   // pd_robust: the paper gains sit at the discrete stability edge and a late
@@ -141,8 +144,8 @@ TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {
     return (x.fault_flags() & wire::kFaultSafeState) != 0;
   })) << Log("joint");
   // In real time a cycle is a servo period: from the last applied command to
-  // the first safe state, at most the deadline plus one servo period (plus the
-  // cycle the last command was applied in).
+  // the first safe state, at most the command timeout plus one servo period
+  // (plus the cycle the last command was applied in).
   const std::uint64_t safe_at = s.sequence();
   const std::uint64_t applied = s.applied_commands();
   EXPECT_NE(s.fault_flags() & wire::kFaultControllerLost, 0u);
@@ -159,7 +162,10 @@ TEST_F(Nodes, KilledControllerPutsJointInSafeStateWithinDeadline) {
   EXPECT_EQ(s.applied_torque_nm(), 0.0);
   const std::string text = Log("joint");
   EXPECT_NE(text.find("SAFE STATE"), std::string::npos) << text;
-  // "no valid command for X ms": X ≤ deadline + one period (+1 ms granularity).
+  EXPECT_EQ(text.find("deadline missed"), std::string::npos)
+      << "no deadline QoS on the loop profiles, so none can be missed\n"
+      << text;
+  // "no valid command for X ms": X ≤ timeout + one period (+1 ms granularity).
   const std::size_t at = text.find("no valid command for ");
   ASSERT_NE(at, std::string::npos);
   const double silent_ms = std::stod(text.substr(at + 21));

@@ -21,12 +21,7 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <deadline>
-          <period>
-            <sec>0</sec>
-            <nanosec>5000000</nanosec>
-          </period>
-        </deadline>
+        <!-- No deadline, as control_loop_writer. -->
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration>
