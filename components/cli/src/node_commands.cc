@@ -87,6 +87,21 @@ void ApplyRealtimePriority(int priority, spdlog::logger& log) {
   log.info("running with SCHED_FIFO priority {}", priority);
 }
 
+// --cpu: every thread of the node on CPU `cpu`, set before any DDS entity
+// exists, so the Fast DDS threads created afterwards inherit it. -1: wherever
+// the kernel puts them.
+void ApplyCpu(int cpu, spdlog::logger& log) {
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0) {
+    throw core::ConfigError("--cpu " + std::to_string(cpu) + ": cannot run on that CPU (" +
+                            std::strerror(errno) + ")");
+  }
+  log.info("running on CPU {}", cpu);
+}
+
 // A bad QoS file or profile name is bad configuration: exit 2, like YAML.
 dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool reader) {
   try {
@@ -324,8 +339,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     double drain_timeout_s{2.0};
     double startup_timeout_s{30.0};
     std::string record_dir;
+    std::string timing_dir;
     std::string stats_file;
     int rt_priority{0};
+    int cpu{-1};
     joint::RosMirrorOptions ros;
     std::string ros_qos_file;
     std::string ros_profile{"ros2_mirror"};
@@ -401,7 +418,13 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
       ->capture_default_str();
   cmd->add_option("--record", st->record_dir,
                   "write every published state to DIR/<lane>.joint_state.csv at the end");
+  cmd->add_option("--timing", st->timing_dir,
+                  "lockstep: stamp every cycle (state write, command receipt, plant step) and "
+                  "write DIR/<lane>.joint_timing.csv at the end");
   cmd->add_option("--stats", st->stats_file, "write the run summary as JSON to FILE");
+  cmd->add_option("--cpu", st->cpu,
+                  "run every thread of the node on this CPU (set before any DDS entity exists)")
+      ->check(CLI::Range(0, 1023));
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
@@ -440,6 +463,8 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
          joint::JointNodeOptions o;
          o.record_dir = st->record_dir;
          RequireWritableDirectory(o.record_dir, "--record");
+         o.timing_dir = st->timing_dir;
+         RequireWritableDirectory(o.timing_dir, "--timing");
          o.scenario = LoadNodeScenario(st->node, true, log);
          OverrideDuration(o.scenario, st->duration_s);
          o.lanes = NodeLanes(o.scenario, st->node, false);
@@ -463,6 +488,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
            o.ros_robot.reader_profile = RequireRosReaderProfile(st->ros_qos_file, st->ros_profile);
          }
          o.inject_stall = st->stall.ToInjection();
+         ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
          const joint::JointRunSummary s =
@@ -599,7 +625,9 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     int command_readers{1};
     int diagnostics_readers{0};
     std::string record_dir;
+    std::string timing_dir;
     int rt_priority{0};
+    int cpu{-1};
     StallCliOptions stall;
     std::string interface { "stiction" };
     controller::RosControlOptions ros;
@@ -685,6 +713,12 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--record", st->record_dir,
                   "write every command and diagnostics sample to DIR/<lane>.{torque_command,"
                   "diagnostics}.csv at the end");
+  cmd->add_option("--timing", st->timing_dir,
+                  "stamp every answered state (receipt, compensator, command write) and write "
+                  "DIR/<lane>.control_timing.csv at the end");
+  cmd->add_option("--cpu", st->cpu,
+                  "run every thread of the node on this CPU (set before any DDS entity exists)")
+      ->check(CLI::Range(0, 1023));
   cmd->add_option("--rt-priority", st->rt_priority,
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
@@ -695,6 +729,8 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.inject_stall = st->stall.ToInjection();
          o.record_dir = st->record_dir;
          RequireWritableDirectory(o.record_dir, "--record");
+         o.timing_dir = st->timing_dir;
+         RequireWritableDirectory(o.timing_dir, "--timing");
          o.scenario = LoadNodeScenario(st->node, st->compensator_file.empty(), log);
          OverrideDuration(o.scenario, st->duration_s);
          if (!st->node.lanes.empty()) {
@@ -743,6 +779,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.diagnostics_readers = st->diagnostics_readers;
          o.startup_timeout_s = st->startup_timeout_s;
          o.qos = LoadQosOrConfigError(st->node, true, true);
+         ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
          const controller::ControllerRunSummary s = controller::RunControllerNode(
