@@ -14,6 +14,9 @@ idlc_generate(TARGET stiction_cyclone_ros2_types
               FILES ${STICTION_ROS2_IDL_DIR}/builtin_interfaces/msg/Time.idl
                     ${STICTION_ROS2_IDL_DIR}/std_msgs/msg/Header.idl
                     ${STICTION_ROS2_IDL_DIR}/sensor_msgs/msg/JointState.idl
+                    ${STICTION_ROS2_IDL_DIR}/std_msgs/msg/MultiArrayDimension.idl
+                    ${STICTION_ROS2_IDL_DIR}/std_msgs/msg/MultiArrayLayout.idl
+                    ${STICTION_ROS2_IDL_DIR}/std_msgs/msg/Float64MultiArray.idl
               BASE_DIR ${STICTION_ROS2_IDL_DIR}
               INCLUDES ${STICTION_ROS2_IDL_DIR}
               DEFAULT_EXTENSIBILITY final)
@@ -21,6 +24,12 @@ add_executable(cyclone_joint_states_reader cyclone_joint_states_reader.c)
 target_link_libraries(cyclone_joint_states_reader PRIVATE stiction_cyclone_ros2_types
                                                           CycloneDDS::ddsc)
 set_target_properties(cyclone_joint_states_reader PROPERTIES C_STANDARD 11)
+
+# A ROS 2 robot stiction did not write: Cyclone DDS C only, two joints with
+# its own LuGre plant at 500 Hz, JointState out, Float64MultiArray efforts in.
+add_executable(cyclone_ros2_robot cyclone_ros2_robot.c)
+target_link_libraries(cyclone_ros2_robot PRIVATE stiction_cyclone_ros2_types CycloneDDS::ddsc m)
+set_target_properties(cyclone_ros2_robot PROPERTIES C_STANDARD 11)
 
 add_executable(cyclone_interop_test cyclone_interop_test.cc)
 target_link_libraries(cyclone_interop_test PRIVATE stiction_process_group stiction_io stiction_joint GTest::gtest_main
