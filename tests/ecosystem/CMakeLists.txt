@@ -53,3 +53,18 @@ target_compile_definitions(ros2_control_test PRIVATE
 add_dependencies(ros2_control_test stiction)
 gtest_discover_tests(ros2_control_test DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS integration TIMEOUT 120 RESOURCE_LOCK stiction_realtime_pair)
+
+# `stiction control --interface ros2` against cyclone_ros2_robot (a robot in
+# plain Cyclone DDS C with its own plant), pd and srwnn lanes, against the
+# in-process run on the equivalent stiction joint (data/).
+add_executable(ros2_emulator_test ros2_emulator_test.cc)
+target_link_libraries(ros2_emulator_test PRIVATE stiction_cli stiction_dds stiction_io
+                                                 GTest::gtest_main stiction_warnings)
+target_compile_definitions(ros2_emulator_test PRIVATE
+  STICTION_BINARY="$<TARGET_FILE:stiction>"
+  STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  CYCLONE_ROS2_ROBOT="$<TARGET_FILE:cyclone_ros2_robot>"
+  ECOSYSTEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(ros2_emulator_test stiction cyclone_ros2_robot)
+gtest_discover_tests(ros2_emulator_test DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS integration TIMEOUT 180 RESOURCE_LOCK stiction_realtime_pair)

@@ -23,7 +23,9 @@
  *      broadcaster lists joints in its own order; a client must map by name).
  *   2. wait up to --answer-wait-ms (default 1.5) for an effort command
  *      received after that state (std_msgs/msg/Float64MultiArray on
- *      rt/<controller>/commands, data[i] for the i-th of --joints), then
+ *      rt/<controller>/commands, data[i] for the i-th of --joints) — only
+ *      while a controller answers: a command writer is matched and the last
+ *      valid command is not older than the timeout — then
  *   3. apply the newest valid command over the period (zero-order hold).
  * A command whose data has not exactly one value per joint, or a non-finite
  * value, is rejected (counted, never applied). The newest valid command is
@@ -529,8 +531,14 @@ int main(int argc, char** argv) {
         status = 1;
         break;
       }
-      /* The answer window: a valid command received after this state. */
+      /* The answer window: a valid command received after this state. Only
+       * while a controller is there to answer: a command writer is matched
+       * and it has not yet gone quiet past the timeout. */
       const int64_t written_ns = MonotonicNs();
+      dds_subscription_matched_status_t sm;
+      dds_get_subscription_matched_status(reader, &sm);
+      const int waiting = sm.current_count > 0 &&
+                          (!cmd.have || written_ns - cmd.received_ns <= timeout_ns);
       int got = 0;
       for (;;) {
         const int r = TakeCommands(reader, &cmd);
@@ -540,7 +548,7 @@ int main(int argc, char** argv) {
           break;
         }
         const int64_t now = MonotonicNs();
-        if (now - written_ns >= answer_wait_ns || g_stop) break;
+        if (!waiting || now - written_ns >= answer_wait_ns || g_stop) break;
         dds_waitset_wait(waitset, NULL, 0, written_ns + answer_wait_ns - now);
       }
       if (got) {
