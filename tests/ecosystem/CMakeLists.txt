@@ -58,7 +58,7 @@ gtest_discover_tests(ros2_control_test DISCOVERY_TIMEOUT 30
 # plain Cyclone DDS C with its own plant), pd and srwnn lanes, against the
 # in-process run on the equivalent stiction joint (data/).
 add_executable(ros2_emulator_test ros2_emulator_test.cc)
-target_link_libraries(ros2_emulator_test PRIVATE stiction_cli stiction_dds stiction_io
+target_link_libraries(ros2_emulator_test PRIVATE stiction_cli stiction_dds stiction_io stiction_ros2_idl
                                                  GTest::gtest_main stiction_warnings)
 target_compile_definitions(ros2_emulator_test PRIVATE
   STICTION_BINARY="$<TARGET_FILE:stiction>"

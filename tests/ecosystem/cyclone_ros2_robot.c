@@ -143,8 +143,7 @@ static void Axpy(const PlantState* s, double h, const PlantState* d, PlantState*
 }
 
 /* One period of `period_s` with τ held, in `substeps` RK4 steps. */
-static void StepPlant(const Plant* p, PlantState* s, double tau_nm, double period_s,
-                      int substeps) {
+static void StepPlant(const Plant* p, PlantState* s, double tau_nm, double period_s, int substeps) {
   double u = tau_nm;
   if (u > p->torque_limit_nm) u = p->torque_limit_nm;
   if (u < -p->torque_limit_nm) u = -p->torque_limit_nm;
@@ -159,15 +158,19 @@ static void StepPlant(const Plant* p, PlantState* s, double tau_nm, double perio
     Axpy(s, h, &k3, &tmp);
     Derivative(p, &tmp, u, &k4);
     s->position_rad +=
-        h / 6.0 * (k1.position_rad + 2.0 * k2.position_rad + 2.0 * k3.position_rad + k4.position_rad);
-    s->velocity_rad_s += h / 6.0 * (k1.velocity_rad_s + 2.0 * k2.velocity_rad_s +
-                                    2.0 * k3.velocity_rad_s + k4.velocity_rad_s);
+        h / 6.0 *
+        (k1.position_rad + 2.0 * k2.position_rad + 2.0 * k3.position_rad + k4.position_rad);
+    s->velocity_rad_s +=
+        h / 6.0 *
+        (k1.velocity_rad_s + 2.0 * k2.velocity_rad_s + 2.0 * k3.velocity_rad_s + k4.velocity_rad_s);
     s->bristle_rad +=
         h / 6.0 * (k1.bristle_rad + 2.0 * k2.bristle_rad + 2.0 * k3.bristle_rad + k4.bristle_rad);
   }
 }
 
-static double Clamp(double x, double limit) { return x > limit ? limit : (x < -limit ? -limit : x); }
+static double Clamp(double x, double limit) {
+  return x > limit ? limit : (x < -limit ? -limit : x);
+}
 
 /* ---- options ------------------------------------------------------------ */
 
@@ -350,15 +353,18 @@ static int TakeCommands(dds_entity_t reader, Commands* c) {
       ++c->received;
       if (m->data._length != NJ) {
         if (c->wrong_length++ == 0)
-          fprintf(stderr, "cyclone_ros2_robot: command with %u value(s) for %d joints rejected "
-                          "(further ones counted)\n", m->data._length, NJ);
+          fprintf(stderr,
+                  "cyclone_ros2_robot: command with %u value(s) for %d joints rejected "
+                  "(further ones counted)\n",
+                  m->data._length, NJ);
         continue;
       }
       int finite = 1;
       for (int j = 0; j < NJ; ++j) finite = finite && isfinite(m->data._buffer[j]);
       if (!finite) {
         if (c->not_finite++ == 0)
-          fprintf(stderr, "cyclone_ros2_robot: non-finite command rejected (further ones counted)\n");
+          fprintf(stderr,
+                  "cyclone_ros2_robot: non-finite command rejected (further ones counted)\n");
         continue;
       }
       for (int j = 0; j < NJ; ++j) c->effort_nm[j] = m->data._buffer[j];
@@ -520,8 +526,7 @@ int main(int argc, char** argv) {
       m.header.stamp.nanosec = (uint32_t)(stamp_ns % 1000000000LL);
       for (int i = 0; i < NJ; ++i) {
         const PlantState* s = &plant[order[i]];
-        position[i] =
-            q_rad > 0.0 ? floor(s->position_rad / q_rad + 0.5) * q_rad : s->position_rad;
+        position[i] = q_rad > 0.0 ? floor(s->position_rad / q_rad + 0.5) * q_rad : s->position_rad;
         velocity[i] = s->velocity_rad_s;
         effort[i] = applied[order[i]];
       }
@@ -537,8 +542,8 @@ int main(int argc, char** argv) {
       const int64_t written_ns = MonotonicNs();
       dds_subscription_matched_status_t sm;
       dds_get_subscription_matched_status(reader, &sm);
-      const int waiting = sm.current_count > 0 &&
-                          (!cmd.have || written_ns - cmd.received_ns <= timeout_ns);
+      const int waiting =
+          sm.current_count > 0 && (!cmd.have || written_ns - cmd.received_ns <= timeout_ns);
       int got = 0;
       for (;;) {
         const int r = TakeCommands(reader, &cmd);
@@ -593,17 +598,16 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    printf("cyclone_ros2_robot: %s; cycles %llu, commands received %llu, accepted %llu, "
-           "rejected %llu (wrong length %llu, non-finite %llu), answered in the window %llu, "
-           "unanswered %llu, timeouts %llu (cycles at zero effort %llu), late wake-ups %llu\n",
-           g_stop ? "stopped by a signal" : (status == 0 ? "duration simulated" : "failed"),
-           (unsigned long long)k, (unsigned long long)cmd.received,
-           (unsigned long long)cmd.accepted,
-           (unsigned long long)(cmd.wrong_length + cmd.not_finite),
-           (unsigned long long)cmd.wrong_length, (unsigned long long)cmd.not_finite,
-           (unsigned long long)answered, (unsigned long long)unanswered,
-           (unsigned long long)timeouts, (unsigned long long)zero_cycles,
-           (unsigned long long)late_wakeups);
+    printf(
+        "cyclone_ros2_robot: %s; cycles %llu, commands received %llu, accepted %llu, "
+        "rejected %llu (wrong length %llu, non-finite %llu), answered in the window %llu, "
+        "unanswered %llu, timeouts %llu (cycles at zero effort %llu), late wake-ups %llu\n",
+        g_stop ? "stopped by a signal" : (status == 0 ? "duration simulated" : "failed"),
+        (unsigned long long)k, (unsigned long long)cmd.received, (unsigned long long)cmd.accepted,
+        (unsigned long long)(cmd.wrong_length + cmd.not_finite),
+        (unsigned long long)cmd.wrong_length, (unsigned long long)cmd.not_finite,
+        (unsigned long long)answered, (unsigned long long)unanswered, (unsigned long long)timeouts,
+        (unsigned long long)zero_cycles, (unsigned long long)late_wakeups);
   }
 done:
   if (csv != NULL && fclose(csv) != 0 && status == 0) {

@@ -6,15 +6,21 @@
 // lanes on the stiction joint file with the robot's parameters
 // (data/cyclone_ros2_robot_joint.yaml) at the robot's 2 ms period.
 #include <gtest/gtest.h>
+#include <sensor_msgs/msg/JointStatePubSubTypes.h>
+#include <std_msgs/msg/Float64MultiArrayPubSubTypes.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <set>
 
 #include "../nodes/node_test_support.h"
 #include "stiction/config/config_files.h"
 #include "stiction/core/scenario.h"
 #include "stiction/core/trajectory.h"
+#include "stiction/dds/qos_profiles.h"
+#include "stiction/dds/writer.h"
 #include "stiction/io/csv_table.h"
 
 namespace stiction::nodetest {
@@ -40,8 +46,9 @@ class Ros2Emulator : public NodeTest {
     // The pd lane drives joint_a, the srwnn lane joint_b: one plant, but
     // errors 14× apart, so efforts sent to the wrong joint show.
     std::ofstream(dir_ / "scenario.yaml")
-        << "name: ros2-emulator\nservo_period_s: " << kRobotPeriodS << "\nduration_s: " << kDurationS
-        << "\nsteady_state_from_s: " << kSteadyFromS << "\nseed: 1\njoint: " << kData
+        << "name: ros2-emulator\nservo_period_s: " << kRobotPeriodS
+        << "\nduration_s: " << kDurationS << "\nsteady_state_from_s: " << kSteadyFromS
+        << "\nseed: 1\njoint: " << kData
         << "/cyclone_ros2_robot_joint.yaml\n"
            "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
            "lanes:\n  - name: pd\n    compensator: "
@@ -54,7 +61,8 @@ class Ros2Emulator : public NodeTest {
     std::ofstream(dir_ / "cyclone.xml")
         << "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
            "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-           "<ParticipantIndex>auto</ParticipantIndex><SPDPInterval>1s</SPDPInterval>"
+           "<ParticipantIndex>auto</ParticipantIndex>"
+           "<MaxAutoParticipantIndex>40</MaxAutoParticipantIndex><SPDPInterval>1s</SPDPInterval>"
            "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>\n";
     std::ifstream in(kConfig + "/qos/udp_only.xml");
     std::string xml((std::istreambuf_iterator<char>(in)), {});
@@ -94,16 +102,38 @@ class Ros2Emulator : public NodeTest {
         // answering its state, so the loop does not depend on how this
         // shared host schedules the three processes. (It waits only while
         // a controller answers: without one it runs at 500 Hz.)
-        "--answer-wait-ms", "500", "--command-timeout-ms", "1000"};
+        "--answer-wait-ms", "500", "--command-timeout-ms", "1000",
+        // This test's own topics, in case another test shares the domain.
+        "--joint-states-topic", StatesTopic(), "--command-topic", CommandTopic()};
     if (with_controller) robot.insert(robot.end(), {"--wait-controller", "30"});
     robot.insert(robot.end(), robot_args.begin(), robot_args.end());
     group_.Start(robot_, robot, (dir_ / (robot_ + ".log")).string());
     if (with_controller) {
-      Start(control_, {"control", "--interface", "ros2", "--config", scenario_path_, "--lanes",
-                        "pd,srwnn", "--ros-joint-names", "joint_a,joint_b", "--domain",
-                        std::to_string(domain_), "--qos", (dir_ / "udp_loopback.xml").string(),
-                        "--profile", "udp_loopback", "--startup-timeout", "30", "--idle-exit", "5",
-                        "--command-timeout-ms", "2000"});
+      Start(control_, {"control",
+                       "--interface",
+                       "ros2",
+                       "--config",
+                       scenario_path_,
+                       "--lanes",
+                       "pd,srwnn",
+                       "--ros-joint-names",
+                       "joint_a,joint_b",
+                       "--domain",
+                       std::to_string(domain_),
+                       "--qos",
+                       (dir_ / "udp_loopback.xml").string(),
+                       "--profile",
+                       "udp_loopback",
+                       "--startup-timeout",
+                       "30",
+                       "--idle-exit",
+                       "5",
+                       "--command-timeout-ms",
+                       "2000",
+                       "--ros-joint-states-topic",
+                       StatesTopic(),
+                       "--ros-command-topic",
+                       CommandTopic()});
     }
     const std::map<std::string, int> status = WaitAll(std::chrono::seconds(90));
     EXPECT_EQ(status.count(robot_) ? status.at(robot_) : -1, 0) << Log(robot_);
@@ -157,6 +187,9 @@ class Ros2Emulator : public NodeTest {
     return peak;
   }
 
+  std::string StatesTopic() const { return "rt/joint_states" + suffix_; }
+  std::string CommandTopic() const { return "rt/effort_controller/commands" + suffix_; }
+
   std::string scenario_path_;
   std::string robot_, control_;  // of the last Run
 };
@@ -180,8 +213,8 @@ TEST_F(Ros2Emulator, PdAndSrwnnTrackWithinTwentyPercentOfInProcessInEitherNameOr
       std::printf(
           "[ measured ] %s names: lane %s on %s: robot's peak error %.4e rad, in-process at 2 ms "
           "%.4e rad (%.3fx)\n",
-          reversed ? "reversed" : "robot-order", lane.c_str(), joint.c_str(), peak,
-          inproc.at(lane), peak / inproc.at(lane));
+          reversed ? "reversed" : "robot-order", lane.c_str(), joint.c_str(), peak, inproc.at(lane),
+          peak / inproc.at(lane));
       EXPECT_LT(std::abs(peak / inproc.at(lane) - 1.0), 0.2) << lane << " on " << joint;
     }
     // The pd lane's joint and the srwnn lane's are told apart (14× in process).
@@ -210,6 +243,96 @@ TEST_F(Ros2Emulator, WithoutAControllerTheJointsStayAtRestAndDoNotTrack) {
     EXPECT_GT(r.peak_error_rad, 5.0 * pd_inproc) << joint;
   }
   EXPECT_NE(Log(robot_).find("commands received 0,"), std::string::npos) << Log(robot_);
+}
+
+// The robot's own command handling, fed by a test publisher (Fast DDS): a
+// valid command is applied, one of the wrong length and one with a NaN are
+// rejected and counted (the held effort stays), and once the newest valid
+// command is older than the timeout the effort is zero.
+TEST_F(Ros2Emulator, RejectsBadCommandsHoldsTheLastValidOneThenZeroEffort) {
+  const std::string csv = (dir_ / "robot.csv").string();
+  group_.Start("robot",
+               {"/usr/bin/env",
+                "CYCLONEDDS_URI=file://" + (dir_ / "cyclone.xml").string(),
+                kRobot,
+                "--domain",
+                std::to_string(domain_),
+                "--joints",
+                "joint_a,joint_b",
+                "--duration",
+                "3",
+                "--csv",
+                csv,
+                "--command-timeout-ms",
+                "100",
+                "--wait-controller",
+                "30",
+                "--settle-ms",
+                "200",
+                "--joint-states-topic",
+                StatesTopic(),
+                "--command-topic",
+                CommandTopic()},
+               (dir_ / "robot.log").string());
+  dds::LoadQosProfiles((dir_ / "udp_loopback.xml").string());
+  dds::LoadQosProfiles(kConfig + "/qos/ros2_control.xml");
+  auto log =
+      std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  dds::Participant participant({domain_, "udp_loopback_participant", ""}, log);
+  dds::Writer<std_msgs::msg::dds_::Float64MultiArray_PubSubType> commands(
+      participant, CommandTopic(), {"ros2_control_writer", {}});
+  dds::ReaderOptions ro;
+  ro.profile = "ros2_control_reader";
+  dds::Reader<sensor_msgs::msg::dds_::JointState_PubSubType> states(participant, StatesTopic(), ro);
+  ASSERT_TRUE(commands.WaitForReaders(1, std::chrono::seconds(30))) << Log("robot");
+  ASSERT_TRUE(WaitForLog("robot", "# matched", std::chrono::seconds(30))) << Log("robot");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // past --settle-ms: running
+  std_msgs::msg::dds_::Float64MultiArray_ m;
+  m.data({0.5, -0.25});
+  commands.Write(m);
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  m.data({0.7});  // one value for two joints
+  commands.Write(m);
+  m.data({std::numeric_limits<double>::quiet_NaN(), 0.1});
+  commands.Write(m);
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  m.data({0.3, 0.2});
+  commands.Write(m);  // then silence: held for 100 ms, then zero effort
+  ASSERT_EQ(WaitFor("robot", std::chrono::seconds(30)), 0) << Log("robot");
+  const std::string out = Log("robot");
+  std::printf("[ measured ] %s", out.c_str());
+  EXPECT_NE(out.find("commands received 4, accepted 2, rejected 2 (wrong length 1, non-finite 1)"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("timeouts 1 "), std::string::npos) << out;
+  const io::CsvTable t = io::ReadCsvTable(csv);
+  const std::size_t a = t.Column("joint_a_effort_nm"), b = t.Column("joint_b_effort_nm");
+  std::map<std::pair<double, double>, int> rows_with;
+  for (const auto& row : t.rows) ++rows_with[{row[a], row[b]}];
+  std::set<std::pair<double, double>> seen;
+  for (const auto& [efforts, n] : rows_with) seen.insert(efforts);
+  // Only ever nothing, the first or the last valid command; never the
+  // rejected ones' values.
+  EXPECT_EQ(seen, (std::set<std::pair<double, double>>{{0.0, 0.0}, {0.5, -0.25}, {0.3, 0.2}}));
+  // The last one is held while it is at most 100 ms old (wall clock: how
+  // many cycles that is depends on how this host schedules the robot), then
+  // the effort is zero to the end.
+  const std::size_t age = t.Column("joint_a_command_age_s");
+  int held = 0, zero_after = 0;
+  for (const auto& row : t.rows) {
+    if (row[a] == 0.3 && row[b] == 0.2) {
+      ++held;
+      EXPECT_LE(row[age], 0.1);
+    } else if (held > 0) {
+      ++zero_after;
+      EXPECT_EQ(row[a], 0.0);
+      EXPECT_GT(row[age], 0.1);
+    }
+  }
+  std::printf("[ measured ] the last valid command was applied in %d cycles, then zero in %d\n",
+              held, zero_after);
+  EXPECT_GT(held, 1);
+  EXPECT_GT(zero_after, 100);
 }
 
 }  // namespace
