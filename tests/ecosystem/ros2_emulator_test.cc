@@ -29,6 +29,7 @@ namespace {
 const std::string kRobot = CYCLONE_ROS2_ROBOT;
 const std::string kData = ECOSYSTEM_TEST_DATA_DIR;
 
+// Those of data/ros2_emulator_scenario.yaml (checked in each test).
 constexpr double kDurationS = 12.0;      // two periods of θd
 constexpr double kSteadyFromS = 6.0;     // the second one
 constexpr double kRobotPeriodS = 0.002;  // 500 Hz
@@ -45,16 +46,7 @@ class Ros2Emulator : public NodeTest {
     NodeTest::SetUp();
     // The pd lane drives joint_a, the srwnn lane joint_b: one plant, but
     // errors 14× apart, so efforts sent to the wrong joint show.
-    std::ofstream(dir_ / "scenario.yaml")
-        << "name: ros2-emulator\nservo_period_s: " << kRobotPeriodS
-        << "\nduration_s: " << kDurationS << "\nsteady_state_from_s: " << kSteadyFromS
-        << "\nseed: 1\njoint: " << kData
-        << "/cyclone_ros2_robot_joint.yaml\n"
-           "trajectory: {type: sine, amplitude_rad: 0.05, period_s: 6.0}\n"
-           "lanes:\n  - name: pd\n    compensator: "
-        << kConfig << "/compensators/pd_robust.yaml\n  - name: srwnn\n    compensator: " << kData
-        << "/srwnn_500hz.yaml\n";
-    scenario_path_ = (dir_ / "scenario.yaml").string();
+    scenario_path_ = kData + "/ros2_emulator_scenario.yaml";
     // Both vendors on lo only, unicast discovery to 127.0.0.1 (as
     // CycloneInterop): Cyclone through CYCLONEDDS_URI, Fast DDS through
     // udp_only.xml restricted to 127.0.0.1.
@@ -180,6 +172,9 @@ class Ros2Emulator : public NodeTest {
 
   // The in-process peak errors of the lanes (stiction's plant, same period).
   std::map<std::string, double> InProcess(const core::ScenarioParams& scenario) {
+    EXPECT_EQ(scenario.duration_s, kDurationS);
+    EXPECT_EQ(scenario.SteadyStateFrom(), kSteadyFromS);
+    EXPECT_EQ(scenario.servo_period_s, kRobotPeriodS);
     std::map<std::string, double> peak;
     for (const core::LaneSpec& lane : scenario.lanes) {
       peak[lane.name] = core::RunLane(scenario, lane).metrics.peak_error_rad;
