@@ -451,8 +451,11 @@ int main(int argc, char** argv) {
     goto done;
   }
   dds_waitset_attach(waitset, reader, reader);
-  fprintf(stderr, "# cyclone_ros2_robot: domain %ld, states on %s (%s%s), efforts from %s\n",
-          o.domain, o.states_topic, o.reverse ? "reversed, " : "", o.joints[0], o.command_topic);
+  fprintf(stderr,
+          "# cyclone_ros2_robot: domain %ld, joints %s,%s (listed %s in the states), states on "
+          "%s, efforts from %s\n",
+          o.domain, o.joints[0], o.joints[1], o.reverse ? "reversed" : "in this order",
+          o.states_topic, o.command_topic);
 
   if (o.wait_controller_s > 0.0) {
     const int64_t until = MonotonicNs() + (int64_t)(o.wait_controller_s * 1e9);
