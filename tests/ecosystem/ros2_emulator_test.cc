@@ -79,8 +79,8 @@ class Ros2Emulator : public NodeTest {
 
   // Starts the robot (`robot_args` added), and with `with_controller` the
   // controller on lanes pd → joint_a, srwnn → joint_b; waits (bounded) for
-  // both and returns the robot's CSV.
-  // Processes and files are named robot<tag>, control<tag>.
+  // both and returns the robot's CSV. Processes and their files are named
+  // robot<tag> and control<tag>.
   io::CsvTable Run(const std::string& tag, const std::vector<std::string>& robot_args,
                    bool with_controller, double robot_duration_s) {
     robot_ = "robot" + tag;
@@ -101,31 +101,18 @@ class Ros2Emulator : public NodeTest {
     robot.insert(robot.end(), robot_args.begin(), robot_args.end());
     group_.Start(robot_, robot, (dir_ / (robot_ + ".log")).string());
     if (with_controller) {
-      Start(control_, {"control",
-                       "--interface",
-                       "ros2",
-                       "--config",
-                       scenario_path_,
-                       "--lanes",
-                       "pd,srwnn",
-                       "--ros-joint-names",
-                       "joint_a,joint_b",
-                       "--domain",
-                       std::to_string(domain_),
-                       "--qos",
-                       (dir_ / "udp_loopback.xml").string(),
-                       "--profile",
-                       "udp_loopback",
-                       "--startup-timeout",
-                       "30",
-                       "--idle-exit",
-                       "5",
-                       "--command-timeout-ms",
-                       "2000",
-                       "--ros-joint-states-topic",
-                       StatesTopic(),
-                       "--ros-command-topic",
-                       CommandTopic()});
+      std::vector<std::string> control = {"control",      "--interface", "ros2",    "--config",
+                                          scenario_path_, "--lanes",     "pd,srwnn"};
+      control.insert(control.end(),
+                     {"--ros-joint-names", "joint_a,joint_b", "--ros-joint-states-topic",
+                      StatesTopic(), "--ros-command-topic", CommandTopic()});
+      control.insert(control.end(),
+                     {"--domain", std::to_string(domain_), "--qos",
+                      (dir_ / "udp_loopback.xml").string(), "--profile", "udp_loopback"});
+      // Bounds well past the synchronous robot's waits.
+      control.insert(control.end(), {"--startup-timeout", "30", "--idle-exit", "5",
+                                     "--command-timeout-ms", "2000"});
+      Start(control_, control);
     }
     const std::map<std::string, int> status = WaitAll(std::chrono::seconds(90));
     EXPECT_EQ(status.count(robot_) ? status.at(robot_) : -1, 0) << Log(robot_);
