@@ -13,6 +13,7 @@ add_library(stiction_cli
   src/bench_command.cc
   src/compare_command.cc
   src/figures.cc
+  src/field_flags.cc
   src/fit_dir.cc
   src/fit_plots.cc
   src/suite.cc

@@ -1,5 +1,5 @@
 # Tests of the `stiction` command as a user runs it: real process, real files.
-add_executable(cli_test cli_test.cc report_test.cc)
+add_executable(cli_test cli_test.cc field_flags_test.cc report_test.cc)
 target_link_libraries(cli_test PRIVATE stiction_cli stiction_test_support nlohmann_json::nlohmann_json
                                        GTest::gtest_main stiction_warnings)
 target_compile_definitions(cli_test PRIVATE

@@ -213,6 +213,29 @@ TEST_F(Cli, JointWithBadRosMirrorOptionsFailsBeforeStarting) {
   }
 }
 
+// The ROS 2 controller library names its fields (ros.joint_names,
+// joint_names); the command reports them as the flags that set them.
+TEST_F(Cli, ControlWithBadRosJointNamesNamesTheFlag) {
+  const std::string scenario =
+      Write("two.yaml", ShortPaperScenario() + "  - name: pd2\n    compensator: " + kConfigDir +
+                            "/compensators/pd.yaml\n");
+  const auto run = [&](const std::string& names) {
+    return Run({"control", "--interface", "ros2", "--config", scenario, "--lanes", "pd,pd2",
+                "--ros-joint-names", names, "--startup-timeout", "1"});
+  };
+  {
+    const RunResult r = run("a,b,c");
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("--ros-joint-names: 3 name(s) for 2 lane(s)"));
+    EXPECT_THAT(r.err, ::testing::Not(HasSubstr("ros.joint_names")));
+  }
+  {
+    const RunResult r = run("a,a");
+    ExpectOneErrorLine(r);
+    EXPECT_THAT(r.err, HasSubstr("--ros-joint-names: joint a is named twice"));
+  }
+}
+
 // Every subcommand's --help exits 0 and shows an example of itself: a line
 // "Example:" (or "Examples:") followed by an indented `stiction <subcommand>`.
 TEST_F(Cli, EverySubcommandHelpShowsAnExampleOfItself) {

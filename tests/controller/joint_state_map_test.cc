@@ -129,7 +129,7 @@ TEST(JointStateMap, BadJointListsAreConfigErrors) {
     JointStateMap map({"a", "a"});
     FAIL() << "no error";
   } catch (const core::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--ros-joint-names: joint a is named twice");
+    EXPECT_STREQ(e.what(), "joint_names: joint a is named twice");
   }
   EXPECT_THROW(JointStateMap({"a", ""}), core::ConfigError);
 }

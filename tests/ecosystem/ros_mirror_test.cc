@@ -32,7 +32,7 @@ TEST(RosMirrorDecimation, RejectsNegativeNonFiniteAndFasterThanServoRates) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(-1.0).find("--ros-rate-hz = -1"), std::string::npos) << message(-1.0);
+  EXPECT_NE(message(-1.0).find("ros.rate_hz = -1"), std::string::npos) << message(-1.0);
   EXPECT_NE(message(std::nan("")).find("must be a finite rate >= 0"), std::string::npos);
   EXPECT_NE(message(2000.0).find("must be <= the servo rate 1000"), std::string::npos)
       << message(2000.0);

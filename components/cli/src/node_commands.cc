@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "stiction/cli/field_flags.h"
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
@@ -72,6 +73,33 @@ void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default
 
 namespace {
 
+// The fields of joint::JointNodeOptions that `stiction joint` sets by flag.
+const FieldFlags& JointFlags() {
+  static const FieldFlags flags = {
+      {"mode", "--mode"},
+      {"interface", "--interface"},
+      {"lanes", "--lanes"},
+      {"ros.rate_hz", "--ros-rate-hz"},
+      {"ros.joint_names", "--ros-joint-names"},
+      {"ros.topic", "--ros-topic"},
+      {"ros_robot.command_topic", "--ros-command-topic"},
+  };
+  return flags;
+}
+
+// The fields of controller::Ros2ControllerNodeOptions (and of the
+// JointStateMap it builds from them) that `stiction control` sets by flag.
+const FieldFlags& Ros2ControlFlags() {
+  static const FieldFlags flags = {
+      {"ros.joint_names", "--ros-joint-names"},
+      {"joint_names", "--ros-joint-names"},
+      {"ros.command_timeout_s", "--command-timeout-ms"},
+      {"ros.joint_states_topic", "--ros-joint-states-topic"},
+      {"ros.command_topic", "--ros-command-topic"},
+  };
+  return flags;
+}
+
 // --rt-priority: SCHED_FIFO for this thread before any DDS entity exists, so
 // the Fast DDS threads created afterwards inherit it (the delivery thread that
 // answers states runs the controller). Needs root or CAP_SYS_NICE.
@@ -102,7 +130,10 @@ dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool 
 joint::RosMirrorOptions WithMirrorQos(joint::RosMirrorOptions ros,
                                       const core::ScenarioParams& scenario, const std::string& file,
                                       const std::string& profile) {
-  if (joint::RosMirrorDecimation(scenario.servo_period_s, ros.rate_hz) == 0) return ros;
+  const std::uint64_t decimation = WithFlagNames(JointFlags(), [&] {
+    return joint::RosMirrorDecimation(scenario.servo_period_s, ros.rate_hz);
+  });
+  if (decimation == 0) return ros;
   if (ros.topic.empty()) throw core::ConfigError("--ros-topic must not be empty");
   try {
     dds::LoadQosProfiles(file);
@@ -465,8 +496,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
          o.inject_stall = st->stall.ToInjection();
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
-         const joint::JointRunSummary s =
-             joint::RunJointNode(o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
+         const joint::JointRunSummary s = WithFlagNames(JointFlags(), [&] {
+           return joint::RunJointNode(o, shutdown,
+                                      std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
+         });
          for (const joint::JointLaneSummary& lane : s.lanes) {
            const joint::JointLaneCounters& c = lane.counters;
            std::printf(
@@ -554,8 +587,10 @@ int RunRos2Control(const State& st, const controller::ControllerNodeOptions& nat
   }
   ApplyRealtimePriority(st.rt_priority, log);
   dds::ShutdownSignal shutdown;
-  const controller::Ros2ControllerRunSummary s = controller::RunRos2ControllerNode(
-      o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
+  const controller::Ros2ControllerRunSummary s = WithFlagNames(Ros2ControlFlags(), [&] {
+    return controller::RunRos2ControllerNode(o, shutdown,
+                                             std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
+  });
   for (const controller::Ros2LaneSummary& l : s.lanes) {
     std::printf(
         "control %s (%s): %s; answered %llu, skipped %llu, rejected inputs %llu, limited %llu, "

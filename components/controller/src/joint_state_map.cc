@@ -25,16 +25,26 @@ const char* VerdictName(JointStateVerdict verdict) {
   return "?";
 }
 
+namespace {
+
+// The constructor's argument, the field its errors name.
+constexpr const char* kField = "joint_names";
+
+}  // namespace
+
 JointStateMap::JointStateMap(std::vector<std::string> joint_names)
     : joint_names_(std::move(joint_names)) {
-  if (joint_names_.empty()) throw core::ConfigError("--ros-joint-names: no joint named");
+  if (joint_names_.empty())
+    throw core::ValidationError(kField, std::string(kField) + ": no joint named");
   for (std::size_t i = 0; i < joint_names_.size(); ++i) {
     if (joint_names_[i].empty()) {
-      throw core::ConfigError("--ros-joint-names: joint " + std::to_string(i) + " has no name");
+      throw core::ValidationError(
+          kField, std::string(kField) + ": joint " + std::to_string(i) + " has no name");
     }
     if (std::find(joint_names_.begin(), joint_names_.begin() + static_cast<std::ptrdiff_t>(i),
                   joint_names_[i]) != joint_names_.begin() + static_cast<std::ptrdiff_t>(i)) {
-      throw core::ConfigError("--ros-joint-names: joint " + joint_names_[i] + " is named twice");
+      throw core::ValidationError(
+          kField, std::string(kField) + ": joint " + joint_names_[i] + " is named twice");
     }
   }
   index_.assign(joint_names_.size(), 0);

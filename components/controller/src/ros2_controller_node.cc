@@ -41,9 +41,10 @@ std::vector<std::string> JointNames(const Ros2ControllerNodeOptions& o) {
     return names;
   }
   if (o.ros.joint_names.size() != o.lanes.size()) {
-    throw core::ConfigError("--ros-joint-names: " + std::to_string(o.ros.joint_names.size()) +
-                            " name(s) for " + std::to_string(o.lanes.size()) +
-                            " lane(s); give one robot joint per lane, in lane order");
+    throw core::ValidationError("ros.joint_names",
+                                "ros.joint_names: " + std::to_string(o.ros.joint_names.size()) +
+                                    " name(s) for " + std::to_string(o.lanes.size()) +
+                                    " lane(s); give one robot joint per lane, in lane order");
   }
   return o.ros.joint_names;
 }
@@ -235,10 +236,14 @@ Ros2ControllerRunSummary RunRos2ControllerNode(const Ros2ControllerNodeOptions& 
   if (options.lanes.empty())
     throw core::ConfigError("a controller process needs at least one lane");
   if (!(options.ros.command_timeout_s > 0.0)) {
-    throw core::ConfigError("--command-timeout-ms must be > 0");
+    throw core::ValidationError("ros.command_timeout_s", "ros.command_timeout_s must be > 0");
   }
-  if (options.ros.joint_states_topic.empty() || options.ros.command_topic.empty()) {
-    throw core::ConfigError("--ros-joint-states-topic and --ros-command-topic must not be empty");
+  if (options.ros.joint_states_topic.empty()) {
+    throw core::ValidationError("ros.joint_states_topic",
+                                "ros.joint_states_topic must not be empty");
+  }
+  if (options.ros.command_topic.empty()) {
+    throw core::ValidationError("ros.command_topic", "ros.command_topic must not be empty");
   }
   dds::Participant participant({options.domain_id, options.ros.participant_profile, "", 0}, log);
   RosLoop loop(options, participant, *log);

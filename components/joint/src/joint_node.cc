@@ -587,24 +587,30 @@ std::string RosJointNames(const JointNodeOptions& o) {
   return all;
 }
 
-// --interface ros2: what the loop needs before anything is created.
+// interface kRos2: what the loop needs before anything is created.
 void ValidateRos2(const JointNodeOptions& o) {
   if (o.mode != TimingMode::kRealtime) {
-    throw core::ConfigError(
-        "--interface ros2 runs in real time only (--mode realtime): ROS 2 effort commands carry "
+    throw core::ValidationError(
+        "mode",
+        "interface ros2 runs in real time only (mode realtime): ROS 2 effort commands carry "
         "no sequence number for a lockstep joint to wait for");
   }
   if (RosMirrorDecimation(o.scenario.servo_period_s, o.ros.rate_hz) == 0) {
-    throw core::ConfigError(
-        "--ros-rate-hz 0: with --interface ros2 the joint states are the "
-        "interface; give a rate > 0");
+    throw core::ValidationError("ros.rate_hz",
+                                "ros.rate_hz = 0: with interface ros2 the joint states are what "
+                                "the controller reads; give a rate > 0");
   }
   if (o.lanes.size() > kMaxRosJoints) {
-    throw core::ConfigError("--interface ros2 takes at most " + std::to_string(kMaxRosJoints) +
-                            " joints per process, not " + std::to_string(o.lanes.size()));
+    throw core::ValidationError(
+        "lanes", "lanes: interface ros2 takes at most " + std::to_string(kMaxRosJoints) +
+                     " joints per process, not " + std::to_string(o.lanes.size()));
   }
-  if (o.ros.topic.empty() || o.ros_robot.command_topic.empty()) {
-    throw core::ConfigError("--ros-topic and --ros-command-topic must not be empty");
+  if (o.ros.topic.empty()) {
+    throw core::ValidationError("ros.topic", "ros.topic must not be empty");
+  }
+  if (o.ros_robot.command_topic.empty()) {
+    throw core::ValidationError("ros_robot.command_topic",
+                                "ros_robot.command_topic must not be empty");
   }
 }
 

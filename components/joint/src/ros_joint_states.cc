@@ -14,6 +14,8 @@ namespace stiction::joint {
 namespace {
 
 constexpr std::int64_t kNsPerS = 1000000000LL;
+// JointNodeOptions::ros.rate_hz, the field a bad rate is reported as.
+constexpr const char* kRateField = "ros.rate_hz";
 
 std::int64_t SystemClockNs() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -25,15 +27,18 @@ std::int64_t SystemClockNs() noexcept {
 
 std::uint64_t RosMirrorDecimation(double servo_period_s, double rate_hz) {
   if (!std::isfinite(rate_hz) || rate_hz < 0.0) {
-    throw core::ConfigError("--ros-rate-hz = " + std::to_string(rate_hz) +
-                            " must be a finite rate >= 0 (0 turns the ROS 2 mirror off)");
+    throw core::ValidationError(kRateField, std::string(kRateField) + " = " +
+                                                std::to_string(rate_hz) +
+                                                " must be a finite rate >= 0 (0 turns the ROS 2 "
+                                                "mirror off)");
   }
   if (rate_hz == 0.0) return 0;
   const double servo_rate_hz = 1.0 / servo_period_s;
   if (rate_hz > servo_rate_hz * (1.0 + 1e-9)) {
-    throw core::ConfigError("--ros-rate-hz = " + std::to_string(rate_hz) +
-                            " must be <= the servo rate " + std::to_string(servo_rate_hz) +
-                            " Hz (the mirror publishes every round(servo rate / rate) cycles)");
+    throw core::ValidationError(
+        kRateField, std::string(kRateField) + " = " + std::to_string(rate_hz) +
+                        " must be <= the servo rate " + std::to_string(servo_rate_hz) +
+                        " Hz (the mirror publishes every round(servo rate / rate) cycles)");
   }
   return static_cast<std::uint64_t>(std::max(1.0, std::round(servo_rate_hz / rate_hz)));
 }
@@ -72,12 +77,15 @@ RosJointStatesMirror::RosJointStatesMirror(dds::Participant& participant,
                                            const std::vector<std::string>& lanes) {
   const std::uint64_t decimation = RosMirrorDecimation(servo_period_s, options.rate_hz);
   if (decimation == 0) {
-    throw core::ConfigError("--ros-rate-hz 0: the ROS 2 mirror is off, nothing to construct");
+    throw core::ValidationError(kRateField, std::string(kRateField) +
+                                                " = 0: the ROS 2 mirror is off, nothing to "
+                                                "construct");
   }
   if (!options.joint_names.empty() && options.joint_names.size() != lanes.size()) {
-    throw core::ConfigError("--ros-joint-names: " + std::to_string(options.joint_names.size()) +
-                            " name(s) for " + std::to_string(lanes.size()) +
-                            " lane(s); give one per lane, in lane order");
+    throw core::ValidationError("ros.joint_names",
+                                "ros.joint_names: " + std::to_string(options.joint_names.size()) +
+                                    " name(s) for " + std::to_string(lanes.size()) +
+                                    " lane(s); give one per lane, in lane order");
   }
   impl_ = std::make_unique<Impl>(participant, options.topic, options.writer_profile);
   impl_->decimation = decimation;

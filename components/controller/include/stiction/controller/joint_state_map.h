@@ -58,8 +58,8 @@ class JointStateMap {
   static constexpr std::int64_t kRestartBackstepNs = 500'000'000;  // 0.5 s
 
   /// `joint_names`: the controller's joints, in lane order (the order of the
-  /// effort command). Throws core::ConfigError if empty, or a name is empty
-  /// or given twice.
+  /// effort command). Throws core::ValidationError (key "joint_names") if
+  /// empty, or a name is empty or given twice.
   explicit JointStateMap(std::vector<std::string> joint_names);
 
   /// Maps one message. On kAccepted, positions_rad(), time_s() and dt_s()

@@ -73,7 +73,9 @@ struct Ros2ControllerRunSummary {
 /// limit [N·m]). Bad messages are logged (the first 10) and counted, never
 /// answered. Ends when the robot's time reaches the scenario's duration, on
 /// shutdown, or after idle_exit_s without a state. Throws before the loop
-/// starts (bad options, DDS errors, no robot within startup_timeout_s);
+/// starts (bad options: core::ValidationError whose key() is the field of
+/// `options`, e.g. "ros.command_timeout_s"; DDS errors; no robot within
+/// startup_timeout_s);
 /// never inside it.
 Ros2ControllerRunSummary RunRos2ControllerNode(const Ros2ControllerNodeOptions& options,
                                                dds::ShutdownSignal& shutdown,

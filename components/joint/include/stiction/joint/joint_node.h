@@ -146,8 +146,9 @@ struct JointRunSummary {
 /// the scenario's duration has been simulated, or shutdown is requested.
 /// Every lane has its own topics, gate, safe state and re-arm: one lane's
 /// lost controller does not stop the others. Throws
-/// core::ConfigError / dds::DdsError before the loop starts (kRos2 with
-/// lockstep is a ConfigError); never throws from inside it.
+/// core::ConfigError / dds::DdsError before the loop starts (bad options are
+/// core::ValidationError whose key() is the field of `options`, e.g. "mode"
+/// for kRos2 with lockstep); never throws from inside it.
 JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSignal& shutdown,
                              std::shared_ptr<spdlog::logger> log);
 

@@ -51,8 +51,9 @@ struct RosMirrorOptions {
 };
 
 /// Every how many servo cycles the mirror publishes: round(servo rate /
-/// rate_hz), 0 when rate_hz is 0 (off). Throws core::ConfigError naming
-/// --ros-rate-hz if the rate is negative, not finite, or above the servo rate.
+/// rate_hz), 0 when rate_hz is 0 (off). Throws core::ValidationError with key
+/// "ros.rate_hz" (JointNodeOptions::ros) if the rate is negative, not finite,
+/// or above the servo rate.
 std::uint64_t RosMirrorDecimation(double servo_period_s, double rate_hz);
 
 /// builtin_interfaces/msg/Time of `time_ns` nanoseconds: sec = floor(t / 1 s),
@@ -77,9 +78,10 @@ std::int64_t SimTimeNs(double sim_time_s) noexcept;
 /// torque [N·m]; header.stamp per RosStampClock, header.frame_id.
 class RosJointStatesMirror {
  public:
-  /// Throws dds::DdsError if the writer cannot be created, core::ConfigError
-  /// for a bad rate (see RosMirrorDecimation) or when options.joint_names is
-  /// neither empty nor one name per lane. Not constructed when the rate is 0.
+  /// Throws dds::DdsError if the writer cannot be created,
+  /// core::ValidationError for a bad rate (see RosMirrorDecimation) or when
+  /// options.joint_names is neither empty nor one name per lane (key
+  /// "ros.joint_names"). Not constructed when the rate is 0.
   RosJointStatesMirror(dds::Participant& participant, const RosMirrorOptions& options,
                        double servo_period_s, const std::vector<std::string>& lanes);
   ~RosJointStatesMirror();
