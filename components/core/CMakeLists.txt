@@ -11,6 +11,7 @@ add_library(stiction_core
   src/joint.cc
   src/metrics.cc
   src/model_compensator.cc
+  src/number_text.cc
   src/pd_coulomb.cc
   src/scenario.cc
   src/srwnn.cc

@@ -4,13 +4,13 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "stiction/core/errors.h"
 #include "stiction/core/metrics.h"
+#include "stiction/core/number_text.h"
 #include "stiction/core/validate.h"
 #include "stiction/io/input_file.h"
 
@@ -37,12 +37,6 @@ std::vector<std::string> Split(const std::string& s, char separator) {
     if (at == std::string::npos) return out;
     begin = at + 1;
   }
-}
-
-std::string Num(double value, int digits = 4) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
 }
 
 // A positive number after a unit's ':' ("counts:4096", "rated:2.5").
@@ -453,7 +447,7 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const auto [tmin, tmax] = std::minmax_element(raw.torque.begin(), raw.torque.end());
   if (*tmin == *tmax) {
     Fail(path, raw.line.front(), columns.torque,
-         "the torque is constant (" + Num(*tmin / units.torque_nm, 6) + " in all " +
+         "the torque is constant (" + core::Significant(*tmin / units.torque_nm, 6) + " in all " +
              std::to_string(rows) + " rows): a log with no excitation identifies nothing");
   }
   const double torque_peak = std::max(std::abs(*tmin), std::abs(*tmax));
@@ -461,8 +455,9 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
     const std::size_t at = static_cast<std::size_t>(
         (std::abs(*tmax) >= std::abs(*tmin) ? tmax : tmin) - raw.torque.begin());
     Fail(path, raw.line[at], columns.torque,
-         "torque " + Num(torque_peak) + " N·m (torque=" + units.torque_text +
-             ") is implausible for a joint (> " + Num(options.max_plausible_torque_nm) +
+         "torque " + core::Significant(torque_peak, 4) + " N·m (torque=" + units.torque_text +
+             ") is implausible for a joint (> " +
+             core::Significant(options.max_plausible_torque_nm, 4) +
              " N·m): is the unit right (mNm? rated:X?)");
   }
 
@@ -476,19 +471,21 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   for (std::size_t k = 0; k + 1 < rows; ++k) {
     if (periods[k] > options.max_gap_periods * ts) {
       Fail(path, raw.line[k + 1], columns.time,
-           "a gap of " + Num(periods[k] / units.time_s) + " " + units.time_text +
-               " after the previous row (" + Num(periods[k] / ts, 3) + " × the median period " +
-               Num(ts / units.time_s) + " " + units.time_text +
-               "): a log with holes is not resampled; split it there");
+           "a gap of " + core::Significant(periods[k] / units.time_s, 4) + " " + units.time_text +
+               " after the previous row (" + core::Significant(periods[k] / ts, 3) +
+               " × the median period " + core::Significant(ts / units.time_s, 4) + " " +
+               units.time_text + "): a log with holes is not resampled; split it there");
     }
   }
   out.max_period_deviation = deviation;
   const double rate_hz = 1.0 / ts;
   if (rate_hz < options.min_plausible_rate_hz || rate_hz > options.max_plausible_rate_hz) {
     Fail(path, raw.line[1], columns.time,
-         "median sample period " + Num(ts) + " s (" + Num(rate_hz) +
-             " Hz, time=" + units.time_text + ") is implausible for a drive log (" +
-             Num(options.min_plausible_rate_hz) + " Hz to " + Num(options.max_plausible_rate_hz) +
+         "median sample period " + core::Significant(ts, 4) + " s (" +
+             core::Significant(rate_hz, 4) + " Hz, time=" + units.time_text +
+             ") is implausible for a drive log (" +
+             core::Significant(options.min_plausible_rate_hz, 4) + " Hz to " +
+             core::Significant(options.max_plausible_rate_hz, 4) +
              " Hz): is the time unit right (s? ms?)");
   }
   out.notes.push_back("units: time '" + columns.time + "' " + units.time_text + ", position '" +
@@ -519,20 +516,22 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       if (!raw.velocity.empty()) velocity_column.push_back(Interpolate(raw.time, raw.velocity, t));
       r.line.push_back(raw.line[SampleAt(raw.time, t)]);
     }
-    out.notes.push_back(
-        "sample time: irregular (median " + Num(ts * 1e3) + " ms = " + Num(rate_hz) +
-        " Hz, periods up to " + Num(100.0 * deviation, 3) + " % off): resampled to a uniform " +
-        Num(ts * 1e3) + " ms grid, " + std::to_string(rows) + " → " + std::to_string(n) +
-        " samples (position interpolated linearly, torque averaged over each "
-        "period)");
+    out.notes.push_back("sample time: irregular (median " + core::Significant(ts * 1e3, 4) +
+                        " ms = " + core::Significant(rate_hz, 4) + " Hz, periods up to " +
+                        core::Significant(100.0 * deviation, 3) +
+                        " % off): resampled to a uniform " + core::Significant(ts * 1e3, 4) +
+                        " ms grid, " + std::to_string(rows) + " → " + std::to_string(n) +
+                        " samples (position interpolated linearly, torque averaged over each "
+                        "period)");
   } else {
     r.time_s = raw.time;
     r.measured_position_rad = raw.position;
     r.applied_torque_nm = raw.torque;
     velocity_column = raw.velocity;
     r.line = raw.line;
-    out.notes.push_back("sample time: regular (" + Num(ts * 1e3) + " ms = " + Num(rate_hz) +
-                        " Hz, periods within " + Num(100.0 * deviation, 3) + " % of the median)");
+    out.notes.push_back("sample time: regular (" + core::Significant(ts * 1e3, 4) +
+                        " ms = " + core::Significant(rate_hz, 4) + " Hz, periods within " +
+                        core::Significant(100.0 * deviation, 3) + " % of the median)");
   }
   const std::size_t n = r.size();
 
@@ -549,8 +548,9 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const double peak_speed = std::abs(v_position[fastest]);
   if (peak_speed > options.max_plausible_speed_rad_s) {
     Fail(path, r.line[fastest], columns.position,
-         "speed " + Num(peak_speed) + " rad/s (position=" + units.position_text +
-             ") is implausible for a joint (> " + Num(options.max_plausible_speed_rad_s) +
+         "speed " + core::Significant(peak_speed, 4) + " rad/s (position=" + units.position_text +
+             ") is implausible for a joint (> " +
+             core::Significant(options.max_plausible_speed_rad_s, 4) +
              " rad/s): is the unit right (deg declared as rad? counts?)");
   }
   std::vector<double> v = v_position;
@@ -566,10 +566,11 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       const double ratio = rms_column / rms_position;
       if (!(ratio >= 1.0 / 1.5 && ratio <= 1.5)) {
         Fail(path, r.line.front(), columns.velocity,
-             "RMS velocity " + Num(rms_column) + " rad/s (velocity=" +
+             "RMS velocity " + core::Significant(rms_column, 4) + " rad/s (velocity=" +
                  (units.velocity_text.empty() ? units.position_text + "/s" : units.velocity_text) +
-                 ") is " + Num(ratio, 3) + "× that of the position's derivative (" +
-                 Num(rms_position) + " rad/s): the units of position and velocity disagree");
+                 ") is " + core::Significant(ratio, 3) + "× that of the position's derivative (" +
+                 core::Significant(rms_position, 4) +
+                 " rad/s): the units of position and velocity disagree");
       }
     }
     v = velocity_column;
@@ -579,7 +580,7 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   } else {
     out.notes.push_back("velocity: from position, zero-phase central difference over ±" +
                         std::to_string(half_width) + " samples (±" +
-                        Num(static_cast<double>(half_width) * ts * 1e3) + " ms)");
+                        core::Significant(static_cast<double>(half_width) * ts * 1e3, 4) + " ms)");
   }
 
   // The experiment.
@@ -601,7 +602,8 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const bool sweep_like = plateaus.size() >= 3 && 2 * covered >= n;
   const std::string plateau_text =
       std::to_string(plateaus.size()) + " constant-velocity plateaus covering " +
-      Num(100.0 * static_cast<double>(covered) / static_cast<double>(n), 3) + " % of it";
+      core::Significant(100.0 * static_cast<double>(covered) / static_cast<double>(n), 3) +
+      " % of it";
   out.plateaus = plateaus.size();
   std::string why;
   switch (options.experiment) {
@@ -609,14 +611,14 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       out.detected = true;
       if (range < options.presliding_range_rad) {
         out.kind = RecordingKind::kPresliding;
-        why = "detected: the position stays within " + Num(range, 3) + " rad (< " +
-              Num(options.presliding_range_rad) + " rad)";
+        why = "detected: the position stays within " + core::Significant(range, 3) + " rad (< " +
+              core::Significant(options.presliding_range_rad, 4) + " rad)";
       } else if (sweep_like) {
         out.kind = RecordingKind::kVelocitySweep;
         why = "detected: " + plateau_text;
       } else {
         out.kind = RecordingKind::kTrajectory;
-        why = "detected: moves " + Num(range, 3) + " rad, " + plateau_text;
+        why = "detected: moves " + core::Significant(range, 3) + " rad, " + plateau_text;
       }
       break;
     case ExperimentHint::kSweep:

@@ -4,17 +4,12 @@
 #include <cstdio>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/number_text.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::identification {
 
 namespace {
-
-std::string Num(double value, int digits = 4) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
 
 // Rows from t = 0 to `duration_s` inclusive at `rate_hz`.
 std::size_t Rows(double duration_s, double rate_hz) {
@@ -48,20 +43,20 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
   if (limits.max_speed_rad_s) {
     const double v = *limits.max_speed_rad_s;
     if (!(v > s.min_speed_rad_s)) {
-      throw core::ConfigError("--max-speed-rad-s " + Num(v) +
-                              " must be above the sweep's slowest speed " + Num(s.min_speed_rad_s) +
-                              " rad/s");
+      throw core::ConfigError("--max-speed-rad-s " + core::Significant(v, 4) +
+                              " must be above the sweep's slowest speed " +
+                              core::Significant(s.min_speed_rad_s, 4) + " rad/s");
     }
     if (v < s.max_speed_rad_s) {
       s.max_speed_rad_s = v;
-      plan.adjustments.push_back("sweep: fastest plateau " + Num(v) + " rad/s");
+      plan.adjustments.push_back("sweep: fastest plateau " + core::Significant(v, 4) + " rad/s");
     }
   }
   if (limits.max_torque_nm && *limits.max_torque_nm < p.peak_torque_nm) {
     p.peak_torque_nm = *limits.max_torque_nm;
     p.step_torque_nm = std::min(p.step_torque_nm, p.peak_torque_nm / 2.0);
-    plan.adjustments.push_back("presliding: peak torque " + Num(p.peak_torque_nm) + " N·m, steps " +
-                               Num(p.step_torque_nm) + " N·m");
+    plan.adjustments.push_back("presliding: peak torque " + core::Significant(p.peak_torque_nm, 4) +
+                               " N·m, steps " + core::Significant(p.step_torque_nm, 4) + " N·m");
   }
   if (limits.duration_s) {
     const double d = *limits.duration_s;
@@ -74,25 +69,28 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
         s.min_speed_rad_s *= factor;
       }
       if (s.Duration() > d) {
-        throw core::ConfigError("--duration-s " + Num(d) + ": the shortest sweep (" +
-                                Num(s.min_speed_rad_s) + " to " + Num(s.max_speed_rad_s) +
-                                " rad/s, " + std::to_string(s.speeds_per_decade) +
-                                " speeds per decade) takes " + Num(s.Duration()) + " s");
+        throw core::ConfigError("--duration-s " + core::Significant(d, 4) +
+                                ": the shortest sweep (" + core::Significant(s.min_speed_rad_s, 4) +
+                                " to " + core::Significant(s.max_speed_rad_s, 4) + " rad/s, " +
+                                std::to_string(s.speeds_per_decade) + " speeds per decade) takes " +
+                                core::Significant(s.Duration(), 4) + " s");
       }
-      plan.adjustments.push_back("sweep: " + std::to_string(s.speeds_per_decade) +
-                                 " speeds per decade from " + Num(s.min_speed_rad_s) + " rad/s, " +
-                                 Num(s.Duration()) + " s (--duration-s " + Num(d) + ")");
+      plan.adjustments.push_back(
+          "sweep: " + std::to_string(s.speeds_per_decade) + " speeds per decade from " +
+          core::Significant(s.min_speed_rad_s, 4) + " rad/s, " +
+          core::Significant(s.Duration(), 4) + " s (--duration-s " + core::Significant(d, 4) + ")");
     }
     if (p.Duration() > d) {
       const double fixed = 3.0 * p.rest_s + 4.0 * p.step_hold_s;
       if (!(d > fixed)) {
-        throw core::ConfigError("--duration-s " + Num(d) +
+        throw core::ConfigError("--duration-s " + core::Significant(d, 4) +
                                 ": the presliding profile's rests and holds alone take " +
-                                Num(fixed) + " s");
+                                core::Significant(fixed, 4) + " s");
       }
       p.ramp_rate_nm_s = 4.0 * p.peak_torque_nm / (d - fixed);
-      plan.adjustments.push_back("presliding: ramps at " + Num(p.ramp_rate_nm_s) + " N·m/s, " +
-                                 Num(p.Duration()) + " s (--duration-s " + Num(d) + ")");
+      plan.adjustments.push_back("presliding: ramps at " + core::Significant(p.ramp_rate_nm_s, 4) +
+                                 " N·m/s, " + core::Significant(p.Duration(), 4) +
+                                 " s (--duration-s " + core::Significant(d, 4) + ")");
     }
   }
   s.Validate("sweep");
@@ -150,28 +148,32 @@ std::string ExcitationReadme(const ExcitationPlan& plan) {
   std::string r;
   r += "Identification experiments for your drive (written by `stiction excite --plan`)\n";
   r += "================================================================================\n\n";
-  r += "Two experiments, each a CSV with one row per " + Num(1e3 / plan.sample_rate_hz) + " ms (" +
-       Num(plan.sample_rate_hz) + " Hz), SI units:\n\n";
+  r += "Two experiments, each a CSV with one row per " +
+       core::Significant(1e3 / plan.sample_rate_hz, 4) + " ms (" +
+       core::Significant(plan.sample_rate_hz, 4) + " Hz), SI units:\n\n";
   r += "1. velocity_sweep_reference.csv (time_s, position_rad, velocity_rad_s,\n"
        "   acceleration_rad_s2), " +
-       Num(s.Duration()) + " s.\n" +
+       core::Significant(s.Duration(), 4) + " s.\n" +
        "   Play it as the position (or velocity) reference of the drive's own closed loop,\n"
        "   from rest. Constant-velocity plateaus at " +
-       std::to_string(s.Speeds().size()) + " speeds from " + Num(s.min_speed_rad_s) + " to " +
-       Num(s.max_speed_rad_s) + " rad/s\n   (" +
-       (s.both_directions ? "each forward, then backward" : "forward only") +
-       "), accelerations up to " + Num(s.max_acceleration_rad_s2) + " rad/s², each plateau held " +
-       Num(s.min_plateau_s) + " to " + Num(s.max_plateau_s) + " s,\n   at rest " + Num(s.dwell_s) +
+       std::to_string(s.Speeds().size()) + " speeds from " +
+       core::Significant(s.min_speed_rad_s, 4) + " to " + core::Significant(s.max_speed_rad_s, 4) +
+       " rad/s\n   (" + (s.both_directions ? "each forward, then backward" : "forward only") +
+       "), accelerations up to " + core::Significant(s.max_acceleration_rad_s2, 4) +
+       " rad/s², each plateau held " + core::Significant(s.min_plateau_s, 4) + " to " +
+       core::Significant(s.max_plateau_s, 4) + " s,\n   at rest " +
+       core::Significant(s.dwell_s, 4) +
        " s between them. The fit takes the mean torque over the second half of\n"
        "   each plateau: the steady-state friction map (Fc, Fs, vs, sigma2).\n"
        "   Use a stiff position loop; its torque limit must exceed the friction at the\n"
        "   fastest speed.\n\n";
-  r += "2. presliding_torque.csv (time_s, torque_nm), " + Num(p.Duration()) +
+  r += "2. presliding_torque.csv (time_s, torque_nm), " + core::Significant(p.Duration(), 4) +
        " s.\n"
        "   Play it as the torque (current) command in open loop, from rest, with the\n"
        "   position loop off: ramps to +/-" +
-       Num(p.peak_torque_nm) + " N·m at " + Num(p.ramp_rate_nm_s) + " N·m/s, then steps of +/-" +
-       Num(p.step_torque_nm) + " N·m held " + Num(p.step_hold_s) +
+       core::Significant(p.peak_torque_nm, 4) + " N·m at " +
+       core::Significant(p.ramp_rate_nm_s, 4) + " N·m/s, then steps of +/-" +
+       core::Significant(p.step_torque_nm, 4) + " N·m held " + core::Significant(p.step_hold_s, 4) +
        " s.\n"
        "   It must stay below the joint's break-away torque: if the joint slides (moves\n"
        "   more than a few mrad), rerun the plan with a lower --max-torque-nm. The fit\n"

@@ -2,28 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "stiction/core/errors.h"
+#include "stiction/core/number_text.h"
 
 namespace stiction::identification {
 
 namespace {
 
-std::string Sci(double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", value);
-  return buffer;
+std::string Times(double ratio) {
+  return std::isinf(ratio) ? std::string("∞×") : core::Significant(ratio, 3) + "×";
 }
 
-std::string Times(double ratio) { return std::isinf(ratio) ? std::string("∞×") : Sci(ratio) + "×"; }
-
-std::string Percent(double fraction) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.3g %%", 100.0 * fraction);
-  return buffer;
-}
+std::string Percent(double fraction) { return core::Significant(100.0 * fraction, 3) + " %"; }
 
 double Median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -97,13 +89,14 @@ void Judge(StageAdequacy& s, const AdequacyOptions& options, const std::string& 
   const bool noise = s.noise_ratio <= options.min_noise_ratio;
   const bool small = s.unexplained_fraction <= options.max_unexplained_fraction;
   s.explained = noise || small;
-  const std::string residual = what + ": residual " + Sci(s.residual_rms) + " " + s.unit +
-                               " RMS is " + Percent(s.unexplained_fraction) + " of " +
-                               s.scale_name + " (" + Sci(s.scale) + " " + s.unit + ") and " +
-                               Times(s.noise_ratio) + " the noise floor " + Sci(s.noise_floor) +
-                               " " + s.unit + " (" + floor_name + ")";
+  const std::string residual = what + ": residual " + core::Significant(s.residual_rms, 3) + " " +
+                               s.unit + " RMS is " + Percent(s.unexplained_fraction) + " of " +
+                               s.scale_name + " (" + core::Significant(s.scale, 3) + " " + s.unit +
+                               ") and " + Times(s.noise_ratio) + " the noise floor " +
+                               core::Significant(s.noise_floor, 3) + " " + s.unit + " (" +
+                               floor_name + ")";
   if (noise) {
-    s.verdict = residual + ": within " + Sci(options.min_noise_ratio) +
+    s.verdict = residual + ": within " + core::Significant(options.min_noise_ratio, 3) +
                 "× the floor, what is left is measurement noise; the model explains it";
   } else if (small) {
     s.verdict = residual + ": a systematic error remains, but under " +
@@ -117,14 +110,16 @@ void Judge(StageAdequacy& s, const AdequacyOptions& options, const std::string& 
 
 void AdequacyOptions::Validate() const {
   if (!(std::isfinite(min_noise_ratio) && min_noise_ratio >= 1.0)) {
-    throw core::ValidationError("min_noise_ratio", "min_noise_ratio = " + Sci(min_noise_ratio) +
-                                                       " must be finite and >= 1");
+    throw core::ValidationError(
+        "min_noise_ratio",
+        "min_noise_ratio = " + core::Significant(min_noise_ratio, 3) + " must be finite and >= 1");
   }
   if (!(std::isfinite(max_unexplained_fraction) && max_unexplained_fraction > 0.0 &&
         max_unexplained_fraction < 1.0)) {
     throw core::ValidationError(
         "max_unexplained_fraction",
-        "max_unexplained_fraction = " + Sci(max_unexplained_fraction) + " must be in (0, 1)");
+        "max_unexplained_fraction = " + core::Significant(max_unexplained_fraction, 3) +
+            " must be in (0, 1)");
   }
 }
 

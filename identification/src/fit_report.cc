@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "stiction/config/config_writers.h"
+#include "stiction/core/number_text.h"
 #include "stiction/core/validate.h"
 
 namespace stiction::identification {
@@ -16,13 +16,6 @@ constexpr const char* kSigma2IncludesViscous =
     "sigma2_nm_s_rad is the total viscous damping sigma2 + C: C was held at 0 (C and sigma2 "
     "both multiply the velocity, no experiment separates them; give the joint's C, e.g. "
     "--viscous-nm-s-rad, to get sigma2 alone)";
-
-// `digits` significant digits ("%.*g"), for the summary table.
-std::string Sci(double value, int digits = 4) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
 
 }  // namespace
 
@@ -113,7 +106,8 @@ std::string FittedYaml(const FitResult& result) {
     y += "  # " + std::string(kSigma2IncludesViscous) + "\n";
   }
   y += "fit:\n  data:\n";
-  for (const std::string& file : result.data_files) y += "    - " + config::DoubleQuoted(file) + "\n";
+  for (const std::string& file : result.data_files)
+    y += "    - " + config::DoubleQuoted(file) + "\n";
   y += "  sweep_points: " + std::to_string(result.sweep_points) + "\n";
   y += "  parameters:\n";
   for (const ParameterEstimate& p : result.parameters) {
@@ -157,10 +151,11 @@ std::string FitSummaryTable(const FitResult& result) {
     } else if (!p.identifiable) {
       se = "not identifiable from this data";
     } else {
-      se = "± " + Sci(p.standard_error, 3) + " (" +
-           Sci(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %)";
+      se = "± " + core::Significant(p.standard_error, 3) + " (" +
+           core::Significant(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %)";
     }
-    out += "| " + p.name + " | " + Sci(p.estimate, 6) + " | " + se + " | " + p.stage + " |\n";
+    out += "| " + p.name + " | " + core::Significant(p.estimate, 6) + " | " + se + " | " + p.stage +
+           " |\n";
   }
   const ParameterEstimate* viscous = result.Find("viscous_nm_s_rad");
   if (viscous != nullptr && viscous->estimate == 0.0 && result.Find("sigma2_nm_s_rad")) {
@@ -170,9 +165,10 @@ std::string FitSummaryTable(const FitResult& result) {
       "\n| stage | data | residual RMS | iterations | time [s] | termination | AIC | BIC |\n"
       "|---|---|---:|---:|---:|---|---:|---:|\n";
   for (const StageReport& s : result.stages) {
-    out += "| " + s.name + " | " + s.data + " | " + Sci(s.residual_rms, 3) + " " + s.residual_unit +
-           " | " + std::to_string(s.iterations) + " | " + Sci(s.time_s, 3) + " | " + s.termination +
-           " | " + Sci(s.aic, 6) + " | " + Sci(s.bic, 6) + " |\n";
+    out += "| " + s.name + " | " + s.data + " | " + core::Significant(s.residual_rms, 3) + " " +
+           s.residual_unit + " | " + std::to_string(s.iterations) + " | " +
+           core::Significant(s.time_s, 3) + " | " + s.termination + " | " +
+           core::Significant(s.aic, 6) + " | " + core::Significant(s.bic, 6) + " |\n";
   }
   return out;
 }

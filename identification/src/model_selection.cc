@@ -1,18 +1,13 @@
 #include "stiction/identification/model_selection.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "stiction/core/number_text.h"
 
 namespace stiction::identification {
 
 namespace {
-
-std::string Sci(double value, int digits) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
 
 const StageReport* Stage(const FitResult& r, const char* name) {
   for (const StageReport& s : r.stages) {
@@ -48,9 +43,9 @@ Recommendation RecommendModel(const std::vector<Candidate>& candidates) {
   r.index = best;
   const StageReport& s = *Stage(candidates[best].result, "static");
   r.reason = std::string(core::FrictionModelName(candidates[best].model)) +
-             " has the lowest BIC on the sweep map (" + Sci(s.bic, 6) + ", " +
+             " has the lowest BIC on the sweep map (" + core::Significant(s.bic, 6) + ", " +
              std::to_string(s.parameters) + " parameters; a richer model must gain more than " +
-             Sci(kBicMargin, 2) + ")";
+             core::Significant(kBicMargin, 2) + ")";
   // LuGre's static part is the Stribeck curve: prefer it when it is usable.
   if (candidates[best].model == core::FrictionModelType::kStribeck) {
     for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -59,7 +54,7 @@ Recommendation RecommendModel(const std::vector<Candidate>& candidates) {
         r.reason =
             "lugre: its steady state is the Stribeck curve, which has the lowest BIC on "
             "the sweep map (" +
-            Sci(s.bic, 6) +
+            core::Significant(s.bic, 6) +
             "), and it alone also models the presliding/trajectory runs (sigma0, sigma1, "
             "inertia)";
       }
@@ -86,18 +81,21 @@ std::string ModelSelectionTable(const std::vector<Candidate>& candidates) {
     for (const ParameterEstimate& p : r.parameters) k += p.held() ? 0 : 1;
     std::string parameters;
     for (const ParameterEstimate& p : r.parameters) {
-      parameters += (parameters.empty() ? "" : ", ") + p.name + " " + Sci(p.estimate, 4) +
-                    (p.identifiable && !p.held()
-                         ? " ± " + Sci(100.0 * p.standard_error / std::abs(p.estimate), 2) + " %"
-                     : p.held() ? " (" + p.stage + ")"
-                                : " (not identifiable)");
+      parameters +=
+          (parameters.empty() ? "" : ", ") + p.name + " " + core::Significant(p.estimate, 4) +
+          (p.identifiable && !p.held()
+               ? " ± " + core::Significant(100.0 * p.standard_error / std::abs(p.estimate), 2) +
+                     " %"
+           : p.held() ? " (" + p.stage + ")"
+                      : " (not identifiable)");
     }
     if (!r.usable) parameters = "not usable: " + r.failure;
     out += "| " + name + " | " + std::to_string(k) + " | " +
-           (s ? Sci(s->residual_rms, 3) : std::string("—")) + " | " +
-           (s ? Sci(s->aic, 6) : std::string("—")) + " | " +
-           (s ? Sci(s->bic, 6) : std::string("—")) + " | " +
-           (d ? Sci(d->residual_rms, 3) : std::string("—")) + " | " + parameters + " |\n";
+           (s ? core::Significant(s->residual_rms, 3) : std::string("—")) + " | " +
+           (s ? core::Significant(s->aic, 6) : std::string("—")) + " | " +
+           (s ? core::Significant(s->bic, 6) : std::string("—")) + " | " +
+           (d ? core::Significant(d->residual_rms, 3) : std::string("—")) + " | " + parameters +
+           " |\n";
   }
   return out;
 }

@@ -5,13 +5,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <limits>
 #include <stdexcept>
 
 #include "stiction/core/errors.h"
 #include "stiction/core/model_compensator.h"
+#include "stiction/core/number_text.h"
 #include "stiction/core/srwnn.h"
 #include "stiction/core/validate.h"
 
@@ -53,9 +53,7 @@ bool LoopStable(const core::FeedbackParams& feedback, double inertia_kg_m2, doub
 
 double RoundSignificant(double value, int digits) {
   if (value == 0.0 || !std::isfinite(value)) return value;
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return std::strtod(buffer, nullptr);
+  return std::strtod(core::Significant(value, digits).c_str(), nullptr);
 }
 
 // The field behind a gain's key in a compensator's parameters (null: not one).

@@ -1,7 +1,6 @@
 #include "stiction/identification/twin.h"
 
-#include <cstdio>
-
+#include "stiction/config/config_writers.h"
 #include "stiction/core/errors.h"
 
 namespace stiction::identification {
@@ -20,11 +19,6 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
         "--inertia-kg-m2");
   }
   const double inertia = fitted ? fitted->estimate : *options.inertia_kg_m2;
-  const auto number = [](double v) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof(buffer), "%.10g", v);
-    return std::string(buffer);
-  };
   // The friction section exactly as fitted.yaml has it.
   const std::string fitted_yaml = FittedYaml(result);
   const std::size_t begin = fitted_yaml.find("friction:\n");
@@ -44,32 +38,33 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
     double value = p ? p->estimate : 0.0;
     std::string note = p == nullptr      ? "  # not in this fit"
                        : p->held()       ? "  # " + p->stage
-                       : p->identifiable ? "  # fitted, ± " + number(p->standard_error)
+                       : p->identifiable ? "  # fitted, ± " + config::YamlNumber(p->standard_error)
                                          : "  # fitted, not identifiable";
     if (value < 0.0 && std::string(name) != "gravity_nm") {
       if (!(p->identifiable && -value <= 3.0 * p->standard_error)) {
         throw core::ConfigError("--joint-out: the fitted " + std::string(name) + " = " +
-                                number(value) + " is negative beyond its error: not a joint");
+                                config::YamlNumber(value) +
+                                " is negative beyond its error: not a joint");
       }
-      note = "  # fitted " + number(value) + " ± " + number(p->standard_error) +
-             ": zero within 3 standard errors";
+      note = "  # fitted " + config::YamlNumber(value) + " ± " +
+             config::YamlNumber(p->standard_error) + ": zero within 3 standard errors";
       value = 0.0;
     }
-    terms += std::string(name) + ": " + number(value) + note + "\n";
+    terms += std::string(name) + ": " + config::YamlNumber(value) + note + "\n";
   }
   if (result.Find("viscous_nm_s_rad") && result.Find("viscous_nm_s_rad")->estimate == 0.0) {
     y += "# viscous C was held at 0: the joint's whole viscous damping is in sigma2.\n";
   }
   const ParameterEstimate* load = result.Find("load_nm");
   if (load != nullptr && load->estimate != 0.0) {
-    y += "# The logs show a constant load torque of " + number(load->estimate) +
-         (load->identifiable ? " ± " + number(load->standard_error) : std::string()) +
+    y += "# The logs show a constant load torque of " + config::YamlNumber(load->estimate) +
+         (load->identifiable ? " ± " + config::YamlNumber(load->standard_error) : std::string()) +
          " N·m: a scenario's load (load: {constant_nm: ...}), not the joint's.\n";
   }
   y += "# The torque limit is the one given.\n";
-  y += "inertia_kg_m2: " + number(inertia) + (fitted ? "" : "  # given") + "\n";
+  y += "inertia_kg_m2: " + config::YamlNumber(inertia) + (fitted ? "" : "  # given") + "\n";
   y += terms;
-  y += "torque_limit_nm: " + number(options.torque_limit_nm) + "\n";
+  y += "torque_limit_nm: " + config::YamlNumber(options.torque_limit_nm) + "\n";
   y += "integration_substeps: " + std::to_string(options.integration_substeps) + "\n";
   y += friction;
   y += "encoder:\n  counts_per_rev: " + std::to_string(options.counts_per_rev) +

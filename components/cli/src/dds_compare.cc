@@ -20,6 +20,7 @@
 #include "stiction/cli/process_group.h"
 #include "stiction/cli/report.h"
 #include "stiction/core/errors.h"
+#include "stiction/core/number_text.h"
 #include "stiction/dds/shutdown_signal.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/io/csv_table.h"
@@ -250,9 +251,8 @@ DdsRunResult RunLanesOverDds(const core::ScenarioParams& scenario, const DdsRunO
                                      domain,     "--topic-suffix",     suffix};
   if (!options.fit_dir.empty()) common.insert(common.end(), {"--fit-dir", options.fit_dir});
   if (options.duration_scale != 1.0) {
-    char scale[32];
-    std::snprintf(scale, sizeof(scale), "%.17g", options.duration_scale);
-    common.insert(common.end(), {"--duration-scale", scale});
+    common.insert(common.end(),
+                  {"--duration-scale", core::Significant(options.duration_scale, 17)});
   }
   const auto argv = [&](std::vector<std::string> head) {
     std::vector<std::string> all = {self, "--log-level", "info"};

@@ -11,6 +11,7 @@
 
 #include "stiction/cli/figures.h"
 #include "stiction/cli/report.h"
+#include "stiction/core/number_text.h"
 #include "stiction/identification/fit_views.h"
 
 namespace stiction::cli {
@@ -27,18 +28,6 @@ constexpr const char* kHeader =
 std::string Header(const std::string& png, int height) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer), kHeader, height, png.c_str());
-  return buffer;
-}
-
-std::string G(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
-  return buffer;
-}
-
-std::string Short(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof(buffer), "%.4g", value);
   return buffer;
 }
 
@@ -69,7 +58,8 @@ std::string StaticMapScript(const identification::FitResult& result,
        "the fitted " +
        std::string(core::FrictionModelName(result.friction.model)) + " curve\" font \",13\"\n";
   s += "set logscale x\nset format x \"%g\"\nset xlabel \"speed |v| [rad/s]\"\n";
-  s += "set xrange [" + G(low / 1.5) + ":" + G(high * 1.5) + "]\n";
+  s += "set xrange [" + core::Significant(low / 1.5, 10) + ":" + core::Significant(high * 1.5, 10) +
+       "]\n";
   const char* sides[] = {"forward (v > 0)", "backward (v < 0)"};
   for (int side = 0; side < 2; ++side) {
     const std::string pick = side == 0 ? "$1>0" : "$1<0";
@@ -101,9 +91,10 @@ std::string RunScript(const std::string& stem, const identification::RunView& ru
                   "# applied_torque_nm, simulated_friction_nm.\n";
   if (stride > 1) s += "# Every " + std::to_string(stride) + "th row is plotted.\n";
   s += Header(stem + ".png", 1100);
-  const std::string how = run.observer_hz > 0.0
-                              ? "prediction through the " + Short(run.observer_hz) + " Hz observer"
-                              : std::string("open-loop simulation");
+  const std::string how =
+      run.observer_hz > 0.0
+          ? "prediction through the " + core::Significant(run.observer_hz, 4) + " Hz observer"
+          : std::string("open-loop simulation");
   s += "set multiplot layout 3,1 title \"" + stem + ": " +
        identification::RecordingKindName(run.kind) + " run, " + how + "\" font \",13\"\n";
   s += "set title \"(a) position: measured θm and simulated θ̂\"\nset ylabel \"θ [rad]\"\n";
@@ -156,12 +147,15 @@ std::vector<std::string> WriteFitPlots(const std::string& dir,
   if (!map.points.empty()) {
     std::string csv = "velocity_rad_s,mean_torque_nm,torque_std_nm,samples,steady\n";
     for (const identification::SweepPoint& p : map.points) {
-      csv += G(p.velocity_rad_s) + "," + G(p.mean_torque_nm) + "," + G(p.torque_std_nm) + "," +
-             std::to_string(p.samples) + "," + (p.steady ? "1" : "0") + "\n";
+      csv += core::Significant(p.velocity_rad_s, 10) + "," +
+             core::Significant(p.mean_torque_nm, 10) + "," +
+             core::Significant(p.torque_std_nm, 10) + "," + std::to_string(p.samples) + "," +
+             (p.steady ? "1" : "0") + "\n";
     }
     WriteFileAtomically(dir + "/static_map.csv", csv);
     std::string curve = "velocity_rad_s,friction_nm\n";
-    for (const auto& [v, f] : map.curve) curve += G(v) + "," + G(f) + "\n";
+    for (const auto& [v, f] : map.curve)
+      curve += core::Significant(v, 10) + "," + core::Significant(f, 10) + "\n";
     WriteFileAtomically(dir + "/static_curve.csv", curve);
     WriteFileAtomically(dir + "/static_map.gp", StaticMapScript(result, map));
     figures.push_back({"static map", "static_map.gp", "static_map.png"});
@@ -180,10 +174,12 @@ std::vector<std::string> WriteFitPlots(const std::string& dir,
           "time_s,measured_position_rad,simulated_position_rad,residual_rad,applied_torque_nm,"
           "simulated_friction_nm\n";
       for (std::size_t k = 0; k < run.time_s.size(); ++k) {
-        csv += G(run.time_s[k]) + "," + G(run.measured_position_rad[k]) + "," +
-               G(run.simulated_position_rad[k]) + "," +
-               G(run.measured_position_rad[k] - run.simulated_position_rad[k]) + "," +
-               G(run.applied_torque_nm[k]) + "," + G(run.simulated_friction_nm[k]) + "\n";
+        csv += core::Significant(run.time_s[k], 10) + "," +
+               core::Significant(run.measured_position_rad[k], 10) + "," +
+               core::Significant(run.simulated_position_rad[k], 10) + "," +
+               core::Significant(run.measured_position_rad[k] - run.simulated_position_rad[k], 10) +
+               "," + core::Significant(run.applied_torque_nm[k], 10) + "," +
+               core::Significant(run.simulated_friction_nm[k], 10) + "\n";
       }
       WriteFileAtomically(dir + "/" + stem + ".csv", csv);
       WriteFileAtomically(dir + "/" + stem + ".gp", RunScript(stem, run));
@@ -196,12 +192,14 @@ std::vector<std::string> WriteFitPlots(const std::string& dir,
     const identification::ParameterEstimate& p = result.parameters[i];
     const double ci = p.identifiable && !p.held() ? 196.0 * p.standard_error / std::abs(p.estimate)
                                                   : std::nan("");
-    const std::string label = p.held()          ? Short(p.estimate) + " (" + p.stage + ")"
-                              : !p.identifiable ? Short(p.estimate) + " (not identifiable)"
-                                                : Short(p.estimate) + " ± " + Short(ci) + " %";
-    csv += std::to_string(i + 1) + "," + p.name + "," + G(p.estimate) + "," +
-           (p.identifiable ? G(p.standard_error) : std::string("NaN")) + "," + G(ci) + ",\"" +
-           label + "\"\n";
+    const std::string label =
+        p.held() ? core::Significant(p.estimate, 4) + " (" + p.stage + ")"
+        : !p.identifiable
+            ? core::Significant(p.estimate, 4) + " (not identifiable)"
+            : core::Significant(p.estimate, 4) + " ± " + core::Significant(ci, 4) + " %";
+    csv += std::to_string(i + 1) + "," + p.name + "," + core::Significant(p.estimate, 10) + "," +
+           (p.identifiable ? core::Significant(p.standard_error, 10) : std::string("NaN")) + "," +
+           core::Significant(ci, 10) + ",\"" + label + "\"\n";
   }
   WriteFileAtomically(dir + "/parameters.csv", csv);
   WriteFileAtomically(dir + "/parameters.gp", ParametersScript(result.parameters.size()));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "stiction/config/config_files.h"
+#include "stiction/core/number_text.h"
 #include "stiction/io/atomic_file.h"
 #include "stiction/io/lane_csv.h"
 
@@ -30,24 +31,14 @@ void AppendNumber(std::string& line, double value) {
 }  // namespace
 
 std::string FormatScientific(double value) {
-  if (std::isnan(value)) return "—";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.3e", value);
-  return buffer;
+  return std::isnan(value) ? "—" : core::Scientific(value, 3);
 }
 
 std::string FormatFixed(double value, int digits) {
-  if (std::isnan(value)) return "—";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
+  return std::isnan(value) ? "—" : core::Fixed(value, digits);
 }
 
-std::string FormatGeneral(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", value);
-  return buffer;
-}
+std::string FormatGeneral(double value) { return core::Significant(value, 6); }
 
 std::string TransportSummary(const LaneReport& lane) {
   const LaneTransport& t = lane.transport;

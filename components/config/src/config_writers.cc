@@ -1,17 +1,13 @@
 #include "stiction/config/config_writers.h"
 
-#include <cstdio>
+#include "stiction/core/number_text.h"
 
 namespace stiction::config {
 
 // The core names this file uses (config fills core's params structs).
 using core::FeedbackParams;
 
-std::string YamlNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
-  return buffer;
-}
+std::string YamlNumber(double value) { return core::Significant(value, 10); }
 
 std::string DoubleQuoted(const std::string& text) {
   std::string out = "\"";

@@ -1,15 +1,12 @@
 #include "stiction/core/validate.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "stiction/core/number_text.h"
 
 namespace stiction::core {
 
-std::string FormatValue(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.10g", value);
-  return buffer;
-}
+std::string FormatValue(double value) { return Significant(value, 10); }
 
 std::string JoinKey(const std::string& prefix, const std::string& field) {
   return prefix.empty() ? field : prefix + "." + field;
