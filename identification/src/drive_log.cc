@@ -45,24 +45,26 @@ double UnitArgument(const std::string& key, const std::string& unit, const std::
   const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(value > 0.0) ||
       !std::isfinite(value)) {
-    throw core::ConfigError("--units " + key + "=" + unit + ": '" + text +
-                            "' must be a positive number");
+    throw core::ValidationError(
+        "units", "units " + key + "=" + unit + ": '" + text + "' must be a positive number");
   }
   return value;
 }
 
-// Key=value pairs of a comma-separated option value.
-std::vector<std::pair<std::string, std::string>> Pairs(const std::string& option,
+// Key=value pairs of a comma-separated value of DriveLogOptions::`field`.
+std::vector<std::pair<std::string, std::string>> Pairs(const std::string& field,
                                                        const std::string& spec) {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const std::string& item : Split(spec, ',')) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw core::ConfigError(option + " " + spec + ": '" + item + "' is not KEY=VALUE");
+      throw core::ValidationError(field, field + " " + spec + ": '" + item + "' is not KEY=VALUE");
     }
     const std::string key = item.substr(0, eq);
     for (const auto& [k, v] : pairs) {
-      if (k == key) throw core::ConfigError(option + " " + spec + ": '" + key + "' given twice");
+      if (k == key) {
+        throw core::ValidationError(field, field + " " + spec + ": '" + key + "' given twice");
+      }
     }
     pairs.emplace_back(key, item.substr(eq + 1));
   }
@@ -73,6 +75,14 @@ std::vector<std::pair<std::string, std::string>> Pairs(const std::string& option
                        const std::string& message) {
   throw core::ConfigError(path + ":" + std::to_string(line) + ": column '" + column +
                           "': " + message);
+}
+
+// The same for data that disagrees with DriveLogOptions::`field` (the
+// message names it).
+[[noreturn]] void FailWith(const std::string& field, const std::string& path, int line,
+                           const std::string& column, const std::string& message) {
+  throw core::ValidationError(
+      field, path + ":" + std::to_string(line) + ": column '" + column + "': " + message);
 }
 
 using core::Median;
@@ -118,9 +128,9 @@ Raw ReadColumns(const std::string& path, const DriveLogColumns& columns) {
       found = static_cast<int>(i);
     }
     if (found < 0) {
-      Fail(path, 1, name,
-           "missing column (--columns " + key + "=" + name + "; the header has " + header_list +
-               ")");
+      FailWith(
+          "columns", path, 1, name,
+          "missing column (columns " + key + "=" + name + "; the header has " + header_list + ")");
     }
     return found;
   };
@@ -313,7 +323,7 @@ long EstimateCountsPerRev(const std::vector<double>& position_rad) {
 
 DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
   DriveLogColumns c;
-  for (const auto& [key, value] : Pairs("--columns", spec)) {
+  for (const auto& [key, value] : Pairs("columns", spec)) {
     if (key == "time") {
       c.time = value;
     } else if (key == "position") {
@@ -323,15 +333,15 @@ DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
     } else if (key == "velocity") {
       c.velocity = value;
     } else {
-      throw core::ConfigError("--columns " + spec + ": unknown key '" + key +
-                              "' (keys: time, position, torque, velocity)");
+      throw core::ValidationError("columns", "columns " + spec + ": unknown key '" + key +
+                                                 "' (keys: time, position, torque, velocity)");
     }
   }
   for (const auto& [key, value] : {std::pair<const char*, const std::string*>{"time", &c.time},
                                    {"position", &c.position},
                                    {"torque", &c.torque}}) {
     if (value->empty()) {
-      throw core::ConfigError("--columns " + spec + ": missing " + key + "=COLUMN");
+      throw core::ValidationError("columns", "columns " + spec + ": missing " + key + "=COLUMN");
     }
   }
   return c;
@@ -340,7 +350,7 @@ DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
 DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
   DriveLogUnits u;
   if (spec.empty()) return u;
-  for (const auto& [key, unit] : Pairs("--units", spec)) {
+  for (const auto& [key, unit] : Pairs("units", spec)) {
     const std::size_t colon = unit.find(':');
     const std::string name = unit.substr(0, colon);
     const std::string argument = colon == std::string::npos ? "" : unit.substr(colon + 1);
@@ -353,8 +363,9 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (name == "counts" && has_argument) {
         u.position_rad = 2.0 * kPi / UnitArgument(key, unit, argument);
       } else {
-        throw core::ConfigError("--units position=" + unit +
-                                ": must be rad, deg or counts:N (N counts per revolution)");
+        throw core::ValidationError(
+            "units",
+            "units position=" + unit + ": must be rad, deg or counts:N (N counts per revolution)");
       }
       u.position_text = unit;
     } else if (key == "torque") {
@@ -365,8 +376,9 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (name == "rated" && has_argument) {
         u.torque_nm = UnitArgument(key, unit, argument) / 1000.0;
       } else {
-        throw core::ConfigError("--units torque=" + unit +
-                                ": must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
+        throw core::ValidationError(
+            "units", "units torque=" + unit +
+                         ": must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
       }
       u.torque_text = unit;
     } else if (key == "time") {
@@ -375,7 +387,7 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (unit == "ms") {
         u.time_s = 1e-3;
       } else {
-        throw core::ConfigError("--units time=" + unit + ": must be s or ms");
+        throw core::ValidationError("units", "units time=" + unit + ": must be s or ms");
       }
       u.time_text = unit;
     } else if (key == "velocity") {
@@ -391,13 +403,13 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
         u.velocity_rad_s =
             2.0 * kPi / UnitArgument(key, unit, unit.substr(colon + 1, slash - colon - 1));
       } else {
-        throw core::ConfigError("--units velocity=" + unit +
-                                ": must be rad/s, deg/s, rpm or counts:N/s");
+        throw core::ValidationError(
+            "units", "units velocity=" + unit + ": must be rad/s, deg/s, rpm or counts:N/s");
       }
       u.velocity_text = unit;
     } else {
-      throw core::ConfigError("--units " + spec + ": unknown key '" + key +
-                              "' (keys: position, torque, time, velocity)");
+      throw core::ValidationError("units", "units " + spec + ": unknown key '" + key +
+                                               "' (keys: position, torque, time, velocity)");
     }
   }
   return u;
@@ -408,8 +420,8 @@ ExperimentHint ParseExperimentHint(const std::string& name) {
   if (name == "sweep" || name == "velocity-sweep") return ExperimentHint::kSweep;
   if (name == "presliding") return ExperimentHint::kPresliding;
   if (name == "trajectory") return ExperimentHint::kTrajectory;
-  throw core::ConfigError("--experiment " + name +
-                          " must be one of: sweep, presliding, trajectory, auto");
+  throw core::ValidationError(
+      "experiment", "experiment " + name + " must be one of: sweep, presliding, trajectory, auto");
 }
 
 std::vector<double> ZeroPhaseDerivative(const std::vector<double>& t, const std::vector<double>& x,
@@ -623,20 +635,21 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       break;
     case ExperimentHint::kSweep:
       if (!sweep_like) {
-        Fail(path, r.line.front(), columns.position.empty() ? columns.time : columns.position,
-             "--experiment sweep, but the log has " + plateau_text +
-                 " (a sweep needs at least 3 plateaus covering half of it)");
+        FailWith("experiment", path, r.line.front(),
+                 columns.position.empty() ? columns.time : columns.position,
+                 "experiment sweep, but the log has " + plateau_text +
+                     " (a sweep needs at least 3 plateaus covering half of it)");
       }
       out.kind = RecordingKind::kVelocitySweep;
-      why = "--experiment sweep; " + plateau_text;
+      why = "as given; " + plateau_text;
       break;
     case ExperimentHint::kPresliding:
       out.kind = RecordingKind::kPresliding;
-      why = "--experiment presliding";
+      why = "as given";
       break;
     case ExperimentHint::kTrajectory:
       out.kind = RecordingKind::kTrajectory;
-      why = "--experiment trajectory";
+      why = "as given";
       break;
   }
   out.notes.push_back(std::string("experiment: ") + RecordingKindName(out.kind) + " (" + why + ")");
@@ -658,10 +671,10 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   }
   const RecordingKind seen = ClassifyRecording(r, options.min_plateau_samples);
   if (seen != out.kind) {
-    Fail(path, r.line.front(), columns.position,
-         std::string("taken as a ") + RecordingKindName(out.kind) +
-             " run, but its signals look like a " + RecordingKindName(seen) +
-             " run to the fit (give --experiment)");
+    FailWith("experiment", path, r.line.front(), columns.position,
+             std::string("taken as a ") + RecordingKindName(out.kind) +
+                 " run, but its signals look like a " + RecordingKindName(seen) +
+                 " run to the fit (give experiment)");
   }
   return out;
 }

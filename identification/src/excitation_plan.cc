@@ -28,11 +28,7 @@ void ExcitationLimits::Validate() const {
 ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
                               const core::TorqueProfileParams& presliding,
                               const ExcitationLimits& limits) {
-  try {
-    limits.Validate();
-  } catch (const core::ValidationError& e) {
-    throw core::ConfigError(std::string("excite --plan: ") + e.what());
-  }
+  limits.Validate();
   ExcitationPlan plan;
   plan.sweep = sweep;
   plan.presliding = presliding;
@@ -43,9 +39,10 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
   if (limits.max_speed_rad_s) {
     const double v = *limits.max_speed_rad_s;
     if (!(v > s.min_speed_rad_s)) {
-      throw core::ConfigError("--max-speed-rad-s " + core::Significant(v, 4) +
-                              " must be above the sweep's slowest speed " +
-                              core::Significant(s.min_speed_rad_s, 4) + " rad/s");
+      throw core::ValidationError("max_speed_rad_s",
+                                  "max_speed_rad_s = " + core::Significant(v, 4) +
+                                      " must be above the sweep's slowest speed " +
+                                      core::Significant(s.min_speed_rad_s, 4) + " rad/s");
     }
     if (v < s.max_speed_rad_s) {
       s.max_speed_rad_s = v;
@@ -69,11 +66,12 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
         s.min_speed_rad_s *= factor;
       }
       if (s.Duration() > d) {
-        throw core::ConfigError("--duration-s " + core::Significant(d, 4) +
-                                ": the shortest sweep (" + core::Significant(s.min_speed_rad_s, 4) +
-                                " to " + core::Significant(s.max_speed_rad_s, 4) + " rad/s, " +
-                                std::to_string(s.speeds_per_decade) + " speeds per decade) takes " +
-                                core::Significant(s.Duration(), 4) + " s");
+        throw core::ValidationError(
+            "duration_s", "duration_s = " + core::Significant(d, 4) + ": the shortest sweep (" +
+                              core::Significant(s.min_speed_rad_s, 4) + " to " +
+                              core::Significant(s.max_speed_rad_s, 4) + " rad/s, " +
+                              std::to_string(s.speeds_per_decade) + " speeds per decade) takes " +
+                              core::Significant(s.Duration(), 4) + " s");
       }
       plan.adjustments.push_back(
           "sweep: " + std::to_string(s.speeds_per_decade) + " speeds per decade from " +
@@ -83,9 +81,10 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
     if (p.Duration() > d) {
       const double fixed = 3.0 * p.rest_s + 4.0 * p.step_hold_s;
       if (!(d > fixed)) {
-        throw core::ConfigError("--duration-s " + core::Significant(d, 4) +
-                                ": the presliding profile's rests and holds alone take " +
-                                core::Significant(fixed, 4) + " s");
+        throw core::ValidationError("duration_s",
+                                    "duration_s = " + core::Significant(d, 4) +
+                                        ": the presliding profile's rests and holds alone take " +
+                                        core::Significant(fixed, 4) + " s");
       }
       p.ramp_rate_nm_s = 4.0 * p.peak_torque_nm / (d - fixed);
       plan.adjustments.push_back("presliding: ramps at " + core::Significant(p.ramp_rate_nm_s, 4) +

@@ -336,16 +336,19 @@ namespace {
 core::ScenarioParams TunedScenario(const core::ScenarioParams& scenario_in,
                                    const TuneOptions& options) {
   if (!(options.max_torque_ratio > 0.0) || !std::isfinite(options.max_torque_ratio)) {
-    throw core::ConfigError("--max-torque-ratio = " + core::FormatValue(options.max_torque_ratio) +
-                            " must be > 0");
+    throw core::ValidationError(
+        "max_torque_ratio",
+        "max_torque_ratio = " + core::FormatValue(options.max_torque_ratio) + " must be > 0");
   }
   if (!(options.min_gain_margin >= 1.0) || !std::isfinite(options.min_gain_margin)) {
-    throw core::ConfigError("--min-gain-margin = " + core::FormatValue(options.min_gain_margin) +
-                            " must be >= 1 (1: the stability edge)");
+    throw core::ValidationError("min_gain_margin",
+                                "min_gain_margin = " + core::FormatValue(options.min_gain_margin) +
+                                    " must be >= 1 (1: the stability edge)");
   }
   if (options.max_evaluations < 1) {
-    throw core::ConfigError("--max-evaluations = " + std::to_string(options.max_evaluations) +
-                            " must be >= 1");
+    throw core::ValidationError(
+        "max_evaluations",
+        "max_evaluations = " + std::to_string(options.max_evaluations) + " must be >= 1");
   }
   core::ScenarioParams scenario = scenario_in;
   scenario.seed = options.seed;
@@ -353,9 +356,10 @@ core::ScenarioParams TunedScenario(const core::ScenarioParams& scenario_in,
   scenario.steady_state_from_s = window;
   if (options.duration_s != 0.0) {
     if (!(options.duration_s > window) || !std::isfinite(options.duration_s)) {
-      throw core::ConfigError("--duration = " + core::FormatValue(options.duration_s) +
-                              " s must be longer than the steady-state window's start (" +
-                              core::FormatValue(window) + " s)");
+      throw core::ValidationError("duration_s",
+                                  "duration_s = " + core::FormatValue(options.duration_s) +
+                                      " s must be longer than the steady-state window's start (" +
+                                      core::FormatValue(window) + " s)");
     }
     scenario.duration_s = options.duration_s;
   }

@@ -7,16 +7,18 @@ namespace stiction::identification {
 
 std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
   if (!result.usable) {
-    throw core::ConfigError("--joint-out: the fit is not usable: " + result.failure);
+    throw core::ConfigError("joint twin: the fit is not usable: " + result.failure);
   }
   if (!(options.torque_limit_nm > 0.0)) {
-    throw core::ConfigError("--joint-out needs the drive's torque limit: give --torque-limit-nm");
+    throw core::ValidationError("torque_limit_nm",
+                                "joint twin: needs the drive's torque limit: give torque_limit_nm");
   }
   const ParameterEstimate* fitted = result.Find("inertia_kg_m2");
   if (fitted == nullptr && !options.inertia_kg_m2) {
-    throw core::ConfigError(
-        "--joint-out needs the inertia: fit lugre (with presliding or trajectory data) or give "
-        "--inertia-kg-m2");
+    throw core::ValidationError(
+        "inertia_kg_m2",
+        "joint twin: needs the inertia: fit lugre (with presliding or trajectory data) or give "
+        "inertia_kg_m2");
   }
   const double inertia = fitted ? fitted->estimate : *options.inertia_kg_m2;
   // The friction section exactly as fitted.yaml has it.
@@ -42,7 +44,7 @@ std::string TwinJointYaml(const FitResult& result, const TwinOptions& options) {
                                          : "  # fitted, not identifiable";
     if (value < 0.0 && std::string(name) != "gravity_nm") {
       if (!(p->identifiable && -value <= 3.0 * p->standard_error)) {
-        throw core::ConfigError("--joint-out: the fitted " + std::string(name) + " = " +
+        throw core::ConfigError("joint twin: the fitted " + std::string(name) + " = " +
                                 config::YamlNumber(value) +
                                 " is negative beyond its error: not a joint");
       }

@@ -7,7 +7,7 @@
 namespace stiction::cli {
 namespace {
 
-const FieldFlags kFlags = {
+constexpr FieldFlag kFlags[] = {
     {"ros.rate_hz", "--ros-rate-hz"},
     {"mode", "--mode"},
     {"joint_names", "--ros-joint-names"},
@@ -28,6 +28,8 @@ TEST(InFlagNames, LeavesLongerNamesAndFlagsAlone) {
   EXPECT_EQ(InFlagNames("ros.rate_hz_max and modes", kFlags), "ros.rate_hz_max and modes");
   EXPECT_EQ(InFlagNames("--mode realtime", kFlags), "--mode realtime");
   EXPECT_EQ(InFlagNames("the timing mode.lockstep", kFlags), "the timing mode.lockstep");
+  EXPECT_EQ(InFlagNames("/tmp/mode/log.csv:2: bad (mode)", kFlags),
+            "/tmp/mode/log.csv:2: bad (--mode)");
 }
 
 TEST(WithFlagNames, ReportsAValidationErrorOfAListedFieldInFlags) {

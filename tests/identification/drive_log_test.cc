@@ -306,7 +306,7 @@ TEST_F(DriveLog, TheGivenExperimentOverridesDetectionAndASweepNeedsPlateaus) {
   const DriveLogImport i = ImportDriveLog(File("scope_sweep.csv"), options);
   EXPECT_EQ(i.kind, RecordingKind::kTrajectory);
   EXPECT_FALSE(i.detected);
-  EXPECT_TRUE(HasNote(i, "experiment: trajectory (--experiment trajectory)"));
+  EXPECT_TRUE(HasNote(i, "experiment: trajectory (as given)"));
   options.experiment = ExperimentHint::kSweep;
   const std::string message = [&] {
     try {
@@ -317,7 +317,7 @@ TEST_F(DriveLog, TheGivenExperimentOverridesDetectionAndASweepNeedsPlateaus) {
     return std::string("(no error)");
   }();
   EXPECT_EQ(message.rfind(File("scope_presliding.csv") +
-                              ":2: column 'pos_deg': --experiment sweep, but the log has ",
+                              ":2: column 'pos_deg': experiment sweep, but the log has ",
                           0),
             0u)
       << message;
@@ -347,7 +347,7 @@ TEST_F(DriveLog, BadLogsFailWithOneLineNamingFileRowAndColumn) {
   const std::string f = File("bad.csv");
   EXPECT_EQ(ImportError(f, SineLog(), Plain()).find("(no error)"), 0u);
   EXPECT_EQ(ImportError(f, "time,pos,tau\n0,0,1\n", Plain()),
-            f + ":1: column 't': missing column (--columns time=t; the header has time, pos, tau)");
+            f + ":1: column 't': missing column (columns time=t; the header has time, pos, tau)");
   std::string backwards = SineLog();
   backwards.replace(backwards.find("\n0.003,"), 7, "\n0.001,");
   EXPECT_EQ(ImportError(f, backwards, Plain()),
@@ -440,21 +440,21 @@ TEST(DriveLogOptions, ColumnAndUnitSpecsAreStrict) {
     return std::string("(no error)");
   };
   EXPECT_EQ(message([] { ParseDriveLogUnits("position=grad"); }),
-            "--units position=grad: must be rad, deg or counts:N (N counts per revolution)");
+            "units position=grad: must be rad, deg or counts:N (N counts per revolution)");
   EXPECT_EQ(message([] { ParseDriveLogUnits("position=counts:0"); }),
-            "--units position=counts:0: '0' must be a positive number");
+            "units position=counts:0: '0' must be a positive number");
   EXPECT_EQ(message([] { ParseDriveLogUnits("torque=kNm"); }),
-            "--units torque=kNm: must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
+            "units torque=kNm: must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
   EXPECT_EQ(message([] { ParseDriveLogColumns("time=t,position=p"); }),
-            "--columns time=t,position=p: missing torque=COLUMN");
+            "columns time=t,position=p: missing torque=COLUMN");
   EXPECT_EQ(message([] { ParseDriveLogColumns("time=t,time=u,position=p,torque=q"); }),
-            "--columns time=t,time=u,position=p,torque=q: 'time' given twice");
+            "columns time=t,time=u,position=p,torque=q: 'time' given twice");
   EXPECT_EQ(message([] { ParseDriveLogColumns("time=t,pos=p,torque=q"); }),
-            "--columns time=t,pos=p,torque=q: unknown key 'pos' (keys: time, position, torque, "
+            "columns time=t,pos=p,torque=q: unknown key 'pos' (keys: time, position, torque, "
             "velocity)");
   EXPECT_EQ(ParseExperimentHint("velocity-sweep"), ExperimentHint::kSweep);  // as excite says
   EXPECT_EQ(message([] { ParseExperimentHint("step"); }),
-            "--experiment step must be one of: sweep, presliding, trajectory, auto");
+            "experiment step must be one of: sweep, presliding, trajectory, auto");
 }
 
 TEST(EstimateCountsPerRev, ReadsTheEncoderResolutionOffThePositionStepsOfALog) {

@@ -105,7 +105,7 @@ TEST(PlanExcitation, ADurationThatNoSweepFitsIsAnError) {
     PlanExcitation(shipped.sweep, shipped.presliding, limits);
     FAIL() << "no error";
   } catch (const core::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--duration-s 1: the shortest sweep (", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("duration_s = 1: the shortest sweep (", 0), 0u)
         << e.what();
   }
   limits.duration_s = 0.0;

@@ -88,20 +88,20 @@ TEST(TwinJointYaml, AStaticFitNeedsAGivenInertiaAndEveryTwinATorqueLimit) {
   TwinOptions options;
   options.torque_limit_nm = 4.0;
   EXPECT_EQ(Error(fit, options),
-            "--joint-out needs the inertia: fit lugre (with presliding or trajectory data) or "
-            "give --inertia-kg-m2");
+            "joint twin: needs the inertia: fit lugre (with presliding or trajectory data) or "
+            "give inertia_kg_m2");
   options.inertia_kg_m2 = 0.03;
   const core::JointParams twin = Load(TwinJointYaml(fit, options));
   EXPECT_EQ(twin.inertia_kg_m2, 0.03);
   EXPECT_EQ(twin.friction.model, core::FrictionModelType::kStribeck);
   options.torque_limit_nm = 0.0;
   EXPECT_EQ(Error(fit, options),
-            "--joint-out needs the drive's torque limit: give --torque-limit-nm");
+            "joint twin: needs the drive's torque limit: give torque_limit_nm");
   FitResult unusable = fit;
   unusable.usable = false;
   unusable.failure = "absurd estimate";
   options.torque_limit_nm = 4.0;
-  EXPECT_EQ(Error(unusable, options), "--joint-out: the fit is not usable: absurd estimate");
+  EXPECT_EQ(Error(unusable, options), "joint twin: the fit is not usable: absurd estimate");
 }
 
 // The twin in closed loop: a joint with gravity, one with viscous C (given to

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "stiction/cli/dds_compare.h"
+#include "stiction/cli/field_flags.h"
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/fit_plots.h"
 #include "stiction/cli/node_options.h"
@@ -32,6 +33,29 @@
 namespace stiction::cli {
 
 namespace {
+
+// The fields of identification::ExcitationLimits that `stiction excite
+// --plan` sets by flag.
+constexpr FieldFlag kExcitePlanFlags[] = {
+    {"max_speed_rad_s", "--max-speed-rad-s"},
+    {"max_torque_nm", "--max-torque-nm"},
+    {"duration_s", "--duration-s"},
+};
+
+// The fields of identification::DriveLogOptions that `stiction fit` sets by
+// flag (--columns, --units, --experiment: the text ParseDriveLog* read).
+constexpr FieldFlag kDriveLogFlags[] = {
+    {"columns", "--columns"},
+    {"units", "--units"},
+    {"experiment", "--experiment"},
+};
+
+// The fields of identification::TwinOptions that `stiction fit --joint-out`
+// sets by flag.
+constexpr FieldFlag kTwinFlags[] = {
+    {"torque_limit_nm", "--torque-limit-nm"},
+    {"inertia_kg_m2", "--inertia-kg-m2"},
+};
 
 struct Experiment {
   const char* name;  // --experiment
@@ -119,9 +143,11 @@ void WritePlan(const ExciteOptions& options, const std::string& dir) {
   limits.max_speed_rad_s = options.max_speed_rad_s;
   limits.max_torque_nm = options.max_torque_nm;
   limits.duration_s = options.duration_s;
-  const identification::ExcitationPlan plan = identification::PlanExcitation(
-      sweep.trajectory.sweep,
-      presliding.lanes.front().compensator.Get<core::TorqueProfileCompensator>(), limits);
+  const identification::ExcitationPlan plan = WithFlagNames(kExcitePlanFlags, [&] {
+    return identification::PlanExcitation(
+        sweep.trajectory.sweep,
+        presliding.lanes.front().compensator.Get<core::TorqueProfileCompensator>(), limits);
+  });
   CreateOutputDirectory(options.out_dir);
   const std::pair<std::string, std::string> files[] = {
       {"velocity_sweep_reference.csv", identification::SweepReferenceCsv(plan)},
@@ -253,12 +279,15 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
   if (!options.columns.empty()) {
     // Everything is read and checked before anything is fitted or written.
     identification::DriveLogOptions import;
-    import.columns = identification::ParseDriveLogColumns(options.columns);
-    import.units = identification::ParseDriveLogUnits(options.units);
-    import.experiment = identification::ParseExperimentHint(options.experiment);
+    WithFlagNames(kDriveLogFlags, [&] {
+      import.columns = identification::ParseDriveLogColumns(options.columns);
+      import.units = identification::ParseDriveLogUnits(options.units);
+      import.experiment = identification::ParseExperimentHint(options.experiment);
+    });
     import.min_plateau_samples = fit.min_plateau_samples;
     for (const std::string& file : options.data_files) {
-      identification::DriveLogImport imported = identification::ImportDriveLog(file, import);
+      identification::DriveLogImport imported = WithFlagNames(
+          kDriveLogFlags, [&] { return identification::ImportDriveLog(file, import); });
       std::printf("%s: %zu rows, %s\n", file.c_str(), imported.rows,
                   identification::RecordingKindName(imported.kind));
       for (const std::string& note : imported.notes) std::printf("  %s\n", note.c_str());
@@ -355,7 +384,9 @@ int RunFit(const FitCommandOptions& options, spdlog::logger& log) {
     twin.torque_limit_nm = *options.torque_limit_nm;
     twin.counts_per_rev = counts_per_rev;
     twin.inertia_kg_m2 = options.inertia_kg_m2;
-    WriteFileAtomically(options.joint_out, identification::TwinJointYaml(result, twin));
+    const std::string twin_yaml =
+        WithFlagNames(kTwinFlags, [&] { return identification::TwinJointYaml(result, twin); });
+    WriteFileAtomically(options.joint_out, twin_yaml);
     std::printf("wrote %s (digital twin: use it as a scenario's joint:)\n",
                 options.joint_out.c_str());
     std::fflush(stdout);

@@ -74,31 +74,25 @@ void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default
 namespace {
 
 // The fields of joint::JointNodeOptions that `stiction joint` sets by flag.
-const FieldFlags& JointFlags() {
-  static const FieldFlags flags = {
-      {"mode", "--mode"},
-      {"interface", "--interface"},
-      {"lanes", "--lanes"},
-      {"ros.rate_hz", "--ros-rate-hz"},
-      {"ros.joint_names", "--ros-joint-names"},
-      {"ros.topic", "--ros-topic"},
-      {"ros_robot.command_topic", "--ros-command-topic"},
-  };
-  return flags;
-}
+constexpr FieldFlag kJointFlags[] = {
+    {"mode", "--mode"},
+    {"interface", "--interface"},
+    {"lanes", "--lanes"},
+    {"ros.rate_hz", "--ros-rate-hz"},
+    {"ros.joint_names", "--ros-joint-names"},
+    {"ros.topic", "--ros-topic"},
+    {"ros_robot.command_topic", "--ros-command-topic"},
+};
 
 // The fields of controller::Ros2ControllerNodeOptions (and of the
 // JointStateMap it builds from them) that `stiction control` sets by flag.
-const FieldFlags& Ros2ControlFlags() {
-  static const FieldFlags flags = {
-      {"ros.joint_names", "--ros-joint-names"},
-      {"joint_names", "--ros-joint-names"},
-      {"ros.command_timeout_s", "--command-timeout-ms"},
-      {"ros.joint_states_topic", "--ros-joint-states-topic"},
-      {"ros.command_topic", "--ros-command-topic"},
-  };
-  return flags;
-}
+constexpr FieldFlag kRos2ControlFlags[] = {
+    {"ros.joint_names", "--ros-joint-names"},
+    {"joint_names", "--ros-joint-names"},
+    {"ros.command_timeout_s", "--command-timeout-ms"},
+    {"ros.joint_states_topic", "--ros-joint-states-topic"},
+    {"ros.command_topic", "--ros-command-topic"},
+};
 
 // --rt-priority: SCHED_FIFO for this thread before any DDS entity exists, so
 // the Fast DDS threads created afterwards inherit it (the delivery thread that
@@ -130,7 +124,7 @@ dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool 
 joint::RosMirrorOptions WithMirrorQos(joint::RosMirrorOptions ros,
                                       const core::ScenarioParams& scenario, const std::string& file,
                                       const std::string& profile) {
-  const std::uint64_t decimation = WithFlagNames(JointFlags(), [&] {
+  const std::uint64_t decimation = WithFlagNames(kJointFlags, [&] {
     return joint::RosMirrorDecimation(scenario.servo_period_s, ros.rate_hz);
   });
   if (decimation == 0) return ros;
@@ -496,7 +490,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
          o.inject_stall = st->stall.ToInjection();
          ApplyRealtimePriority(st->rt_priority, log);
          dds::ShutdownSignal shutdown;
-         const joint::JointRunSummary s = WithFlagNames(JointFlags(), [&] {
+         const joint::JointRunSummary s = WithFlagNames(kJointFlags, [&] {
            return joint::RunJointNode(o, shutdown,
                                       std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
          });
@@ -587,7 +581,7 @@ int RunRos2Control(const State& st, const controller::ControllerNodeOptions& nat
   }
   ApplyRealtimePriority(st.rt_priority, log);
   dds::ShutdownSignal shutdown;
-  const controller::Ros2ControllerRunSummary s = WithFlagNames(Ros2ControlFlags(), [&] {
+  const controller::Ros2ControllerRunSummary s = WithFlagNames(kRos2ControlFlags, [&] {
     return controller::RunRos2ControllerNode(o, shutdown,
                                              std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
   });

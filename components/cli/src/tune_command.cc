@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "stiction/cli/field_flags.h"
 #include "stiction/cli/fit_dir.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
@@ -19,6 +20,14 @@
 namespace stiction::cli {
 
 namespace {
+
+// The fields of identification::TuneOptions that `stiction tune` sets by flag.
+constexpr FieldFlag kTuneFlags[] = {
+    {"max_torque_ratio", "--max-torque-ratio"},
+    {"min_gain_margin", "--min-gain-margin"},
+    {"max_evaluations", "--max-evaluations"},
+    {"duration_s", "--duration"},
+};
 
 struct TuneCommandOptions {
   std::string scenario_file;
@@ -140,7 +149,8 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
   options.max_evaluations = o.max_evaluations;
   options.seed = o.seed_given ? o.seed : scenario.seed;
   options.duration_s = o.duration_s;
-  identification::CheckTuneRequest(scenario, o.lane, options);  // bad input before any output
+  // Bad input before any output.
+  WithFlagNames(kTuneFlags, [&] { identification::CheckTuneRequest(scenario, o.lane, options); });
   const std::string out_dir = std::filesystem::path(o.out_file).parent_path().string();
   RequireWritableDirectory(out_dir, "--out");
 

@@ -42,21 +42,23 @@ struct DriveLogUnits {
   std::string velocity_text;
 };
 
-/// What the run was: `--experiment sweep|presliding|trajectory|auto`.
+/// What the run was (DriveLogOptions::experiment): sweep, presliding,
+/// trajectory, or auto (detected from the signals).
 enum class ExperimentHint { kAuto, kSweep, kPresliding, kTrajectory };
 
 /// Parses the `--columns` value. Keys time, position and torque are required,
-/// velocity is optional. Throws core::ConfigError ("--columns ...: ...") on an
-/// unknown or repeated key, a missing `=` or an empty name.
+/// velocity is optional. Throws core::ValidationError (key "columns", message
+/// "columns ...: ...") on an unknown or repeated key, a missing `=` or an
+/// empty name.
 DriveLogColumns ParseDriveLogColumns(const std::string& spec);
 /// Parses the `--units` value (keys position, torque, time, velocity; each
 /// optional, SI by default). Units: position rad | deg | counts:N (N counts per
 /// revolution); torque Nm | mNm | rated:X (per-mille of a rated torque X
 /// N·m); time s | ms; velocity rad/s | deg/s | rpm | counts:N/s. Throws
-/// core::ConfigError naming the key and the accepted units.
+/// core::ValidationError (key "units") naming the key and the accepted units.
 DriveLogUnits ParseDriveLogUnits(const std::string& spec);
 /// "sweep" (or "velocity-sweep", as `excite` names it), "presliding",
-/// "trajectory" or "auto"; throws core::ConfigError.
+/// "trajectory" or "auto"; throws core::ValidationError (key "experiment").
 ExperimentHint ParseExperimentHint(const std::string& name);
 
 struct DriveLogOptions {
@@ -145,8 +147,11 @@ struct DriveLogImport {
 /// the torque column is constant; the sample rate, the
 /// speed or the torque is implausible for the declared units; a velocity
 /// column disagrees with the derivative of the position by more than a factor
-/// 1.5 (RMS); --experiment sweep finds fewer than 3 plateaus; there are fewer
-/// than min_samples rows.
+/// 1.5 (RMS); experiment kSweep finds fewer than 3 plateaus; there are fewer
+/// than min_samples rows. Where the data disagrees with an option (a column
+/// `columns` names is missing, the `experiment` given or detected does not
+/// fit the signals) it is a core::ValidationError whose key() is that field,
+/// and the message names it.
 DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& options);
 
 /// The encoder counts per revolution of positions [rad] that move in whole

@@ -36,8 +36,9 @@ struct ExcitationPlan {
 /// the limits: max speed caps the sweep (speeds above it dropped); max torque
 /// caps the presliding peak (steps at half the peak); a duration bound first
 /// thins the sweep's speeds per decade, then raises its slowest speed, and
-/// shortens the presliding ramps. Throws core::ConfigError when no plan
-/// fits (e.g. a duration shorter than the presliding rests and holds).
+/// shortens the presliding ramps. Throws core::ValidationError whose key() is
+/// the field of `limits` when a limit is out of range or no plan fits it (e.g.
+/// a duration_s shorter than the presliding rests and holds).
 ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
                               const core::TorqueProfileParams& presliding,
                               const ExcitationLimits& limits);

@@ -104,7 +104,8 @@ std::vector<TunedGain> TunableGains(const core::CompensatorParams& compensator,
 
 /// The bad-input checks of TuneLane, without simulating: ConfigError (one
 /// line) for an unknown lane, a lane that cannot be tuned, a scenario without
-/// a pd lane, or options out of range.
+/// a pd lane; core::ValidationError whose key() is the field of TuneOptions
+/// ("max_torque_ratio", ...) for options out of range.
 void CheckTuneRequest(const core::ScenarioParams& scenario, const std::string& lane_name,
                       const TuneOptions& options);
 

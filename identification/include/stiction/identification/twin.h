@@ -29,8 +29,10 @@ struct TwinOptions {
 /// and encoder resolution. A fitted constant load is a scenario's, not the
 /// joint's: it is named in a comment. The text loads with
 /// config::LoadJointFile. Throws core::ConfigError when the result is not
-/// usable, there is no inertia, the torque limit is not positive, or K or C
-/// came out negative beyond their error.
+/// usable or K or C came out negative beyond their error;
+/// core::ValidationError whose key() is the field of `options`
+/// ("inertia_kg_m2", "torque_limit_nm") when there is no inertia or the torque
+/// limit is not positive.
 std::string TwinJointYaml(const FitResult& result, const TwinOptions& options);
 
 }  // namespace stiction::identification

@@ -6,9 +6,9 @@
 // command lists which flag sets which field once, and reports a library's
 // core::ValidationError in its flags.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "stiction/core/errors.h"
 
@@ -22,17 +22,33 @@ struct FieldFlag {
   std::string_view flag;   // "--ros-rate-hz"
 };
 
-using FieldFlags = std::vector<FieldFlag>;
+/// A command's table of FieldFlag: a view of a constexpr array, e.g.
+///   constexpr FieldFlag kJointFlags[] = {{"ros.rate_hz", "--ros-rate-hz"}, ...};
+///   WithFlagNames(kJointFlags, [&] { return RunJointNode(...); });
+class FieldFlags {
+ public:
+  template <std::size_t N>
+  // NOLINTNEXTLINE(google-explicit-constructor): a table is its own view
+  constexpr FieldFlags(const FieldFlag (&table)[N]) : begin_(table), end_(table + N) {}
+  constexpr const FieldFlag* begin() const { return begin_; }
+  constexpr const FieldFlag* end() const { return end_; }
 
-/// `message` with every field of `flags` that stands in it as a whole word
-/// (not part of a longer dotted name or identifier) replaced by its flag.
-std::string InFlagNames(const std::string& message, const FieldFlags& flags);
+ private:
+  const FieldFlag* begin_;
+  const FieldFlag* end_;
+};
+
+/// `message` with every field of `flags` that stands in it as a word of its
+/// own (after a space or an opening bracket or quote, before a space,
+/// punctuation or a closing bracket or quote; never inside a longer name, a
+/// flag or a path) replaced by its flag.
+std::string InFlagNames(const std::string& message, FieldFlags flags);
 
 /// Runs `f()`. A core::ValidationError whose key() is a field of `flags`
 /// leaves as a core::ConfigError with its message InFlagNames(); any other
 /// exception leaves as it came.
 template <typename F>
-decltype(auto) WithFlagNames(const FieldFlags& flags, F&& f) {
+decltype(auto) WithFlagNames(FieldFlags flags, F&& f) {
   try {
     return f();
   } catch (const core::ValidationError& e) {
