@@ -14,6 +14,7 @@
 #include "stiction/dds/reader.h"
 #include "stiction/dds/waiter.h"
 #include "stiction/dds/wire_csv.h"
+#include "stiction/recorder/lane_recording.h"
 
 namespace stiction::recorder {
 
@@ -32,16 +33,13 @@ struct LaneReaders {
   dds::Reader<wire::JointStatePubSubType> state;
   dds::Reader<wire::TorqueCommandPubSubType> command;
   dds::Reader<wire::CompensatorDiagnosticsPubSubType> diagnostics;
-  std::vector<JointState> states;
-  std::vector<TorqueCommand> commands;
-  std::vector<CompensatorDiagnostics> diagnostics_rows;
 };
 
-void WriteLane(const RecorderOptions& o, const std::string& lane, const LaneReaders& r) {
-  dds::WriteJointStateCsv(dds::JointStateCsv(o.out_dir, lane), r.states);
-  dds::WriteTorqueCommandCsv(dds::TorqueCommandCsv(o.out_dir, lane), r.commands, o.servo_period_s);
-  dds::WriteDiagnosticsCsv(dds::DiagnosticsCsv(o.out_dir, lane), r.diagnostics_rows,
-                           o.servo_period_s);
+void WriteLane(const RecorderOptions& o, const std::string& lane, const LaneRecording& r) {
+  dds::WriteJointStateCsv(dds::JointStateCsv(o.out_dir, lane), r.states());
+  dds::WriteTorqueCommandCsv(dds::TorqueCommandCsv(o.out_dir, lane), r.commands(),
+                             o.servo_period_s);
+  dds::WriteDiagnosticsCsv(dds::DiagnosticsCsv(o.out_dir, lane), r.diagnostics(), o.servo_period_s);
 }
 
 }  // namespace
@@ -51,13 +49,12 @@ RecorderSummary RunRecorderNode(const RecorderOptions& options, dds::ShutdownSig
   if (options.lanes.empty()) throw dds::DdsError("recorder: no lanes to record");
   dds::Participant participant({options.domain_id, options.qos.participant_profile, ""}, log);
   std::vector<std::unique_ptr<LaneReaders>> lanes;
+  std::vector<LaneRecording> recordings;
   dds::Waiter waiter;
   for (const std::string& lane : options.lanes) {
     lanes.push_back(std::make_unique<LaneReaders>(
         participant, dds::LaneTopicsFor(lane, options.topic_suffix), options.qos.reader_profile));
-    lanes.back()->states.reserve(options.expected_states);
-    lanes.back()->commands.reserve(options.expected_states);
-    lanes.back()->diagnostics_rows.reserve(options.expected_states);
+    recordings.emplace_back().Reserve(options.expected_states);
     waiter.AttachReader(lanes.back()->state);
     waiter.AttachReader(lanes.back()->command);
     waiter.AttachReader(lanes.back()->diagnostics);
@@ -72,58 +69,22 @@ RecorderSummary RunRecorderNode(const RecorderOptions& options, dds::ShutdownSig
   CompensatorDiagnostics diagnostics;
   std::uint64_t received = 0;
   auto last_sample = std::chrono::steady_clock::now();
-  bool states_complete = false;
-  auto states_complete_at = last_sample;
+  RecordingCompletion completion(options.expected_states);
   while (true) {
     waiter.Wait(std::chrono::milliseconds(50));
-    bool all_done = options.expected_states > 0;
-    bool all_states = all_done;
     const std::uint64_t before = received;
-    for (auto& lane : lanes) {
-      const std::size_t had =
-          lane->states.size() + lane->commands.size() + lane->diagnostics_rows.size();
-      // A lockstep joint resends a state that got no answer within 100 ms,
-      // and the controller repeats its answer: reliable delivery from one
-      // writer is in order, so a sequence not above the last one recorded is
-      // such a repeat. Counting it would make a recording with holes look
-      // complete.
-      while (lane->state.TakeNext(state)) {
-        if (lane->states.empty() || state.sequence() > lane->states.back().sequence()) {
-          lane->states.push_back(state);
-        }
-      }
-      while (lane->command.TakeNext(command)) {
-        if (lane->commands.empty() ||
-            command.answers_sequence() > lane->commands.back().answers_sequence()) {
-          lane->commands.push_back(command);
-        }
-      }
-      while (lane->diagnostics.TakeNext(diagnostics)) {
-        if (lane->diagnostics_rows.empty() ||
-            diagnostics.answers_sequence() > lane->diagnostics_rows.back().answers_sequence()) {
-          lane->diagnostics_rows.push_back(diagnostics);
-        }
-      }
-      // A lane is complete with its final state and the N − 1 answers before
-      // it; they come from different writers, so their order is not fixed.
-      const std::uint64_t answers = options.expected_states > 0 ? options.expected_states - 1 : 0;
-      if (lane->states.size() < options.expected_states) all_states = false;
-      if (lane->commands.size() < answers || lane->diagnostics_rows.size() < answers) {
-        all_done = false;
-      }
-      received += lane->states.size() + lane->commands.size() + lane->diagnostics_rows.size() - had;
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+      LaneReaders& readers = *lanes[i];
+      LaneRecording& recording = recordings[i];
+      const std::uint64_t had = recording.rows();
+      while (readers.state.TakeNext(state)) recording.Add(state);
+      while (readers.command.TakeNext(command)) recording.Add(command);
+      while (readers.diagnostics.TakeNext(diagnostics)) recording.Add(diagnostics);
+      received += recording.rows() - had;
     }
     const auto now = std::chrono::steady_clock::now();
     if (received != before) last_sample = now;
-    // Every final state is in. Real-time controllers skip states, so not
-    // every state has an answer: give the last answers half a second.
-    if (all_states && !all_done) {
-      if (!states_complete) states_complete_at = now;
-      states_complete = true;
-      if (now - states_complete_at > std::chrono::milliseconds(500)) all_done = true;
-    }
-    all_done = all_done && all_states;
-    if (all_done) {
+    if (completion.Check(recordings, now)) {
       summary.complete = true;
       summary.stop_reason = "all lanes complete";
       break;
@@ -147,9 +108,10 @@ RecorderSummary RunRecorderNode(const RecorderOptions& options, dds::ShutdownSig
     }
   }
   for (std::size_t i = 0; i < lanes.size(); ++i) {
-    WriteLane(options, options.lanes[i], *lanes[i]);
-    summary.lanes.push_back({options.lanes[i], lanes[i]->states.size(), lanes[i]->commands.size(),
-                             lanes[i]->diagnostics_rows.size(),
+    const LaneRecording& recording = recordings[i];
+    WriteLane(options, options.lanes[i], recording);
+    summary.lanes.push_back({options.lanes[i], recording.states().size(),
+                             recording.commands().size(), recording.diagnostics().size(),
                              lanes[i]->state.counters().samples_lost.load() +
                                  lanes[i]->command.counters().samples_lost.load() +
                                  lanes[i]->diagnostics.counters().samples_lost.load()});
