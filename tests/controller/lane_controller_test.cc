@@ -288,6 +288,70 @@ TEST(LaneController, EachFaultFlagFreezesTheSrwnnWeights) {
   }
 }
 
+// A resent state gets the answer it got before, and the compensator is not
+// stepped again: the answers after it are those of a run without the resend.
+TEST(LaneController, ARepeatedAnswerDoesNotStepTheCompensatorAgain) {
+  LaneController resent = Make(ShippedCompensator("srwnn_tuned.yaml"));
+  LaneController plain = Make(ShippedCompensator("srwnn_tuned.yaml"));
+  const core::Trajectory trajectory(PaperSine());
+  for (std::uint64_t k = 0; k < 400; ++k) {
+    // The joint lags θd by 10 %: an error the weight law learns from.
+    const LaneStateSample s =
+        State(k, 0.9 * trajectory.At(static_cast<double>(k) * kTs).position_rad);
+    const LaneAnswer a = resent.Update(s);
+    const LaneAnswer b = plain.Update(s);
+    ASSERT_EQ(a.torque_nm, b.torque_nm) << "state " << k;
+    ASSERT_EQ(a.output.weight_norm, b.output.weight_norm) << "state " << k;
+    if (k % 50 == 10) {
+      const LaneAnswer again = resent.Update(s);
+      ASSERT_EQ(again.action, LaneAction::kRepeat);
+      EXPECT_EQ(again.answers_sequence, k);
+      EXPECT_EQ(again.torque_nm, a.torque_nm);
+      EXPECT_EQ(again.output.weight_norm, a.output.weight_norm);
+    }
+  }
+  EXPECT_GT(plain.counters().answered, 0u);
+  EXPECT_EQ(resent.counters().answered, plain.counters().answered);
+  EXPECT_EQ(resent.counters().repeated, 8u);
+  EXPECT_EQ(plain.counters().repeated, 0u);
+}
+
+// The final state is not answered, and a resend of it is not a repeat.
+TEST(LaneController, TheFinalStateIsNotAnsweredNorRepeated) {
+  LaneController lane = Make(Pd(), 10);
+  for (std::uint64_t k = 0; k < 10; ++k) lane.Update(State(k, 0.0));
+  EXPECT_EQ(lane.Update(State(10, 0.0)).action, LaneAction::kFinished);
+  EXPECT_EQ(lane.Update(State(10, 0.0)).action, LaneAction::kFinished);
+  EXPECT_EQ(lane.counters().answered, 10u);
+  EXPECT_EQ(lane.counters().repeated, 0u);
+}
+
+// What the joint did with the previous command, counted apart: not applied
+// (safe state, rejected) or held (an older command, missing or late).
+TEST(LaneController, NotAppliedAndHeldCommandsAreCountedApart) {
+  LaneController lane = Make(Pd());
+  std::uint64_t k = 0;
+  const auto update = [&](void (*flag)(LaneStateSample&)) {
+    LaneStateSample s = State(k++, 0.0);
+    flag(s);
+    return lane.Update(s).action;
+  };
+  EXPECT_EQ(update([](LaneStateSample&) {}), LaneAction::kAnswer);
+  EXPECT_EQ(update([](LaneStateSample& s) { s.safe_state = true; }), LaneAction::kAnswer);
+  EXPECT_EQ(update([](LaneStateSample& s) { s.command_rejected = true; }), LaneAction::kAnswer);
+  EXPECT_EQ(update([](LaneStateSample& s) { s.command_missing = true; }), LaneAction::kAnswer);
+  EXPECT_EQ(update([](LaneStateSample& s) { s.command_late = true; }), LaneAction::kAnswer);
+  EXPECT_EQ(update([](LaneStateSample& s) {
+              s.safe_state = true;
+              s.command_missing = true;
+            }),
+            LaneAction::kAnswer);
+  EXPECT_EQ(lane.counters().answered, 6u);
+  EXPECT_EQ(lane.counters().not_applied, 3u);  // safe twice, rejected once
+  EXPECT_EQ(lane.counters().held, 2u);         // missing, late (not when also safe)
+  EXPECT_EQ(lane.counters().reentries, 2u);    // each first safe state of an outage
+}
+
 std::unique_ptr<core::Compensator> ModelWithTheJointsOwnFriction() {
   core::ModelCompensatorParams p;  // model_lugre.yaml's gains, the nominal joint's friction
   p.feedback.kv_nm_s_rad = 40.0;
