@@ -2,7 +2,8 @@
 # state, writes torque commands and compensator diagnostics.
 # The lane controller (compensator + answer, restart, limit and re-entry
 # rules) has no DDS: its own target, unit-tested without a participant.
-add_library(stiction_lane_controller src/lane_controller.cc src/joint_state_map.cc)
+add_library(stiction_lane_controller src/lane_controller.cc src/joint_state_map.cc
+                                     src/joint_group_controller.cc)
 add_library(stiction::lane_controller ALIAS stiction_lane_controller)
 target_include_directories(stiction_lane_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_lane_controller PUBLIC cxx_std_17)

@@ -11,3 +11,9 @@ add_executable(joint_state_map_test joint_state_map_test.cc)
 target_link_libraries(joint_state_map_test PRIVATE stiction_lane_controller GTest::gtest_main
                                                    stiction_warnings)
 gtest_discover_tests(joint_state_map_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
+# The ROS 2 controller's lanes as one group (no DDS).
+add_executable(joint_group_controller_test joint_group_controller_test.cc)
+target_link_libraries(joint_group_controller_test PRIVATE stiction_lane_controller GTest::gtest_main
+                                                          stiction_warnings)
+gtest_discover_tests(joint_group_controller_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "stiction/controller/joint_group_controller.h"
 #include "stiction/core/compensator_params.h"
 #include "stiction/core/errors.h"
 #include "stiction/dds/clock.h"
@@ -49,6 +50,20 @@ std::vector<std::string> JointNames(const Ros2ControllerNodeOptions& o) {
   return o.ros.joint_names;
 }
 
+std::vector<LaneController> MakeLanes(const Ros2ControllerNodeOptions& o) {
+  std::vector<LaneController> lanes;
+  for (const ControllerLaneOptions& lane : o.lanes) {
+    const core::LaneSpec* spec = FindLane(o.scenario, lane.lane);
+    const core::JointParams& joint = spec != nullptr ? spec->joint : o.scenario.joint;
+    const core::TrajectoryParams& trajectory =
+        spec != nullptr ? spec->trajectory : o.scenario.trajectory;
+    lanes.emplace_back(core::MakeCompensator(lane.compensator), trajectory,
+                       o.scenario.servo_period_s, o.scenario.Cycles(), joint.torque_limit_nm,
+                       o.recovery);
+  }
+  return lanes;
+}
+
 // The lanes and the mapping, driven from the Fast DDS delivery thread; the
 // mutex orders it against the main thread's final read.
 class RosLoop {
@@ -57,19 +72,10 @@ class RosLoop {
           spdlog::logger& log)
       : options_(options),
         map_(JointNames(options)),
+        group_(MakeLanes(options), options.scenario.SteadyStateFrom()),
         writer_(participant, options.ros.command_topic, {options.ros.writer_profile, {}}),
         log_(log) {
-    for (const ControllerLaneOptions& lane : options.lanes) {
-      const core::LaneSpec* spec = FindLane(options.scenario, lane.lane);
-      const core::JointParams& joint = spec != nullptr ? spec->joint : options.scenario.joint;
-      const core::TrajectoryParams& trajectory =
-          spec != nullptr ? spec->trajectory : options.scenario.trajectory;
-      lanes_.emplace_back(core::MakeCompensator(lane.compensator), trajectory,
-                          options.scenario.servo_period_s, options.scenario.Cycles(),
-                          joint.torque_limit_nm, options.recovery);
-    }
-    peak_error_rad_.assign(lanes_.size(), 0.0);
-    command_.data(std::vector<double>(lanes_.size(), 0.0));
+    command_.data(std::vector<double>(options.lanes.size(), 0.0));
   }
   ~RosLoop() { reader_.reset(); }
   RosLoop(const RosLoop&) = delete;
@@ -114,21 +120,22 @@ class RosLoop {
     Ros2ControllerRunSummary s;
     s.ros = counters_;
     s.ros.map = map_.counters();
-    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+    const std::vector<LaneController>& lanes = group_.lanes();
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
       Ros2LaneSummary l;
       l.joint = map_.joint_names()[i];
-      l.peak_error_rad = peak_error_rad_[i];
+      l.peak_error_rad = group_.peak_error_rad()[i];
       ControllerLaneSummary& c = l.lane;
-      const LaneControllerCounters& lc = lanes_[i].counters();
+      const LaneControllerCounters& lc = lanes[i].counters();
       c.lane = options_.lanes[i].lane;
-      c.compensator = lanes_[i].compensator().type();
+      c.compensator = lanes[i].compensator().type();
       c.answered_states = lc.answered;
       c.skipped_states = lc.skipped;
       c.ignored_states = lc.ignored;
       c.clamped_commands = lc.clamped;
       c.held_states = lc.held;
       c.joint_restarts = lc.restarts;
-      c.rejected_inputs = lanes_[i].compensator().rejected_inputs();
+      c.rejected_inputs = lanes[i].compensator().rejected_inputs();
       c.completed = finished_.load();
       s.lanes.push_back(l);
     }
@@ -174,51 +181,26 @@ class RosLoop {
     const bool resumed = stale_.exchange(false);
     if (resumed)
       log_.warn("ros2: joint states are back at t = {:.3f} s: publishing", map_.time_s());
-    ++sequence_;
-    const double steady_from_s = options_.scenario.SteadyStateFrom();
-    bool answered = true;
-    for (std::size_t i = 0; i < lanes_.size(); ++i) {
-      LaneStateSample s;
-      s.sequence = sequence_;
-      s.time_s = map_.time_s();
-      s.source_id = run_id_;  // a new run of the robot's clock restarts the lane
-      s.measured_position_rad = map_.positions_rad()[i];
-      // After a silent stream the robot applied an older effort: no adaptation
-      // on this interval (the law did not compute what was applied).
-      s.command_missing = resumed;
-      const LaneAnswer a = lanes_[i].Update(s);
-      if (a.action == LaneAction::kFinished) {
-        finished_.store(true);
-        answered = false;
-        break;
-      }
-      if (a.action != LaneAction::kAnswer) {
-        ++counters_.ignored_by_lanes;
-        answered = false;
-        break;
-      }
-      command_.data()[i] = a.torque_nm;
-      if (s.time_s >= steady_from_s) {
-        peak_error_rad_[i] = std::max(peak_error_rad_[i],
-                                      std::abs(a.desired.position_rad - s.measured_position_rad));
-      }
-    }
+    const JointGroupAction action = group_.Answer(map_, resumed);
+    if (action == JointGroupAction::kFinished) finished_.store(true);
+    if (action == JointGroupAction::kIgnored) ++counters_.ignored_by_lanes;
     last_accepted_ns_.store(dds::SteadyClockNs());
     seen_state_.store(true);
-    if (answered && writer_.Write(command_)) ++counters_.commands_published;
+    if (action == JointGroupAction::kPublish) {
+      std::copy(group_.efforts_nm().begin(), group_.efforts_nm().end(), command_.data().begin());
+      if (writer_.Write(command_)) ++counters_.commands_published;
+    }
   }
 
   const Ros2ControllerNodeOptions& options_;
   JointStateMap map_;
-  std::vector<LaneController> lanes_;
-  std::vector<double> peak_error_rad_;
+  JointGroupController group_;
   dds::Writer<std_msgs::msg::dds_::Float64MultiArray_PubSubType> writer_;
   std::unique_ptr<dds::Reader<sensor_msgs::msg::dds_::JointState_PubSubType>> reader_;
   spdlog::logger& log_;
   std::mutex mutex_;
   std_msgs::msg::dds_::Float64MultiArray_ command_;
   RosControlCounters counters_;
-  std::uint64_t sequence_{0};
   std::uint64_t run_id_{0};  // JointStateMap::run_id() of the last accepted state
   std::atomic<bool> stopped_{false};
   std::atomic<bool> finished_{false};

@@ -1,0 +1,62 @@
+#pragma once
+
+// The lanes of `stiction control --interface ros2` as one group, without DDS:
+// each accepted sensor_msgs/JointState (mapped by JointStateMap) is one state
+// for every lane, and the answer is one effort per lane in lane order, the
+// std_msgs/Float64MultiArray an effort_controllers/JointGroupEffortController
+// takes. The node feeds it from its reader; the unit tests feed it directly.
+
+#include <cstdint>
+#include <vector>
+
+#include "stiction/controller/joint_state_map.h"
+#include "stiction/controller/lane_controller.h"
+
+namespace stiction::controller {
+
+/// What JointGroupController::Answer() made of one accepted state.
+enum class JointGroupAction {
+  kPublish,   // every lane answered: efforts_nm() is the command to publish
+  kIgnored,   // a lane ignored the state (LaneAction::kIgnore): publish nothing
+  kFinished,  // a lane's run reached the scenario's duration: the run is over
+};
+
+/// One compensator lane per configured joint of the JointStateMap.
+///
+/// The lanes see the map's time (header.stamp since the first accepted
+/// state), and its run_id() as the state's source, so a restarted robot
+/// clock starts every lane a new run. The states are numbered 1, 2, ... in
+/// the order they are answered. The command is all lanes' or none: when a
+/// lane does not answer, nothing is published (the lanes before it in the
+/// list have taken the state).
+class JointGroupController {
+ public:
+  /// `lanes[i]` drives the map's joint i. Peak errors count from
+  /// `steady_state_from_s` of the map's time.
+  JointGroupController(std::vector<LaneController> lanes, double steady_state_from_s);
+
+  /// Answers the state `map` accepted last. `resumed`: the first state after
+  /// the stream went silent — the robot applied an older effort in between,
+  /// so the lanes take it as a missing command (no adaptation on that
+  /// interval). Never throws, never allocates.
+  JointGroupAction Answer(const JointStateMap& map, bool resumed);
+
+  /// Lane i's effort [N·m] of the last kPublish (within its torque limit).
+  const std::vector<double>& efforts_nm() const { return efforts_nm_; }
+  /// Lane i's peak |θd − θm| [rad] over the answered states from the
+  /// steady-state start.
+  const std::vector<double>& peak_error_rad() const { return peak_error_rad_; }
+  const std::vector<LaneController>& lanes() const { return lanes_; }
+  /// States answered by every lane (the commands to publish).
+  std::uint64_t published() const { return published_; }
+
+ private:
+  std::vector<LaneController> lanes_;
+  double steady_state_from_s_{0.0};
+  std::vector<double> efforts_nm_;
+  std::vector<double> peak_error_rad_;
+  std::uint64_t sequence_{0};
+  std::uint64_t published_{0};
+};
+
+}  // namespace stiction::controller
