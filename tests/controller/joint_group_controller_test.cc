@@ -11,37 +11,21 @@
 #include <utility>
 #include <vector>
 
-#include "stiction/core/compensator.h"
-#include "stiction/core/compensator_params.h"
+#include "lane_test_support.h"
 #include "stiction/core/trajectory.h"
 
 namespace stiction::controller {
 namespace {
 
-constexpr double kTs = 0.001;
-constexpr double kLimit = 10.0;
+using test::kLimit;
+using test::Make;
+using test::Pd;
 constexpr std::int64_t kMs = 1'000'000;
-
-core::TrajectoryParams Sine() {
-  core::TrajectoryParams t;
-  t.type = core::TrajectoryType::kSine;
-  t.amplitude_rad = 0.05;
-  t.period_s = 6.0;
-  return t;
-}
-
-LaneController Pd(double kv, std::uint64_t cycles = 100000) {
-  core::FeedbackParams f;
-  f.kv_nm_s_rad = kv;
-  f.lambda_per_s = 5.0;
-  return LaneController(std::make_unique<core::PdCompensator>(f), Sine(), kTs, cycles, kLimit,
-                        RecoveryParams{});
-}
 
 JointGroupController Group(std::uint64_t cycles = 100000, double steady_from_s = 0.0) {
   std::vector<LaneController> lanes;
-  lanes.push_back(Pd(40.0, cycles));
-  lanes.push_back(Pd(20.0, cycles));
+  lanes.push_back(Make(Pd(40.0), cycles));
+  lanes.push_back(Make(Pd(20.0), cycles));
   return JointGroupController(std::move(lanes), steady_from_s);
 }
 
@@ -60,8 +44,8 @@ LaneStateSample Expected(std::uint64_t k, double time_s, double position_rad,
 TEST(JointGroupController, AnswersEveryLaneInLaneOrderWhateverTheMessageOrder) {
   JointStateMap map({"shoulder", "elbow"});
   JointGroupController group = Group();
-  LaneController shoulder = Pd(40.0);
-  LaneController elbow = Pd(20.0);
+  LaneController shoulder = Make(Pd(40.0));
+  LaneController elbow = Make(Pd(20.0));
   const std::vector<double> shoulder_rad = {0.0, 1e-5, 3e-5, 4e-5};
   const std::vector<double> elbow_rad = {0.0, -2e-5, -1e-5, 2e-5};
   for (std::size_t k = 0; k < shoulder_rad.size(); ++k) {
@@ -115,7 +99,7 @@ TEST(JointGroupController, ARestartedRobotClockStartsEveryLaneANewRun) {
   EXPECT_EQ(group.lanes()[0].counters().restarts, 1u);
   EXPECT_EQ(group.lanes()[1].counters().restarts, 1u);
   // A fresh lane on its first state commands the same.
-  LaneController fresh = Pd(40.0);
+  LaneController fresh = Make(Pd(40.0));
   EXPECT_EQ(group.efforts_nm()[0], fresh.Update(Expected(6, 0.0, 0.01, 2)).torque_nm);
 }
 
@@ -133,7 +117,7 @@ TEST(JointGroupController, TheFirstStateAfterASilenceIsAHeldCommandForEveryLane)
 TEST(JointGroupController, PeakErrorsCountFromTheSteadyStateStart) {
   JointStateMap map({"a", "b"});
   JointGroupController group = Group(100000, 0.5);
-  const core::Trajectory trajectory(Sine());
+  const core::Trajectory trajectory(test::PaperSine());
   // 0.01 rad behind on a before 0.5 s, 0.001 rad behind after; b on θd.
   for (std::int64_t ms = 0; ms <= 1000; ms += 100) {
     const double t = static_cast<double>(ms) * 1e-3;

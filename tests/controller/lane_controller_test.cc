@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "lane_test_support.h"
 #include "stiction/config/config_files.h"
 #include "stiction/core/compensator.h"
 #include "stiction/core/compensator_params.h"
@@ -25,27 +26,11 @@
 namespace stiction::controller {
 namespace {
 
-constexpr double kTs = 0.001;
-constexpr double kLimit = 10.0;
-
-core::TrajectoryParams PaperSine() {
-  core::TrajectoryParams t;
-  t.type = core::TrajectoryType::kSine;
-  t.amplitude_rad = 0.05;
-  t.period_s = 6.0;
-  return t;
-}
-
-std::unique_ptr<core::Compensator> Pd(double kv = 40.0, double lambda = 5.0) {
-  core::FeedbackParams f;
-  f.kv_nm_s_rad = kv;
-  f.lambda_per_s = lambda;
-  return std::make_unique<core::PdCompensator>(f);
-}
-
-LaneController Make(std::unique_ptr<core::Compensator> c, std::uint64_t cycles = 100000) {
-  return LaneController(std::move(c), PaperSine(), kTs, cycles, kLimit, RecoveryParams{});
-}
+using test::kLimit;
+using test::kTs;
+using test::Make;
+using test::PaperSine;
+using test::Pd;
 
 LaneStateSample State(std::uint64_t k, double position, std::uint64_t source = 7) {
   LaneStateSample s;
