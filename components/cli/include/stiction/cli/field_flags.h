@@ -34,8 +34,8 @@ class FieldFlags {
   constexpr const FieldFlag* end() const { return end_; }
 
  private:
-  const FieldFlag* begin_;
-  const FieldFlag* end_;
+  const FieldFlag* begin_{nullptr};
+  const FieldFlag* end_{nullptr};
 };
 
 /// `message` with every field of `flags` that stands in it as a word of its
