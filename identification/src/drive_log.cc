@@ -4,13 +4,13 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "stiction/core/errors.h"
 #include "stiction/core/metrics.h"
+#include "stiction/core/number_text.h"
 #include "stiction/core/validate.h"
 #include "stiction/io/input_file.h"
 
@@ -39,36 +39,32 @@ std::vector<std::string> Split(const std::string& s, char separator) {
   }
 }
 
-std::string Num(double value, int digits = 4) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
-
 // A positive number after a unit's ':' ("counts:4096", "rated:2.5").
 double UnitArgument(const std::string& key, const std::string& unit, const std::string& text) {
   double value = 0.0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(value > 0.0) ||
       !std::isfinite(value)) {
-    throw core::ConfigError("--units " + key + "=" + unit + ": '" + text +
-                            "' must be a positive number");
+    throw core::ValidationError(
+        "units", "units " + key + "=" + unit + ": '" + text + "' must be a positive number");
   }
   return value;
 }
 
-// Key=value pairs of a comma-separated option value.
-std::vector<std::pair<std::string, std::string>> Pairs(const std::string& option,
+// Key=value pairs of a comma-separated value of DriveLogOptions::`field`.
+std::vector<std::pair<std::string, std::string>> Pairs(const std::string& field,
                                                        const std::string& spec) {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const std::string& item : Split(spec, ',')) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw core::ConfigError(option + " " + spec + ": '" + item + "' is not KEY=VALUE");
+      throw core::ValidationError(field, field + " " + spec + ": '" + item + "' is not KEY=VALUE");
     }
     const std::string key = item.substr(0, eq);
     for (const auto& [k, v] : pairs) {
-      if (k == key) throw core::ConfigError(option + " " + spec + ": '" + key + "' given twice");
+      if (k == key) {
+        throw core::ValidationError(field, field + " " + spec + ": '" + key + "' given twice");
+      }
     }
     pairs.emplace_back(key, item.substr(eq + 1));
   }
@@ -79,6 +75,14 @@ std::vector<std::pair<std::string, std::string>> Pairs(const std::string& option
                        const std::string& message) {
   throw core::ConfigError(path + ":" + std::to_string(line) + ": column '" + column +
                           "': " + message);
+}
+
+// The same for data that disagrees with DriveLogOptions::`field` (the
+// message names it).
+[[noreturn]] void FailWith(const std::string& field, const std::string& path, int line,
+                           const std::string& column, const std::string& message) {
+  throw core::ValidationError(
+      field, path + ":" + std::to_string(line) + ": column '" + column + "': " + message);
 }
 
 using core::Median;
@@ -124,9 +128,9 @@ Raw ReadColumns(const std::string& path, const DriveLogColumns& columns) {
       found = static_cast<int>(i);
     }
     if (found < 0) {
-      Fail(path, 1, name,
-           "missing column (--columns " + key + "=" + name + "; the header has " + header_list +
-               ")");
+      FailWith(
+          "columns", path, 1, name,
+          "missing column (columns " + key + "=" + name + "; the header has " + header_list + ")");
     }
     return found;
   };
@@ -319,7 +323,7 @@ long EstimateCountsPerRev(const std::vector<double>& position_rad) {
 
 DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
   DriveLogColumns c;
-  for (const auto& [key, value] : Pairs("--columns", spec)) {
+  for (const auto& [key, value] : Pairs("columns", spec)) {
     if (key == "time") {
       c.time = value;
     } else if (key == "position") {
@@ -329,15 +333,15 @@ DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
     } else if (key == "velocity") {
       c.velocity = value;
     } else {
-      throw core::ConfigError("--columns " + spec + ": unknown key '" + key +
-                              "' (keys: time, position, torque, velocity)");
+      throw core::ValidationError("columns", "columns " + spec + ": unknown key '" + key +
+                                                 "' (keys: time, position, torque, velocity)");
     }
   }
   for (const auto& [key, value] : {std::pair<const char*, const std::string*>{"time", &c.time},
                                    {"position", &c.position},
                                    {"torque", &c.torque}}) {
     if (value->empty()) {
-      throw core::ConfigError("--columns " + spec + ": missing " + key + "=COLUMN");
+      throw core::ValidationError("columns", "columns " + spec + ": missing " + key + "=COLUMN");
     }
   }
   return c;
@@ -346,7 +350,7 @@ DriveLogColumns ParseDriveLogColumns(const std::string& spec) {
 DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
   DriveLogUnits u;
   if (spec.empty()) return u;
-  for (const auto& [key, unit] : Pairs("--units", spec)) {
+  for (const auto& [key, unit] : Pairs("units", spec)) {
     const std::size_t colon = unit.find(':');
     const std::string name = unit.substr(0, colon);
     const std::string argument = colon == std::string::npos ? "" : unit.substr(colon + 1);
@@ -359,8 +363,9 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (name == "counts" && has_argument) {
         u.position_rad = 2.0 * kPi / UnitArgument(key, unit, argument);
       } else {
-        throw core::ConfigError("--units position=" + unit +
-                                ": must be rad, deg or counts:N (N counts per revolution)");
+        throw core::ValidationError(
+            "units",
+            "units position=" + unit + ": must be rad, deg or counts:N (N counts per revolution)");
       }
       u.position_text = unit;
     } else if (key == "torque") {
@@ -371,8 +376,9 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (name == "rated" && has_argument) {
         u.torque_nm = UnitArgument(key, unit, argument) / 1000.0;
       } else {
-        throw core::ConfigError("--units torque=" + unit +
-                                ": must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
+        throw core::ValidationError(
+            "units", "units torque=" + unit +
+                         ": must be Nm, mNm or rated:X (per-mille of a rated torque X N·m)");
       }
       u.torque_text = unit;
     } else if (key == "time") {
@@ -381,7 +387,7 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
       } else if (unit == "ms") {
         u.time_s = 1e-3;
       } else {
-        throw core::ConfigError("--units time=" + unit + ": must be s or ms");
+        throw core::ValidationError("units", "units time=" + unit + ": must be s or ms");
       }
       u.time_text = unit;
     } else if (key == "velocity") {
@@ -397,13 +403,13 @@ DriveLogUnits ParseDriveLogUnits(const std::string& spec) {
         u.velocity_rad_s =
             2.0 * kPi / UnitArgument(key, unit, unit.substr(colon + 1, slash - colon - 1));
       } else {
-        throw core::ConfigError("--units velocity=" + unit +
-                                ": must be rad/s, deg/s, rpm or counts:N/s");
+        throw core::ValidationError(
+            "units", "units velocity=" + unit + ": must be rad/s, deg/s, rpm or counts:N/s");
       }
       u.velocity_text = unit;
     } else {
-      throw core::ConfigError("--units " + spec + ": unknown key '" + key +
-                              "' (keys: position, torque, time, velocity)");
+      throw core::ValidationError("units", "units " + spec + ": unknown key '" + key +
+                                               "' (keys: position, torque, time, velocity)");
     }
   }
   return u;
@@ -414,8 +420,8 @@ ExperimentHint ParseExperimentHint(const std::string& name) {
   if (name == "sweep" || name == "velocity-sweep") return ExperimentHint::kSweep;
   if (name == "presliding") return ExperimentHint::kPresliding;
   if (name == "trajectory") return ExperimentHint::kTrajectory;
-  throw core::ConfigError("--experiment " + name +
-                          " must be one of: sweep, presliding, trajectory, auto");
+  throw core::ValidationError(
+      "experiment", "experiment " + name + " must be one of: sweep, presliding, trajectory, auto");
 }
 
 std::vector<double> ZeroPhaseDerivative(const std::vector<double>& t, const std::vector<double>& x,
@@ -453,7 +459,7 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const auto [tmin, tmax] = std::minmax_element(raw.torque.begin(), raw.torque.end());
   if (*tmin == *tmax) {
     Fail(path, raw.line.front(), columns.torque,
-         "the torque is constant (" + Num(*tmin / units.torque_nm, 6) + " in all " +
+         "the torque is constant (" + core::Significant(*tmin / units.torque_nm, 6) + " in all " +
              std::to_string(rows) + " rows): a log with no excitation identifies nothing");
   }
   const double torque_peak = std::max(std::abs(*tmin), std::abs(*tmax));
@@ -461,8 +467,9 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
     const std::size_t at = static_cast<std::size_t>(
         (std::abs(*tmax) >= std::abs(*tmin) ? tmax : tmin) - raw.torque.begin());
     Fail(path, raw.line[at], columns.torque,
-         "torque " + Num(torque_peak) + " N·m (torque=" + units.torque_text +
-             ") is implausible for a joint (> " + Num(options.max_plausible_torque_nm) +
+         "torque " + core::Significant(torque_peak, 4) + " N·m (torque=" + units.torque_text +
+             ") is implausible for a joint (> " +
+             core::Significant(options.max_plausible_torque_nm, 4) +
              " N·m): is the unit right (mNm? rated:X?)");
   }
 
@@ -476,19 +483,21 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   for (std::size_t k = 0; k + 1 < rows; ++k) {
     if (periods[k] > options.max_gap_periods * ts) {
       Fail(path, raw.line[k + 1], columns.time,
-           "a gap of " + Num(periods[k] / units.time_s) + " " + units.time_text +
-               " after the previous row (" + Num(periods[k] / ts, 3) + " × the median period " +
-               Num(ts / units.time_s) + " " + units.time_text +
-               "): a log with holes is not resampled; split it there");
+           "a gap of " + core::Significant(periods[k] / units.time_s, 4) + " " + units.time_text +
+               " after the previous row (" + core::Significant(periods[k] / ts, 3) +
+               " × the median period " + core::Significant(ts / units.time_s, 4) + " " +
+               units.time_text + "): a log with holes is not resampled; split it there");
     }
   }
   out.max_period_deviation = deviation;
   const double rate_hz = 1.0 / ts;
   if (rate_hz < options.min_plausible_rate_hz || rate_hz > options.max_plausible_rate_hz) {
     Fail(path, raw.line[1], columns.time,
-         "median sample period " + Num(ts) + " s (" + Num(rate_hz) +
-             " Hz, time=" + units.time_text + ") is implausible for a drive log (" +
-             Num(options.min_plausible_rate_hz) + " Hz to " + Num(options.max_plausible_rate_hz) +
+         "median sample period " + core::Significant(ts, 4) + " s (" +
+             core::Significant(rate_hz, 4) + " Hz, time=" + units.time_text +
+             ") is implausible for a drive log (" +
+             core::Significant(options.min_plausible_rate_hz, 4) + " Hz to " +
+             core::Significant(options.max_plausible_rate_hz, 4) +
              " Hz): is the time unit right (s? ms?)");
   }
   out.notes.push_back("units: time '" + columns.time + "' " + units.time_text + ", position '" +
@@ -519,20 +528,22 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       if (!raw.velocity.empty()) velocity_column.push_back(Interpolate(raw.time, raw.velocity, t));
       r.line.push_back(raw.line[SampleAt(raw.time, t)]);
     }
-    out.notes.push_back(
-        "sample time: irregular (median " + Num(ts * 1e3) + " ms = " + Num(rate_hz) +
-        " Hz, periods up to " + Num(100.0 * deviation, 3) + " % off): resampled to a uniform " +
-        Num(ts * 1e3) + " ms grid, " + std::to_string(rows) + " → " + std::to_string(n) +
-        " samples (position interpolated linearly, torque averaged over each "
-        "period)");
+    out.notes.push_back("sample time: irregular (median " + core::Significant(ts * 1e3, 4) +
+                        " ms = " + core::Significant(rate_hz, 4) + " Hz, periods up to " +
+                        core::Significant(100.0 * deviation, 3) +
+                        " % off): resampled to a uniform " + core::Significant(ts * 1e3, 4) +
+                        " ms grid, " + std::to_string(rows) + " → " + std::to_string(n) +
+                        " samples (position interpolated linearly, torque averaged over each "
+                        "period)");
   } else {
     r.time_s = raw.time;
     r.measured_position_rad = raw.position;
     r.applied_torque_nm = raw.torque;
     velocity_column = raw.velocity;
     r.line = raw.line;
-    out.notes.push_back("sample time: regular (" + Num(ts * 1e3) + " ms = " + Num(rate_hz) +
-                        " Hz, periods within " + Num(100.0 * deviation, 3) + " % of the median)");
+    out.notes.push_back("sample time: regular (" + core::Significant(ts * 1e3, 4) +
+                        " ms = " + core::Significant(rate_hz, 4) + " Hz, periods within " +
+                        core::Significant(100.0 * deviation, 3) + " % of the median)");
   }
   const std::size_t n = r.size();
 
@@ -549,8 +560,9 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const double peak_speed = std::abs(v_position[fastest]);
   if (peak_speed > options.max_plausible_speed_rad_s) {
     Fail(path, r.line[fastest], columns.position,
-         "speed " + Num(peak_speed) + " rad/s (position=" + units.position_text +
-             ") is implausible for a joint (> " + Num(options.max_plausible_speed_rad_s) +
+         "speed " + core::Significant(peak_speed, 4) + " rad/s (position=" + units.position_text +
+             ") is implausible for a joint (> " +
+             core::Significant(options.max_plausible_speed_rad_s, 4) +
              " rad/s): is the unit right (deg declared as rad? counts?)");
   }
   std::vector<double> v = v_position;
@@ -566,10 +578,11 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       const double ratio = rms_column / rms_position;
       if (!(ratio >= 1.0 / 1.5 && ratio <= 1.5)) {
         Fail(path, r.line.front(), columns.velocity,
-             "RMS velocity " + Num(rms_column) + " rad/s (velocity=" +
+             "RMS velocity " + core::Significant(rms_column, 4) + " rad/s (velocity=" +
                  (units.velocity_text.empty() ? units.position_text + "/s" : units.velocity_text) +
-                 ") is " + Num(ratio, 3) + "× that of the position's derivative (" +
-                 Num(rms_position) + " rad/s): the units of position and velocity disagree");
+                 ") is " + core::Significant(ratio, 3) + "× that of the position's derivative (" +
+                 core::Significant(rms_position, 4) +
+                 " rad/s): the units of position and velocity disagree");
       }
     }
     v = velocity_column;
@@ -579,7 +592,7 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   } else {
     out.notes.push_back("velocity: from position, zero-phase central difference over ±" +
                         std::to_string(half_width) + " samples (±" +
-                        Num(static_cast<double>(half_width) * ts * 1e3) + " ms)");
+                        core::Significant(static_cast<double>(half_width) * ts * 1e3, 4) + " ms)");
   }
 
   // The experiment.
@@ -601,7 +614,8 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   const bool sweep_like = plateaus.size() >= 3 && 2 * covered >= n;
   const std::string plateau_text =
       std::to_string(plateaus.size()) + " constant-velocity plateaus covering " +
-      Num(100.0 * static_cast<double>(covered) / static_cast<double>(n), 3) + " % of it";
+      core::Significant(100.0 * static_cast<double>(covered) / static_cast<double>(n), 3) +
+      " % of it";
   out.plateaus = plateaus.size();
   std::string why;
   switch (options.experiment) {
@@ -609,32 +623,33 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
       out.detected = true;
       if (range < options.presliding_range_rad) {
         out.kind = RecordingKind::kPresliding;
-        why = "detected: the position stays within " + Num(range, 3) + " rad (< " +
-              Num(options.presliding_range_rad) + " rad)";
+        why = "detected: the position stays within " + core::Significant(range, 3) + " rad (< " +
+              core::Significant(options.presliding_range_rad, 4) + " rad)";
       } else if (sweep_like) {
         out.kind = RecordingKind::kVelocitySweep;
         why = "detected: " + plateau_text;
       } else {
         out.kind = RecordingKind::kTrajectory;
-        why = "detected: moves " + Num(range, 3) + " rad, " + plateau_text;
+        why = "detected: moves " + core::Significant(range, 3) + " rad, " + plateau_text;
       }
       break;
     case ExperimentHint::kSweep:
       if (!sweep_like) {
-        Fail(path, r.line.front(), columns.position.empty() ? columns.time : columns.position,
-             "--experiment sweep, but the log has " + plateau_text +
-                 " (a sweep needs at least 3 plateaus covering half of it)");
+        FailWith("experiment", path, r.line.front(),
+                 columns.position.empty() ? columns.time : columns.position,
+                 "experiment sweep, but the log has " + plateau_text +
+                     " (a sweep needs at least 3 plateaus covering half of it)");
       }
       out.kind = RecordingKind::kVelocitySweep;
-      why = "--experiment sweep; " + plateau_text;
+      why = "as given; " + plateau_text;
       break;
     case ExperimentHint::kPresliding:
       out.kind = RecordingKind::kPresliding;
-      why = "--experiment presliding";
+      why = "as given";
       break;
     case ExperimentHint::kTrajectory:
       out.kind = RecordingKind::kTrajectory;
-      why = "--experiment trajectory";
+      why = "as given";
       break;
   }
   out.notes.push_back(std::string("experiment: ") + RecordingKindName(out.kind) + " (" + why + ")");
@@ -656,10 +671,10 @@ DriveLogImport ImportDriveLog(const std::string& path, const DriveLogOptions& op
   }
   const RecordingKind seen = ClassifyRecording(r, options.min_plateau_samples);
   if (seen != out.kind) {
-    Fail(path, r.line.front(), columns.position,
-         std::string("taken as a ") + RecordingKindName(out.kind) +
-             " run, but its signals look like a " + RecordingKindName(seen) +
-             " run to the fit (give --experiment)");
+    FailWith("experiment", path, r.line.front(), columns.position,
+             std::string("taken as a ") + RecordingKindName(out.kind) +
+                 " run, but its signals look like a " + RecordingKindName(seen) +
+                 " run to the fit (give experiment)");
   }
   return out;
 }
