@@ -54,6 +54,7 @@ bool Compensator::RejectIfNotFinite(const ControlInput& input, ControlOutput& he
   ++rejected_inputs_;
   held = last_output_;
   held.input_rejected = true;
+  held.planned_periods = 0;  // the plan was for the cycles after the last good input
   return true;
 }
 

@@ -81,6 +81,7 @@ class LuGreModel final : public FrictionModel {
 
   double friction_nm() const override { return friction_nm_; }
   double bristle_state_rad() const override { return z_; }
+  void set_bristle_state_rad(double z_rad) override { z_ = z_rad; }
   void Reset() override {
     z_ = 0.0;
     friction_nm_ = 0.0;

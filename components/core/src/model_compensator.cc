@@ -42,6 +42,7 @@ ModelCompensator::ModelCompensator(const ModelCompensatorParams& params)
     : params_(params), error_(params.feedback) {
   params_.Validate();
   friction_ = MakeFrictionModel(ObserverFriction(params_));
+  forecast_ = MakeFrictionModel(ObserverFriction(params_));
 }
 
 ControlOutput ModelCompensator::Update(const ControlInput& input, double servo_period_s) {
@@ -57,10 +58,28 @@ ControlOutput ModelCompensator::Update(const ControlInput& input, double servo_p
   out.tracking_error_rad = error_.error_rad();
   out.filtered_error_rad_s = error_.filtered_error_rad_s();
   out.friction_estimate_nm = friction_nm;
-  out.torque_nm = error_.FeedbackTorque(input) +
-                  params_.inertia_kg_m2 * input.desired.acceleration_rad_s2 + friction_nm;
+  const double feedback_nm = error_.FeedbackTorque(input);
+  out.torque_nm =
+      feedback_nm + params_.inertia_kg_m2 * input.desired.acceleration_rad_s2 + friction_nm;
+  if (input.planned_reference != nullptr) Plan(*input.planned_reference, feedback_nm, out);
   last_output_ = out;
   return out;
+}
+
+void ModelCompensator::Plan(const ReferenceHorizon& reference, double feedback_nm,
+                            ControlOutput& out) {
+  const double h_s = reference.period_s / params_.observer_substeps;
+  forecast_->set_bristle_state_rad(friction_->bristle_state_rad());
+  for (int h = 0; h < kCommandHorizon; ++h) {
+    const Setpoint& planned = reference.setpoints[static_cast<std::size_t>(h)];
+    double friction_nm = 0.0;
+    for (int i = 0; i < params_.observer_substeps; ++i) {
+      friction_nm = forecast_->StepAtVelocity(planned.velocity_rad_s, h_s);
+    }
+    out.planned_torque_nm[static_cast<std::size_t>(h)] =
+        feedback_nm + params_.inertia_kg_m2 * planned.acceleration_rad_s2 + friction_nm;
+  }
+  out.planned_periods = kCommandHorizon;
 }
 
 void ModelCompensator::Reset() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -26,6 +27,24 @@ struct Actuation {
   bool adaptation_valid() const { return applied && !saturated; }
 };
 
+/// Periods of the planned-torque horizon: how many servo periods ahead a
+/// compensator says what it would command (ControlOutput::planned_torque_nm),
+/// for the joint to play while no command reaches it (DESIGN.md "Recovery";
+/// the wire's TorqueCommand carries the same number). The longest bursts of
+/// missing commands measured over DDS on a busy host were 19 periods; the
+/// joint's default command timeout (20 ms, 20 periods at 1 ms) sends it to
+/// its safe state after that anyway. 24 covers both with a margin and costs
+/// 192 bytes a command.
+inline constexpr int kCommandHorizon = 24;
+
+/// The reference over the coming periods: setpoints[h] is θd at
+/// (k + 1 + h)·Ts, the reference of the state the joint would publish h + 1
+/// periods after the one being answered.
+struct ReferenceHorizon {
+  double period_s{0.0};  // Ts, the spacing of the setpoints [s]
+  std::array<Setpoint, kCommandHorizon> setpoints{};
+};
+
 /// What a compensator sees each servo cycle: the setpoint, the measured
 /// position (position-only feedback; velocity is never measured) and what the
 /// joint did with the previous output.
@@ -42,6 +61,10 @@ struct ControlInput {
   /// the joint reports that commands land late or not at all, which adds a
   /// period of loop delay the shipped gains have no margin for.
   double feedback_gain_scale{1.0};
+  /// The reference over the next kCommandHorizon periods, if the caller knows
+  /// it (the lane controller on the servo clock, outside the re-entry path);
+  /// nullptr: not known, the compensator plans nothing (the joint holds τ).
+  const ReferenceHorizon* planned_reference{nullptr};
 };
 
 /// What it computes.
@@ -52,6 +75,15 @@ struct ControlOutput {
   double filtered_error_rad_s{0.0};  // r = ė + Λe
   double weight_norm{std::numeric_limits<double>::quiet_NaN()};  // ‖Ŵ‖₂; NaN if none
   bool input_rejected{false};  // this cycle's input was not finite: τ held
+  /// The planned-torque horizon: planned_torque_nm[h] is what the compensator
+  /// would command in answer to the state h + 1 periods later, if the joint
+  /// followed the planned reference (ControlInput::planned_reference) and no
+  /// new measurement came in. The joint plays it while commands are missing
+  /// (joint::CommandGate). Only the first `planned_periods` entries are set;
+  /// 0 (the default of every compensator that does not plan) means the joint
+  /// holds τ, a zero-order hold.
+  int planned_periods{0};
+  std::array<double, kCommandHorizon> planned_torque_nm{};
 };
 
 /// Filtered-error feedback shared by all compensators: e = θd − θm,

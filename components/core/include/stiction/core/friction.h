@@ -65,6 +65,9 @@ class FrictionModel {
   virtual double friction_nm() const = 0;
   /// LuGre bristle deflection z [rad]; 0 for models without one.
   virtual double bristle_state_rad() const { return 0.0; }
+  /// Sets z [rad] (an observer forecasting from its current state, in a second
+  /// model of the same parameters); models without one ignore it.
+  virtual void set_bristle_state_rad(double /*z_rad*/) {}
   /// Temperature rise above ambient ΔT [K] of a model with a thermal state
   /// (unmodelled_friction.h); 0 for the others.
   virtual double temperature_rise_k() const { return 0.0; }

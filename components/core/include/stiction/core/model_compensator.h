@@ -53,8 +53,20 @@ struct ModelCompensatorParams {
 /// loop tracks, it is the joint's velocity up to the tracking error, which the
 /// kv·r term handles.
 ///
+/// Planned torque (ControlOutput::planned_torque_nm). Given the reference over
+/// the coming periods (ControlInput::planned_reference), the h-th entry is
+///   τ(k+1+h) = kv·r(k) + M̂·θ̈d(k+1+h) + F̂(k+1+h):
+/// the feedback term held (no new measurement arrives while the joint plays
+/// the plan) and the feedforward exactly as Update() would compute it from the
+/// planned θ̇d, θ̈d — for the lugre observer, ẑ carried forward through the
+/// planned velocities with the same sub-steps, in a second model, so that ẑ
+/// itself is untouched. On a joint that follows the reference (e = 0) the plan
+/// is the commands Update() will send. Across a velocity reversal it flips the
+/// friction feedforward where a held torque would keep the old sign, a 2·Fc
+/// error for the whole burst of missing commands.
+///
 /// Update() never throws and never allocates; a non-finite input is rejected
-/// (previous output held, counted) like every compensator.
+/// (previous output held, counted, no plan) like every compensator.
 class ModelCompensator final : public Compensator {
  public:
   /// Validates; throws ValidationError.
@@ -72,9 +84,13 @@ class ModelCompensator final : public Compensator {
   double bristle_estimate_rad() const;
 
  private:
+  /// Fills out.planned_torque_nm from the planned reference (see above).
+  void Plan(const ReferenceHorizon& reference, double feedback_nm, ControlOutput& out);
+
   ModelCompensatorParams params_;
   FilteredError error_;
   std::unique_ptr<FrictionModel> friction_;  // owns ẑ for the lugre observer
+  std::unique_ptr<FrictionModel> forecast_;  // the same model, run ahead for the plan
 };
 
 }  // namespace stiction::core
