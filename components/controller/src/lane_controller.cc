@@ -178,6 +178,18 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   gain_scale_ = GainScale(s.command_late, dt_s);
   if (gain_scale_ < 1.0) ++counters_.degraded;
   input.feedback_gain_scale = gain_scale_;
+  // The planned-torque horizon needs the reference of the coming states: on
+  // the servo clock θd((k+1+h)·Ts). Not on the re-entry path (its offset has
+  // dynamics of its own) and not for a stamped stream (no period to plan in):
+  // there the compensator plans nothing and the joint holds.
+  if (!stamped && !recovering_) {
+    horizon_.period_s = servo_period_s_;
+    for (std::size_t h = 0; h < horizon_.setpoints.size(); ++h) {
+      horizon_.setpoints[h] =
+          trajectory_.At(static_cast<double>(k + 1 + h) * servo_period_s_);
+    }
+    input.planned_reference = &horizon_;
+  }
   answer.output = compensator_->Update(input, dt_s);
 
   // Anti-windup at the limit: the joint applies at most the limit anyway, so
@@ -188,6 +200,17 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   answer.torque_nm = std::clamp(torque, -torque_limit_nm_, torque_limit_nm_);
   clamped_last_ = answer.clamped;
   if (answer.clamped) ++counters_.clamped;
+  // The plan is limited as the torque is; a non-finite one is not sent (the
+  // joint would reject the whole command).
+  const int periods = std::clamp(answer.output.planned_periods, 0, core::kCommandHorizon);
+  bool plan_finite = true;
+  for (int h = 0; h < periods; ++h) {
+    const double planned = answer.output.planned_torque_nm[static_cast<std::size_t>(h)];
+    plan_finite = plan_finite && std::isfinite(planned);
+    answer.planned_torque_nm[static_cast<std::size_t>(h)] =
+        std::clamp(planned, -torque_limit_nm_, torque_limit_nm_);
+  }
+  answer.planned_periods = plan_finite ? periods : 0;
   ++counters_.answered;
   last_ = answer;
   return answer;

@@ -102,6 +102,11 @@ struct LaneAnswer {
   core::Setpoint desired;      // θd(k·Ts) of the trajectory
   core::Setpoint reference;    // what the compensator tracked (θd, or the re-entry path)
   bool clamped{false};         // |output.torque_nm| was beyond the limit
+  /// The compensator's planned torques within ±torque_limit_nm (what the
+  /// joint plays while commands are missing; TorqueCommand.planned_torque_nm):
+  /// the first `planned_periods` are set, 0 = the joint holds torque_nm.
+  int planned_periods{0};
+  std::array<double, core::kCommandHorizon> planned_torque_nm{};
 };
 
 struct LaneControllerCounters {
@@ -167,6 +172,7 @@ class LaneController {
   double since_delay_s_{std::numeric_limits<double>::infinity()};  // since degraded
   std::uint8_t late_history_{0};  // bit i: the state i answers ago said command_late
   double gain_scale_{1.0};
+  core::ReferenceHorizon horizon_;  // θd over the next periods (the compensator's plan)
   LaneAnswer last_;
   LaneControllerCounters counters_;
 };
