@@ -8,7 +8,8 @@ add_library(stiction_command_gate src/command_gate.cc)
 add_library(stiction::command_gate ALIAS stiction_command_gate)
 target_include_directories(stiction_command_gate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(stiction_command_gate PUBLIC cxx_std_17)
-target_link_libraries(stiction_command_gate PRIVATE stiction_warnings)
+# core: the planned-torque horizon's length (core::kCommandHorizon), no code.
+target_link_libraries(stiction_command_gate PUBLIC stiction_core PRIVATE stiction_warnings)
 
 # One simulated joint of a joint process (plant + gate + counters + its state
 # message): no DDS participant, so its unit tests run without one.

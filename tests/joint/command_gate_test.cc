@@ -247,5 +247,39 @@ TEST(CommandGate, RealtimeLateCommandIsAppliedButCountedAndBreaksTheStreak) {
   EXPECT_EQ(gate.fresh_streak(), 0);
 }
 
+// A plan is part of the command: a non-finite or too large planned torque,
+// or more planned periods than the horizon holds, rejects the whole command.
+TEST(CommandGate, ABadPlannedTorqueRejectsTheCommand) {
+  GateCommand nan_plan = Cmd(6, 1.0);
+  nan_plan.planned_periods = 3;
+  nan_plan.planned_torque_nm = {1.0, std::numeric_limits<double>::quiet_NaN(), 1.0};
+  ExpectRejectedAndNotApplied(nan_plan, CommandVerdict::kNotFinite);
+  GateCommand too_long = Cmd(6, 1.0);
+  too_long.planned_periods = core::kCommandHorizon + 1;
+  ExpectRejectedAndNotApplied(too_long, CommandVerdict::kNotFinite);
+  GateCommand beyond = Cmd(6, 1.0);
+  beyond.planned_periods = 2;
+  beyond.planned_torque_nm = {1.0, 2.5 * kLimitNm};
+  ExpectRejectedAndNotApplied(beyond, CommandVerdict::kBeyondLimit);
+  // Past planned_periods the entries are not part of the command.
+  GateCommand unused = Cmd(6, 1.0);
+  unused.planned_periods = 1;
+  unused.planned_torque_nm = {1.0, std::numeric_limits<double>::quiet_NaN()};
+  EXPECT_EQ(GateHolding5().Check(unused, 6), CommandVerdict::kAccept);
+}
+
+TEST(CommandGate, MissingCommandTorqueWalksThePlanThenHoldsItsLastValue) {
+  GateCommand cmd = Cmd(6, 1.0);
+  EXPECT_EQ(MissingCommandTorque(cmd, 1), 1.0) << "no plan: zero-order hold";
+  EXPECT_EQ(MissingCommandTorque(cmd, 30), 1.0);
+  cmd.planned_periods = 2;
+  cmd.planned_torque_nm = {0.5, -0.25, 99.0};
+  EXPECT_EQ(MissingCommandTorque(cmd, 0), 1.0);
+  EXPECT_EQ(MissingCommandTorque(cmd, 1), 0.5);
+  EXPECT_EQ(MissingCommandTorque(cmd, 2), -0.25);
+  EXPECT_EQ(MissingCommandTorque(cmd, 3), -0.25) << "past the plan: its last value";
+  EXPECT_EQ(MissingCommandTorque(cmd, 1000), -0.25);
+}
+
 }  // namespace
 }  // namespace stiction::joint

@@ -163,6 +163,57 @@ TEST(JointLane, RealtimeAppliesAnOlderAnswerAsLateAndARepeatIsNotFresh) {
   EXPECT_EQ(c.duplicate_commands, 1u);
 }
 
+// Real time: the n-th missing period in a row applies planned[n − 1] of the
+// last accepted command, past its plan the plan's last value; the periods are
+// counted and flagged missing all the same, and the next command that lands
+// is applied as it is. A command without a plan (a ROS 2 effort) is held.
+TEST(JointLane, MissingCommandsPlayThePlannedTorquesThenHoldTheLast) {
+  JointLane lane = MakeLane();  // 5 ms timeout: up to 5 missing periods before the safe state
+  wire::JointState s;
+  lane.StartDisarmed(0);
+  std::int64_t now = 0;
+  GateCommand planned = Answer(0, 1.0);
+  planned.planned_periods = 3;
+  planned.planned_torque_nm = {0.8, 0.2, -0.4};
+  for (int k = 0; k < 3; ++k) {  // arm; the third command carries the plan
+    lane.FillState(s, now);
+    GateCommand cmd = k == 2 ? planned : Answer(0, 2.0);
+    cmd.answers_sequence = lane.sequence();
+    ASSERT_TRUE(lane.OfferRealtime(cmd));
+    now += kMs;
+    lane.CloseWindow(now, false);
+    lane.Step();
+  }
+  lane.FillState(s, now);
+  EXPECT_DOUBLE_EQ(s.commanded_torque_nm(), 1.0);
+  const double expected[] = {0.8, 0.2, -0.4, -0.4, -0.4};
+  for (const double torque : expected) {
+    now += kMs;
+    ASSERT_EQ(lane.CloseWindow(now, false), SafetyTransition::kNone);  // no command came
+    lane.Step();
+    lane.FillState(s, now);
+    EXPECT_DOUBLE_EQ(s.commanded_torque_nm(), torque);
+    EXPECT_NE(s.fault_flags() & wire::kFaultCommandMissing, 0u);
+  }
+  EXPECT_EQ(lane.counters().missing_commands, 5u);
+  EXPECT_EQ(lane.gate().missing_in_a_row(), 5u);
+  // An answer lands again: applied as sent, the run of missing ones is over.
+  ASSERT_TRUE(lane.OfferRealtime(Answer(lane.sequence(), 0.1)));
+  now += kMs;
+  lane.CloseWindow(now, false);
+  lane.Step();
+  lane.FillState(s, now);
+  EXPECT_DOUBLE_EQ(s.commanded_torque_nm(), 0.1);
+  EXPECT_EQ(lane.gate().missing_in_a_row(), 0u);
+  // Without a plan the next missing period holds it.
+  now += kMs;
+  lane.CloseWindow(now, false);
+  lane.Step();
+  lane.FillState(s, now);
+  EXPECT_DOUBLE_EQ(s.commanded_torque_nm(), 0.1);
+  EXPECT_EQ(lane.counters().missing_commands, 6u);
+}
+
 TEST(JointLane, EachLaneSimulatesItsOwnJoint) {
   core::JointParams heavy;
   heavy.inertia_kg_m2 *= 4.0;

@@ -1,5 +1,6 @@
 #include "stiction/joint/command_gate.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace stiction::joint {
@@ -24,17 +25,30 @@ const char* CommandVerdictName(CommandVerdict verdict) {
   return "?";
 }
 
+double MissingCommandTorque(const GateCommand& last, std::uint64_t missing_in_a_row) {
+  if (last.planned_periods == 0 || missing_in_a_row == 0) return last.torque_nm;
+  const std::uint64_t h = std::min<std::uint64_t>(missing_in_a_row, last.planned_periods);
+  return last.planned_torque_nm[static_cast<std::size_t>(h - 1)];
+}
+
 CommandVerdict CommandGate::Check(const GateCommand& cmd, std::uint64_t current_sequence) const {
   if (cmd.lane_id != params_.lane_id) return CommandVerdict::kOtherLane;
   if (!std::isfinite(cmd.torque_nm)) return CommandVerdict::kNotFinite;
+  if (cmd.planned_periods > cmd.planned_torque_nm.size()) return CommandVerdict::kNotFinite;
+  for (std::size_t h = 0; h < cmd.planned_periods; ++h) {
+    if (!std::isfinite(cmd.planned_torque_nm[h])) return CommandVerdict::kNotFinite;
+  }
   // Up to twice the limit a command is a controller in saturation: the drive
   // applies the limit (the plant clamps; kFaultTorqueSaturated says so).
   // Rejecting it would leave a joint that comes out of its safe state with a
   // large error unable ever to re-arm. Beyond that it is garbage.
-  if (std::abs(cmd.torque_nm) > kRejectAboveLimitFactor * params_.torque_limit_nm) {
-    return CommandVerdict::kBeyondLimit;
+  const double reject_above_nm = kRejectAboveLimitFactor * params_.torque_limit_nm;
+  if (std::abs(cmd.torque_nm) > reject_above_nm) return CommandVerdict::kBeyondLimit;
+  for (std::size_t h = 0; h < cmd.planned_periods; ++h) {
+    if (std::abs(cmd.planned_torque_nm[h]) > reject_above_nm) return CommandVerdict::kBeyondLimit;
   }
-  if (have_applied_ && cmd.answers_sequence == last_answered_ && cmd.torque_nm == held_torque_nm_) {
+  if (have_applied_ && cmd.answers_sequence == last_answered_ &&
+      cmd.torque_nm == last_applied_.torque_nm) {
     return CommandVerdict::kDuplicate;
   }
   if (have_applied_ && cmd.answers_sequence <= last_answered_) return CommandVerdict::kStale;
@@ -61,6 +75,8 @@ void CommandGate::Reject() {
 }
 
 void CommandGate::Apply(const GateCommand& cmd) {
+  last_applied_ = cmd;
+  missing_in_a_row_ = 0;
   held_torque_nm_ = cmd.torque_nm;
   last_answered_ = cmd.answers_sequence;
   have_applied_ = true;
@@ -87,6 +103,10 @@ SafetyTransition CommandGate::CloseWindow(const GateCommand* newest, std::uint64
   } else {
     ++counters_.missing;
     missing_this_cycle_ = true;
+    // No answer to state k: the joint plays the plan of the last command
+    // (its held torque if it has none) — counted missing all the same.
+    ++missing_in_a_row_;
+    if (have_applied_) held_torque_nm_ = MissingCommandTorque(last_applied_, missing_in_a_row_);
     fresh_streak_ = 0;
   }
   controller_lost_ = liveliness_lost || now_ns - last_valid_ns_ > params_.command_timeout_ns;

@@ -6,7 +6,10 @@
 // lockstep and real-time drivers, the unit tests and the fuzzer all run the
 // same rules.
 
+#include <array>
 #include <cstdint>
+
+#include "stiction/core/compensator.h"
 
 namespace stiction::joint {
 
@@ -15,8 +18,8 @@ namespace stiction::joint {
 enum class CommandVerdict {
   kAccept,
   kOtherLane,    // lane_id is not the joint's
-  kNotFinite,    // NaN or ±inf torque
-  kBeyondLimit,  // |torque| > 2 × torque limit
+  kNotFinite,    // NaN or ±inf torque (or planned torque), or more planned periods than exist
+  kBeyondLimit,  // |torque| (or a planned torque's) > 2 × torque limit
   kStale,        // answers a state at or before the last applied command's (not a repeat)
   /// The last applied command again (same state, same torque): the
   /// controller's repeat after a resent state (lockstep), or a redelivery.
@@ -31,7 +34,19 @@ struct GateCommand {
   std::uint32_t lane_id{0};
   std::uint64_t answers_sequence{0};  // the JointState.sequence it answers
   double torque_nm{0.0};              // [N·m]
+  /// The planned-torque horizon (core::ControlOutput::planned_torque_nm): the
+  /// first `planned_periods` entries are what the controller would command
+  /// 1, 2, … periods later. 0: no plan (a ROS 2 effort array, a compensator
+  /// that does not plan), the joint holds torque_nm.
+  std::uint32_t planned_periods{0};
+  std::array<double, core::kCommandHorizon> planned_torque_nm{};
 };
+
+/// The torque the joint applies in the n-th consecutive period (n >= 1) in
+/// which no command answered the state: planned_torque_nm[n − 1] of the last
+/// accepted command `last`, past its planned periods the last planned value,
+/// and torque_nm without a plan (the zero-order hold of a drive).
+double MissingCommandTorque(const GateCommand& last, std::uint64_t missing_in_a_row);
 
 struct CommandGateParams {
   std::uint32_t lane_id{0};
@@ -74,7 +89,8 @@ class CommandGate {
   /// as a rejection by Screen() does.
   void Reject();
 
-  /// Holds the torque of an accepted command (zero-order hold) and counts it.
+  /// Applies an accepted command: its torque is held from now on (and its
+  /// plan kept for missing periods, see CloseWindow); counts it.
   void Apply(const GateCommand& cmd);
 
   /// Lockstep: an accepted command that answers an older state than the
@@ -87,7 +103,8 @@ class CommandGate {
 
   /// Real time: the end of cycle k's answer window. `newest` is the newest
   /// accepted command taken in the window (nullptr: none). Applies it (late
-  /// when it does not answer k), or counts the cycle missing; then the safe
+  /// when it does not answer k), or counts the cycle missing and plays the
+  /// last applied command's plan (MissingCommandTorque); then the safe
   /// state is entered when the controller is lost (liveliness lost, or no
   /// valid command for longer than the timeout) and left after
   /// rearm_after_commands consecutive on-time commands.
@@ -95,7 +112,9 @@ class CommandGate {
                                bool liveliness_lost);
 
   /// The torque to apply over the next period [N·m]: zero in the safe state,
-  /// otherwise the held command's (the plant clamps it to the limit).
+  /// otherwise the last applied command's torque, or while commands are
+  /// missing its planned torque for the period (the plant clamps it to the
+  /// limit).
   double TorqueToApply() const { return safe_ ? 0.0 : held_torque_nm_; }
 
   /// Clears the per-cycle flags, once the state describing the cycle they
@@ -104,6 +123,8 @@ class CommandGate {
 
   const GateCounters& counters() const { return counters_; }
   double held_torque_nm() const { return held_torque_nm_; }
+  /// Consecutive missing periods since the last applied command.
+  std::uint64_t missing_in_a_row() const { return missing_in_a_row_; }
   bool safe() const { return safe_; }
   bool controller_lost() const { return controller_lost_; }
   bool rejected_this_cycle() const { return rejected_this_cycle_; }
@@ -117,7 +138,9 @@ class CommandGate {
   GateCounters counters_;
   std::uint64_t last_answered_{0};
   bool have_applied_{false};
-  double held_torque_nm_{0.0};
+  GateCommand last_applied_;
+  std::uint64_t missing_in_a_row_{0};
+  double held_torque_nm_{0.0};  // what TorqueToApply() applies outside the safe state
   bool safe_{false};
   bool controller_lost_{false};
   bool rejected_this_cycle_{false};
