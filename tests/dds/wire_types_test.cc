@@ -81,7 +81,7 @@ TEST(WireTypes, FieldsUseDocumentedNames) {
   command.answers_sequence(3);
   command.torque_nm(0.5);
   EXPECT_EQ(command.answers_sequence(), 3u);
-  EXPECT_EQ(command.reserved(), 0u);
+  EXPECT_EQ(command.planned_periods(), 0u);  // no plan unless one is set: the joint holds
 }
 
 }  // namespace

@@ -53,6 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::uint64_t rejected = 0;
   GateCommand newest;
   bool have_new = false;
+  double last_applied_torque = 0.0;  // torque_nm of the last applied command
   gate.StartDisarmed(now_ns);
 
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(payload_size));
@@ -74,10 +75,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       received = false;
     }
     if (received) {
-      GateCommand cmd{wire.lane_id(), wire.answers_sequence(), wire.torque_nm()};
+      GateCommand cmd{wire.lane_id(), wire.answers_sequence(), wire.torque_nm(),
+                      wire.planned_periods(), wire.planned_torque_nm()};
       if (control & 0x80) cmd.lane_id = kLaneId;
       if (control & 0x40) cmd.answers_sequence = k;
       const double held = gate.held_torque_nm();
+      const double last_applied = last_applied_torque;
       const std::uint64_t applied = gate.counters().applied;
       const CommandVerdict verdict = gate.Screen(cmd, k);
       Require(gate.Check(cmd, k) == verdict);  // screening does not change the verdict
@@ -89,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         have_new = true;
       } else if (verdict == CommandVerdict::kDuplicate) {
         // The applied answer again: dropped, neither applied nor a rejection.
-        Require(cmd.torque_nm == held && gate.counters().rejected == rejected);
+        Require(cmd.torque_nm == last_applied && gate.counters().rejected == rejected);
       } else {
         ++rejected;
         Require(gate.counters().rejected == rejected);
@@ -102,6 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (control & 0x01) {
       now_ns += kPeriodNs * (1 + ((control >> 2) & 0x0f));
       gate.CloseWindow(have_new ? &newest : nullptr, k, now_ns, (control & 0x02) != 0);
+      if (have_new) last_applied_torque = newest.torque_nm;
       have_new = false;
       const double torque = gate.TorqueToApply();
       Require(std::isfinite(torque) && std::abs(torque) <= 2.0 * joint.torque_limit_nm);

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 #include <mutex>
 #include <thread>
 
@@ -24,6 +25,10 @@ namespace {
 using wire::CompensatorDiagnostics;
 using wire::JointState;
 using wire::TorqueCommand;
+
+static_assert(std::tuple_size_v<std::decay_t<decltype(TorqueCommand().planned_torque_nm())>> ==
+                  core::kCommandHorizon,
+              "the wire's planned-torque horizon is core::kCommandHorizon long");
 
 // The lane of the scenario; a lane the scenario does not have (`control
 // --lane X --compensator-config F`) runs on the scenario's joint and trajectory.
@@ -238,6 +243,8 @@ class AnsweringLane {
     command_.lane_id(lane_id_);
     command_.torque_nm(answer.torque_nm);
     command_.source_stamp_ns(stop);
+    command_.planned_periods(static_cast<std::uint32_t>(answer.planned_periods));
+    command_.planned_torque_nm(answer.planned_torque_nm);
     command_writer_.Write(command_);
 
     diagnostics_.answers_sequence(k);

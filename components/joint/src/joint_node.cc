@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "stiction/core/errors.h"
@@ -52,8 +53,16 @@ const core::JointParams& JointOfLane(const core::ScenarioParams& scenario,
   throw core::ConfigError("lane " + lane + " is not a lane of scenario " + scenario.name);
 }
 
+static_assert(std::tuple_size_v<std::decay_t<decltype(TorqueCommand().planned_torque_nm())>> ==
+                  std::tuple_size_v<decltype(GateCommand::planned_torque_nm)>,
+              "the wire's planned-torque horizon is core::kCommandHorizon long");
+
 GateCommand Plain(const TorqueCommand& cmd) {
-  return {cmd.lane_id(), cmd.answers_sequence(), cmd.torque_nm()};
+  // planned_periods is passed as sent: the gate rejects a plan longer than
+  // the horizon, as it rejects a non-finite planned torque.
+  GateCommand plain{cmd.lane_id(), cmd.answers_sequence(), cmd.torque_nm(),
+                    cmd.planned_periods(), cmd.planned_torque_nm()};
+  return plain;
 }
 
 // The quantiles of a run's round trips [µs] (the vector is sorted).
@@ -445,6 +454,8 @@ void RosAnswerWindow(JointProcess& p, dds::Waiter& waiter, std::uint64_t k,
       for (std::size_t i = 0; i < p.lanes_.size(); ++i) {
         JointLane& lane = p.lanes_[i];
         CommandVerdict verdict = CommandVerdict::kAccept;
+        // A Float64MultiArray carries no planned-torque horizon: while
+        // commands are missing the joint holds this effort.
         lane.OfferRealtime({lane.lane_id(), k, c.effort_nm[i]}, &verdict);
         if (verdict != CommandVerdict::kAccept && lane.gate().counters().rejected <= 10) {
           p.log_->warn("lane {}: ROS 2 effort {} rejected ({})", lane.lane(), c.effort_nm[i],
