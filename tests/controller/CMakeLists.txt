@@ -1,6 +1,9 @@
 # Unit tests of the lane controller (no DDS).
 add_executable(lane_controller_test lane_controller_test.cc)
-target_link_libraries(lane_controller_test PRIVATE stiction_lane_controller stiction_config GTest::gtest_main
+# The joint's command gate: the in-process runs of late and missing commands
+# go through the joint's own rule.
+target_link_libraries(lane_controller_test PRIVATE stiction_lane_controller stiction_config
+                                                   stiction_command_gate GTest::gtest_main
                                                    stiction_warnings)
 target_compile_definitions(lane_controller_test PRIVATE
   STICTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -21,6 +21,7 @@
 #include "stiction/core/joint.h"
 #include "stiction/core/model_compensator.h"
 #include "stiction/core/srwnn.h"
+#include "stiction/joint/command_gate.h"
 
 namespace stiction::controller {
 namespace {
@@ -305,44 +306,65 @@ struct LateRun {
   double peak_error_clean_rad{0.0};  // the same window of a run without late commands
 };
 
-// Real time, as the joint applies commands: for `cycles` cycles from t =
-// `from_s` every answer lands `delay` periods late (the joint applies the one
-// answering state k − delay and flags command_late), or with `delay` = 0 the
-// joint holds the torque it applied before and flags command_missing.
+// What the joint's gate takes of an answer (the fields the controller node
+// writes into wire::TorqueCommand). `with_plan` false: the planned-torque
+// horizon is not sent (planned_periods = 0), the joint holds τ.
+joint::GateCommand GateCommandOf(const LaneAnswer& a, bool with_plan) {
+  joint::GateCommand cmd;
+  cmd.lane_id = 1;
+  cmd.answers_sequence = a.answers_sequence;
+  cmd.torque_nm = a.torque_nm;
+  cmd.planned_periods = with_plan ? static_cast<std::uint32_t>(a.planned_periods) : 0U;
+  cmd.planned_torque_nm = a.planned_torque_nm;
+  return cmd;
+}
+
+// Real time, as the joint applies commands, through the joint's own command
+// gate (joint::CommandGate::CloseWindow, the rule the joint node runs): for
+// `cycles` cycles from t = `from_s` every answer lands `delay` periods late
+// (the joint applies the one answering state k − delay and flags
+// command_late), or with `delay` = 0 none arrives: the gate flags
+// command_missing and plays the last applied command's planned torques (with
+// `with_plan` false: holds its torque, the zero-order hold).
 LateRun RunLate(const MakeCompensator& make, const RecoveryParams& recovery, double from_s,
-                int cycles, int delay) {
+                int cycles, int delay, bool with_plan = true) {
   LateRun r;
   for (const bool late_pass : {false, true}) {
     core::JointPlant plant(core::JointParams{}, {}, {}, 1);
     LaneController lane(make(), PaperSine(), kTs, 9000, kLimit, recovery);
+    // Armed from the start, and never timed out: only the burst is studied.
+    joint::CommandGate gate({1, kLimit, std::int64_t{1} << 60, 1});
     const core::Trajectory trajectory(PaperSine());
     const auto k0 = static_cast<std::uint64_t>(std::llround(from_s / kTs));
     const std::uint64_t k1 = late_pass ? k0 + static_cast<std::uint64_t>(cycles) : k0;
-    std::vector<double> answers;
-    double applied = 0.0;
+    std::vector<joint::GateCommand> answers;
     double peak_error = 0.0;
     for (std::uint64_t k = 0; k < 9000; ++k) {
       const double t = static_cast<double>(k) * kTs;
       const bool late = k >= k0 && k < k1;
       LaneStateSample s = State(k, plant.MeasurePosition());
-      // The state after a late cycle says what happened to the previous command.
-      const bool previous_late = k > k0 && k <= k1;
-      s.command_late = previous_late && delay > 0;
-      s.command_missing = previous_late && delay == 0;
+      // The state says what the gate did with the previous window.
+      s.command_late = gate.late_this_cycle();
+      s.command_missing = gate.missing_this_cycle();
       s.torque_saturated = plant.state().torque_saturated;
+      gate.NextCycle();
       const LaneAnswer a = lane.Update(s);
-      answers.push_back(a.torque_nm);
+      answers.push_back(GateCommandOf(a, with_plan));
+      const auto now_ns = static_cast<std::int64_t>(k) * 1'000'000;
       if (!late) {
-        applied = a.torque_nm;
+        gate.CloseWindow(&answers.back(), k, now_ns, false);
       } else if (delay > 0) {
-        applied = answers[answers.size() - 1 - static_cast<std::size_t>(delay)];
+        gate.CloseWindow(&answers[answers.size() - 1 - static_cast<std::size_t>(delay)], k,
+                         now_ns, false);
+      } else {
+        gate.CloseWindow(nullptr, k, now_ns, false);
       }
       if (t >= from_s && t < from_s + 1.5) {
         peak_error = std::max(peak_error,
                               std::abs(trajectory.At(t).position_rad - plant.state().position_rad));
         if (late_pass) r.peak_torque_nm = std::max(r.peak_torque_nm, std::abs(a.torque_nm));
       }
-      plant.Step(applied, kTs);
+      plant.Step(gate.TorqueToApply(), kTs);
     }
     (late_pass ? r.peak_error_rad : r.peak_error_clean_rad) = peak_error;
   }
@@ -383,7 +405,10 @@ TEST(LaneController, ASustainedLatePeriodIsStableInTheDegradedMode) {
 // Bursts of late or missing commands (a joint catching up after a late
 // wake-up races through cycles without waiting for answers; seen over DDS:
 // 2–19 in a row) at and after the reversal: bounded torque, and no lasting
-// damage once the answers land on time again.
+// damage once the answers land on time again. Missing commands: the joint
+// plays the last command's planned torques; pd and srwnn-tuned plan nothing
+// (the joint holds, as a drive does), the model lane's plan carries its
+// friction feedforward across the reversal.
 TEST(LaneController, BurstsOfLateOrMissingCommandsAtAReversalStayBounded) {
   for (const auto& [name, make] : PaperLanesWithAFeedforward()) {
     SCOPED_TRACE(name);
@@ -399,6 +424,23 @@ TEST(LaneController, BurstsOfLateOrMissingCommandsAtAReversalStayBounded) {
                          : "2 periods late",
             at, r.peak_error_rad, r.peak_error_clean_rad, r.peak_torque_nm);
         EXPECT_LT(r.peak_torque_nm, 0.3 * kLimit);
+        if (delay == 0) {
+          const LateRun held = RunLate(make, RecoveryParams{}, at, 19, 0, false);
+          std::printf(
+              "[ measured ] %s, 19 commands missing from %.2f s, the joint holding τ (no "
+              "planned-torque horizon): peak |e| %.3e rad\n",
+              name.c_str(), at, held.peak_error_rad);
+          if (name == "model") {
+            // The model lane plans (the friction feedforward on the planned
+            // reference), so a burst at the reversal costs it nothing: measured
+            // 3.614e-6 / 3.621e-6 rad against 3.621e-6 without the burst, and
+            // 1.412e-5 / 9.416e-5 rad holding τ (4.50 / 4.55 s). Bound: 1.5×
+            // the clean peak, a margin over the measured 1.00×; the hold is
+            // more than 3× (the bound could fail).
+            EXPECT_LT(r.peak_error_rad, 1.5 * r.peak_error_clean_rad);
+            EXPECT_GT(held.peak_error_rad, 3.0 * r.peak_error_clean_rad);
+          }
+        }
       }
     }
   }
