@@ -354,8 +354,8 @@ LateRun RunLate(const MakeCompensator& make, const RecoveryParams& recovery, dou
       if (!late) {
         gate.CloseWindow(&answers.back(), k, now_ns, false);
       } else if (delay > 0) {
-        gate.CloseWindow(&answers[answers.size() - 1 - static_cast<std::size_t>(delay)], k,
-                         now_ns, false);
+        gate.CloseWindow(&answers[answers.size() - 1 - static_cast<std::size_t>(delay)], k, now_ns,
+                         false);
       } else {
         gate.CloseWindow(nullptr, k, now_ns, false);
       }

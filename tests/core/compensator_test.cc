@@ -111,8 +111,8 @@ TEST(ModelCompensator, PlannedTorqueIsWhatItCommandsLaterOnTheReference) {
         EXPECT_NEAR(out[k].planned_torque_nm[h], out[k + 1 + h].torque_nm, 1e-12)
             << "k " << k << ", h " << h;
       }
-      largest_change_nm = std::max(
-          largest_change_nm, std::abs(out[k + kCommandHorizon].torque_nm - out[k].torque_nm));
+      largest_change_nm = std::max(largest_change_nm,
+                                   std::abs(out[k + kCommandHorizon].torque_nm - out[k].torque_nm));
     }
     EXPECT_GT(largest_change_nm, 1.0) << "the window holds the reversal (about 2·Fc)";
   }
@@ -132,7 +132,8 @@ TEST(ModelCompensator, PlannedTorqueHoldsTheFeedbackTerm) {
     const ReferenceHorizon horizon = HorizonAfter(trajectory, k, kTs);
     ControlInput in;
     in.desired = trajectory.At(static_cast<double>(k) * kTs);
-    in.measured_position_rad = in.desired.position_rad - 1e-4 * std::sin(0.01 * static_cast<double>(k));
+    in.measured_position_rad =
+        in.desired.position_rad - 1e-4 * std::sin(0.01 * static_cast<double>(k));
     in.planned_reference = &horizon;
     const ControlOutput o = model.Update(in, kTs);
     if (k == 1000) planned = o;

@@ -6,9 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <type_traits>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 
 #include "stiction/controller/lane_controller.h"
 #include "stiction/core/errors.h"

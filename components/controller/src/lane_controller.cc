@@ -185,8 +185,7 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   if (!stamped && !recovering_) {
     horizon_.period_s = servo_period_s_;
     for (std::size_t h = 0; h < horizon_.setpoints.size(); ++h) {
-      horizon_.setpoints[h] =
-          trajectory_.At(static_cast<double>(k + 1 + h) * servo_period_s_);
+      horizon_.setpoints[h] = trajectory_.At(static_cast<double>(k + 1 + h) * servo_period_s_);
     }
     input.planned_reference = &horizon_;
   }

@@ -60,8 +60,8 @@ static_assert(std::tuple_size_v<std::decay_t<decltype(TorqueCommand().planned_to
 GateCommand Plain(const TorqueCommand& cmd) {
   // planned_periods is passed as sent: the gate rejects a plan longer than
   // the horizon, as it rejects a non-finite planned torque.
-  GateCommand plain{cmd.lane_id(), cmd.answers_sequence(), cmd.torque_nm(),
-                    cmd.planned_periods(), cmd.planned_torque_nm()};
+  GateCommand plain{cmd.lane_id(), cmd.answers_sequence(), cmd.torque_nm(), cmd.planned_periods(),
+                    cmd.planned_torque_nm()};
   return plain;
 }
 
