@@ -268,6 +268,24 @@ TEST(CommandGate, ABadPlannedTorqueRejectsTheCommand) {
   EXPECT_EQ(GateHolding5().Check(unused, 6), CommandVerdict::kAccept);
 }
 
+// A late answer to state j, applied at the close of state k's window, plays
+// its plan k − j periods on (without a plan: its torque, as before), and
+// missing periods after it go on along the same plan.
+TEST(CommandGate, ALateAnswerPlaysItsPlanForThePeriodItLandsIn) {
+  CommandGate gate(Params());
+  GateCommand late = Cmd(5, 1.0);
+  late.planned_periods = 3;
+  late.planned_torque_nm = {0.9, 0.7, 0.4};
+  gate.CloseWindow(&late, 7, kPeriodNs, false);
+  EXPECT_TRUE(gate.late_this_cycle());
+  EXPECT_EQ(gate.TorqueToApply(), 0.7);
+  gate.CloseWindow(nullptr, 8, 2 * kPeriodNs, false);
+  EXPECT_EQ(gate.TorqueToApply(), 0.4);
+  GateCommand unplanned = Cmd(8, -1.0);
+  gate.CloseWindow(&unplanned, 10, 3 * kPeriodNs, false);
+  EXPECT_EQ(gate.TorqueToApply(), -1.0);
+}
+
 TEST(CommandGate, MissingCommandTorqueWalksThePlanThenHoldsItsLastValue) {
   GateCommand cmd = Cmd(6, 1.0);
   EXPECT_EQ(MissingCommandTorque(cmd, 1), 1.0) << "no plan: zero-order hold";

@@ -196,7 +196,7 @@ TEST(JointLane, MissingCommandsPlayThePlannedTorquesThenHoldTheLast) {
     EXPECT_NE(s.fault_flags() & wire::kFaultCommandMissing, 0u);
   }
   EXPECT_EQ(lane.counters().missing_commands, 5u);
-  EXPECT_EQ(lane.gate().missing_in_a_row(), 5u);
+  EXPECT_EQ(lane.gate().plan_period(), 5u);
   // An answer lands again: applied as sent, the run of missing ones is over.
   ASSERT_TRUE(lane.OfferRealtime(Answer(lane.sequence(), 0.1)));
   now += kMs;
@@ -204,7 +204,7 @@ TEST(JointLane, MissingCommandsPlayThePlannedTorquesThenHoldTheLast) {
   lane.Step();
   lane.FillState(s, now);
   EXPECT_DOUBLE_EQ(s.commanded_torque_nm(), 0.1);
-  EXPECT_EQ(lane.gate().missing_in_a_row(), 0u);
+  EXPECT_EQ(lane.gate().plan_period(), 0u);
   // Without a plan the next missing period holds it.
   now += kMs;
   lane.CloseWindow(now, false);

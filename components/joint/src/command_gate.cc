@@ -25,9 +25,9 @@ const char* CommandVerdictName(CommandVerdict verdict) {
   return "?";
 }
 
-double MissingCommandTorque(const GateCommand& last, std::uint64_t missing_in_a_row) {
-  if (last.planned_periods == 0 || missing_in_a_row == 0) return last.torque_nm;
-  const std::uint64_t h = std::min<std::uint64_t>(missing_in_a_row, last.planned_periods);
+double MissingCommandTorque(const GateCommand& last, std::uint64_t periods_ahead) {
+  if (last.planned_periods == 0 || periods_ahead == 0) return last.torque_nm;
+  const std::uint64_t h = std::min<std::uint64_t>(periods_ahead, last.planned_periods);
   return last.planned_torque_nm[static_cast<std::size_t>(h - 1)];
 }
 
@@ -76,7 +76,7 @@ void CommandGate::Reject() {
 
 void CommandGate::Apply(const GateCommand& cmd) {
   last_applied_ = cmd;
-  missing_in_a_row_ = 0;
+  plan_period_ = 0;
   held_torque_nm_ = cmd.torque_nm;
   last_answered_ = cmd.answers_sequence;
   have_applied_ = true;
@@ -98,6 +98,12 @@ SafetyTransition CommandGate::CloseWindow(const GateCommand* newest, std::uint64
       late_this_cycle_ = true;
     }
     Apply(*newest);
+    // A late answer to state j < k is applied in period k: its plan says
+    // what it would command k − j periods on (no plan: its torque, as before).
+    if (!on_time) {
+      plan_period_ = k - newest->answers_sequence;
+      held_torque_nm_ = MissingCommandTorque(last_applied_, plan_period_);
+    }
     last_valid_ns_ = now_ns;
     fresh_streak_ = on_time ? fresh_streak_ + 1 : 0;
   } else {
@@ -105,8 +111,8 @@ SafetyTransition CommandGate::CloseWindow(const GateCommand* newest, std::uint64
     missing_this_cycle_ = true;
     // No answer to state k: the joint plays the plan of the last command
     // (its held torque if it has none) — counted missing all the same.
-    ++missing_in_a_row_;
-    if (have_applied_) held_torque_nm_ = MissingCommandTorque(last_applied_, missing_in_a_row_);
+    ++plan_period_;
+    if (have_applied_) held_torque_nm_ = MissingCommandTorque(last_applied_, plan_period_);
     fresh_streak_ = 0;
   }
   controller_lost_ = liveliness_lost || now_ns - last_valid_ns_ > params_.command_timeout_ns;

@@ -42,11 +42,12 @@ struct GateCommand {
   std::array<double, core::kCommandHorizon> planned_torque_nm{};
 };
 
-/// The torque the joint applies in the n-th consecutive period (n >= 1) in
-/// which no command answered the state: planned_torque_nm[n − 1] of the last
-/// accepted command `last`, past its planned periods the last planned value,
-/// and torque_nm without a plan (the zero-order hold of a drive).
-double MissingCommandTorque(const GateCommand& last, std::uint64_t missing_in_a_row);
+/// The torque the joint applies `periods_ahead` = n periods after the state
+/// the command `last` answers, when no newer command has come: n >= 1 is the
+/// n-th consecutive missing period, or a late answer applied n periods on.
+/// planned_torque_nm[n − 1], past its planned periods the last planned value,
+/// and torque_nm for n = 0 or without a plan (the zero-order hold of a drive).
+double MissingCommandTorque(const GateCommand& last, std::uint64_t periods_ahead);
 
 struct CommandGateParams {
   std::uint32_t lane_id{0};
@@ -103,8 +104,10 @@ class CommandGate {
 
   /// Real time: the end of cycle k's answer window. `newest` is the newest
   /// accepted command taken in the window (nullptr: none). Applies it (late
-  /// when it does not answer k), or counts the cycle missing and plays the
-  /// last applied command's plan (MissingCommandTorque); then the safe
+  /// when it does not answer k: an answer to state j plays its plan k − j
+  /// periods on, MissingCommandTorque, which without a plan is its torque),
+  /// or counts the cycle missing and plays the last applied command's plan
+  /// one period further; then the safe
   /// state is entered when the controller is lost (liveliness lost, or no
   /// valid command for longer than the timeout) and left after
   /// rearm_after_commands consecutive on-time commands.
@@ -123,8 +126,9 @@ class CommandGate {
 
   const GateCounters& counters() const { return counters_; }
   double held_torque_nm() const { return held_torque_nm_; }
-  /// Consecutive missing periods since the last applied command.
-  std::uint64_t missing_in_a_row() const { return missing_in_a_row_; }
+  /// Periods since the state the last applied command answers, less one
+  /// (0 on time; its plan entry in use is this one, MissingCommandTorque).
+  std::uint64_t plan_period() const { return plan_period_; }
   bool safe() const { return safe_; }
   bool controller_lost() const { return controller_lost_; }
   bool rejected_this_cycle() const { return rejected_this_cycle_; }
@@ -139,7 +143,7 @@ class CommandGate {
   std::uint64_t last_answered_{0};
   bool have_applied_{false};
   GateCommand last_applied_;
-  std::uint64_t missing_in_a_row_{0};
+  std::uint64_t plan_period_{0};
   double held_torque_nm_{0.0};  // what TorqueToApply() applies outside the safe state
   bool safe_{false};
   bool controller_lost_{false};
