@@ -27,7 +27,8 @@ struct LaneStateSample {
   bool torque_saturated{false};       // the joint clipped the previous command
   bool command_rejected{false};       // the joint's gate rejected the previous command
   /// Real time: no answer to the previous state arrived in its window (the
-  /// joint held the command before), or an older answer was applied.
+  /// joint played the plan of the command before, or held it without one),
+  /// or an older answer was applied.
   bool command_missing{false};
   bool command_late{false};
   /// Which joint run sent the state (a hash of its DDS writer's GUID): a new
@@ -67,8 +68,8 @@ struct LaneStateSample {
 /// such state, the PD-type gain is kv·delay_gain_scale; then it returns to kv
 /// along a ramp of `delay_ramp_s`. An isolated late command, common on a busy
 /// host, leaves kv alone: the lanes that lean on kv, pd and srwnn-tuned, track
-/// more loosely with kv/4. So do missing commands (the joint held the torque
-/// before): lost packets are random and short, a burst of 19 stays bounded
+/// more loosely with kv/4. So do missing commands (the joint plays the last
+/// command's planned torques, or holds it): lost packets are random and short, a burst of 19 stays bounded
 /// (LaneController.BurstsOfLateOrMissingCommandsAtAReversalStayBounded), and
 /// with kv/4 after every 3 of 8 missing the pd-robust lane lost half its
 /// tracking under 10 % DATA loss (Faults.TenPercentLoss: 1.52e-2 rad against
