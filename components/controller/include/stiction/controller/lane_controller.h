@@ -68,12 +68,15 @@ struct LaneStateSample {
 /// such state, the PD-type gain is kv·delay_gain_scale; then it returns to kv
 /// along a ramp of `delay_ramp_s`. An isolated late command, common on a busy
 /// host, leaves kv alone: the lanes that lean on kv, pd and srwnn-tuned, track
-/// more loosely with kv/4. So do missing commands (the joint plays the last
-/// command's planned torques, or holds it): lost packets are random and short, a burst of 19 stays
-/// bounded (LaneController.BurstsOfLateOrMissingCommandsAtAReversalStayBounded), and with kv/4
-/// after every 3 of 8 missing the pd-robust lane lost half its tracking under 10 % DATA loss
-/// (Faults.TenPercentLoss: 1.52e-2 rad against 5.31e-3 in process). Feedforward, network and robust
-/// terms are unchanged; in lockstep no state is ever late, so the gain is exactly kv there.
+/// more loosely with kv/4. So do missing commands (the joint plays the
+/// last command's planned torques, or holds it): lost packets are random and
+/// short, a burst of 19 stays bounded
+/// (LaneController.BurstsOfLateOrMissingCommandsAtAReversalStayBounded), and
+/// with kv/4 after every 3 of 8 missing the pd-robust lane lost half its
+/// tracking under 10 % DATA loss (Faults.TenPercentLoss: 1.52e-2 rad against
+/// 5.31e-3 in process).
+/// Feedforward, network and robust terms are unchanged; in lockstep no state
+/// is ever late, so the gain is exactly kv there.
 struct RecoveryParams {
   double time_constant_s{0.15};   // τ [s]
   double max_rate_rad_s{0.2};     // bound on |d(θr − θd)/dt| [rad/s]
