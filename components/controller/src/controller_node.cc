@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 
 #include "stiction/controller/lane_controller.h"
 #include "stiction/core/errors.h"
@@ -25,6 +26,10 @@ namespace {
 using wire::CompensatorDiagnostics;
 using wire::JointState;
 using wire::TorqueCommand;
+
+static_assert(std::tuple_size_v<std::decay_t<decltype(TorqueCommand().planned_torque_nm())>> ==
+                  core::kCommandHorizon,
+              "the wire's planned-torque horizon is core::kCommandHorizon long");
 
 // The lane of the scenario; a lane the scenario does not have (`control
 // --lane X --compensator-config F`) runs on the scenario's joint and trajectory.
@@ -246,6 +251,8 @@ class AnsweringLane {
     command_.lane_id(lane_id_);
     command_.torque_nm(answer.torque_nm);
     command_.source_stamp_ns(stop);
+    command_.planned_periods(static_cast<std::uint32_t>(answer.planned_periods));
+    command_.planned_torque_nm(answer.planned_torque_nm);
     command_writer_.Write(command_);
     if (timing_.enabled()) timing_.Add(k, {received_ns, start, stop, dds::SteadyClockNs()});
 

@@ -27,7 +27,8 @@ struct LaneStateSample {
   bool torque_saturated{false};       // the joint clipped the previous command
   bool command_rejected{false};       // the joint's gate rejected the previous command
   /// Real time: no answer to the previous state arrived in its window (the
-  /// joint held the command before), or an older answer was applied.
+  /// joint played the plan of the command before, or held it without one),
+  /// or an older answer was applied.
   bool command_missing{false};
   bool command_late{false};
   /// Which joint run sent the state (a hash of its DDS writer's GUID): a new
@@ -67,8 +68,9 @@ struct LaneStateSample {
 /// such state, the PD-type gain is kv·delay_gain_scale; then it returns to kv
 /// along a ramp of `delay_ramp_s`. An isolated late command, common on a busy
 /// host, leaves kv alone: the lanes that lean on kv, pd and srwnn-tuned, track
-/// more loosely with kv/4. So do missing commands (the joint held the torque
-/// before): lost packets are random and short, a burst of 19 stays bounded
+/// more loosely with kv/4. So do missing commands (the joint plays the
+/// last command's planned torques, or holds it): lost packets are random and
+/// short, a burst of 19 stays bounded
 /// (LaneController.BurstsOfLateOrMissingCommandsAtAReversalStayBounded), and
 /// with kv/4 after every 3 of 8 missing the pd-robust lane lost half its
 /// tracking under 10 % DATA loss (Faults.TenPercentLoss: 1.52e-2 rad against
@@ -102,6 +104,11 @@ struct LaneAnswer {
   core::Setpoint desired;      // θd(k·Ts) of the trajectory
   core::Setpoint reference;    // what the compensator tracked (θd, or the re-entry path)
   bool clamped{false};         // |output.torque_nm| was beyond the limit
+  /// The compensator's planned torques within ±torque_limit_nm (what the
+  /// joint plays while commands are missing; TorqueCommand.planned_torque_nm):
+  /// the first `planned_periods` are set, 0 = the joint holds torque_nm.
+  int planned_periods{0};
+  std::array<double, core::kCommandHorizon> planned_torque_nm{};
 };
 
 struct LaneControllerCounters {
@@ -167,6 +174,7 @@ class LaneController {
   double since_delay_s_{std::numeric_limits<double>::infinity()};  // since degraded
   std::uint8_t late_history_{0};  // bit i: the state i answers ago said command_late
   double gain_scale_{1.0};
+  core::ReferenceHorizon horizon_;  // θd over the next periods (the compensator's plan)
   LaneAnswer last_;
   LaneControllerCounters counters_;
 };
