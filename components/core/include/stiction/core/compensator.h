@@ -19,7 +19,7 @@ namespace stiction::core {
 /// is not applied (the joint is in its safe state or not yet armed, or the
 /// command was rejected) or is clipped at the torque limit, r grows for
 /// reasons f̂ cannot change, and integrating it winds the weights up (see
-/// DESIGN.md, "Recovery").
+/// README "Recovery").
 struct Actuation {
   bool applied{true};     // false: safe state, not armed, or the command was rejected
   bool saturated{false};  // the command was clipped at the torque limit
@@ -29,7 +29,7 @@ struct Actuation {
 
 /// Periods of the planned-torque horizon: how many servo periods ahead a
 /// compensator says what it would command (ControlOutput::planned_torque_nm),
-/// for the joint to play while no command reaches it (DESIGN.md "Recovery";
+/// for the joint to play while no command reaches it (README "Recovery";
 /// the wire's TorqueCommand carries the same number). The longest bursts of
 /// missing commands measured over DDS on a busy host were 19 periods; the
 /// joint's default command timeout (20 ms, 20 periods at 1 ms) sends it to
@@ -53,11 +53,11 @@ struct ControlInput {
   double measured_position_rad{0.0};
   Actuation previous;
   /// The reference (`desired`) was moved onto the joint this cycle, a jump
-  /// (the lane controller's safe-state entry, DESIGN.md "Recovery"): ė is not
+  /// (the lane controller's safe-state entry, README "Recovery"): ė is not
   /// differenced across it (the error filter restarts, ė = 0 this cycle).
   bool reference_reseeded{false};
   /// Factor on the PD-type gain kv for this cycle (the lane controller's
-  /// delay-degraded mode, DESIGN.md "Recovery"): 1 normally; below 1 while
+  /// delay-degraded mode, README "Recovery"): 1 normally; below 1 while
   /// the joint reports that commands land late or not at all, which adds a
   /// period of loop delay the shipped gains have no margin for.
   double feedback_gain_scale{1.0};
