@@ -387,7 +387,7 @@ Coast CoastDown(double brake_nm, double direction) {
   Coast coast;
   for (int k = 0; k < 1000; ++k) {
     plant.Step(k < 100 ? direction * 0.5 : 0.0, kServoS);
-    const JointState& s = plant.state();
+    const PlantState& s = plant.state();
     if (k == 150) {
       coast.load_while_moving_nm = s.load_torque_nm;
       coast.velocity_while_moving = s.velocity_rad_s;

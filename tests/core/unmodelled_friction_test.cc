@@ -146,7 +146,7 @@ std::vector<RippleSample> FrictionAtConstantVelocity(const JointParams& joint,
   std::vector<RippleSample> samples;
   const int steps = static_cast<int>(duration_s / kServoPeriodS);
   for (int k = 0; k < steps; ++k) {
-    const JointState& s = plant.state();
+    const PlantState& s = plant.state();
     // Feedforward of the friction last seen plus velocity feedback: |v − v_ref| stays small.
     plant.Step(s.friction_nm + 20.0 * (velocity_rad_s - s.velocity_rad_s), kServoPeriodS);
     if (k * kServoPeriodS >= 1.0) samples.push_back({s.position_rad, s.friction_nm});

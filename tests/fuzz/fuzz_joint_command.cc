@@ -113,7 +113,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       plant.Step(torque, kServoPeriodS);
       gate.NextCycle();
       ++k;
-      const stiction::core::JointState& s = plant.state();
+      const stiction::core::PlantState& s = plant.state();
       Require(std::abs(s.applied_torque_nm) <= joint.torque_limit_nm);
       Require(std::isfinite(s.position_rad) && std::isfinite(s.velocity_rad_s) &&
               std::isfinite(s.bristle_state_rad) && std::isfinite(s.friction_nm));

@@ -94,7 +94,7 @@ void JointPlant::Reset() {
   brake_nm_ = load_.brake_nm;
   next_load_step_ = 0;
   cycles_ = 0;
-  state_ = JointState{};
+  state_ = PlantState{};
 }
 
 double JointPlant::MeasurePosition() {

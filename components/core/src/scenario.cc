@@ -120,7 +120,7 @@ LaneResult RunLane(const ScenarioParams& scenario, const LaneSpec& lane,
     ControlInput input;
     input.desired = trajectory.At(t);
     input.measured_position_rad = plant.MeasurePosition();
-    const JointState before = plant.state();
+    const PlantState before = plant.state();
     // In process every command is applied; the plant says whether it clipped.
     input.previous.saturated = before.torque_saturated;
 
@@ -134,7 +134,7 @@ LaneResult RunLane(const ScenarioParams& scenario, const LaneSpec& lane,
       out = compensator->Update(input, ts);
     }
     plant.Step(out.torque_nm, ts);
-    const JointState& after = plant.state();
+    const PlantState& after = plant.state();
 
     const double error = input.desired.position_rad - before.position_rad;
     metrics.Add(t, error, out.torque_nm, out.weight_norm, step_ns, after.torque_saturated);

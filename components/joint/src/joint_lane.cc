@@ -66,7 +66,7 @@ SafetyTransition JointLane::CloseWindow(std::int64_t now_ns, bool liveliness_los
 }
 
 void JointLane::FillState(wire::JointState& s, std::int64_t stamp_ns) {
-  const core::JointState& p = plant_.state();
+  const core::PlantState& p = plant_.state();
   s.sequence(sequence_);
   s.sim_time_s(p.time_s);
   s.source_stamp_ns(stamp_ns);

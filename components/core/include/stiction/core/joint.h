@@ -72,8 +72,10 @@ struct JointParams {
   void Validate(const std::string& prefix = "") const;
 };
 
-/// What the plant is doing at its current time.
-struct JointState {
+/// What the plant is doing at its current time: the simulation's own truth.
+/// (wire::JointState is what a joint publishes: this, its encoder reading,
+/// torques and fault flags.)
+struct PlantState {
   double time_s{0.0};
   double position_rad{0.0};
   double velocity_rad_s{0.0};
@@ -106,7 +108,7 @@ class JointPlant {
   /// before they get here; the plant never integrates a NaN).
   void Step(double commanded_torque_nm, double servo_period_s);
 
-  const JointState& state() const { return state_; }
+  const PlantState& state() const { return state_; }
   const FrictionParams& current_friction() const { return friction_->params(); }
   const JointParams& params() const { return joint_; }
 
@@ -129,7 +131,7 @@ class JointPlant {
   double brake_nm_{0.0};
   std::size_t next_load_step_{0};
   std::uint64_t cycles_{0};  // servo periods stepped since Reset()
-  JointState state_;
+  PlantState state_;
 };
 
 }  // namespace stiction::core
