@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli_test_support.h"
+#include "stiction/cli/suite_report.h"
 #include "temp_dir.h"
 
 namespace stiction::cli {
@@ -236,6 +237,49 @@ TEST_F(ReportFiles, WriteFileAtomicallyThrowsNamingThePath) {
     EXPECT_THAT(e.what(), HasSubstr(path));
   }
   EXPECT_FALSE(fs::exists(path));
+}
+
+// The suite's pivot: a scenario whose lanes share no name with the table so
+// far (the arm's j1-pd…, cell16's left-j1…) starts a table of its own, and a
+// DDS run's wire summaries stand under that run's note, not the last one's.
+SuiteScenarioResult SuiteRun(const std::string& name, std::vector<std::string> lanes,
+                             std::string note = "", std::vector<std::string> summaries = {}) {
+  SuiteScenarioResult r;
+  r.plan.name = name;
+  r.plan.file = name + ".yaml";
+  r.plan.note = std::move(note);
+  double peak = 1e-3;
+  for (const std::string& lane : lanes) {
+    LaneReport l;
+    l.name = lane;
+    l.compensator = lane.find("pd") != std::string::npos ? "pd" : "srwnn";
+    l.metrics.peak_error_rad = peak;
+    l.improvement_over_pd = 2.0;
+    r.report.lanes.push_back(l);
+    peak /= 2.0;
+  }
+  r.joint_summaries = std::move(summaries);
+  return r;
+}
+
+TEST(SuiteReport, LaneFamiliesWithNoNameInCommonGetTablesOfTheirOwn) {
+  SuiteResult result;
+  result.scenarios.push_back(SuiteRun("paper", {"pd", "srwnn"}));
+  result.scenarios.push_back(SuiteRun("transport", {"pd", "model"}, "over DDS", {"pd: cycles 10"}));
+  result.scenarios.push_back(SuiteRun("arm", {"j1-pd", "j1-srwnn"}, "the arm"));
+  result.scenarios.push_back(
+      SuiteRun("cell16", {"left-j1", "left-j2"}, "the cell", {"left-j1: x"}));
+  const std::string pivot = PeakErrorPivot(result);
+  // Three tables: header, rule and a row per scenario (4 + 3 + 3 lines), two blank lines between.
+  EXPECT_EQ(std::count(pivot.begin(), pivot.end(), '\n'), 4 + 3 + 3 + 2) << pivot;
+  EXPECT_THAT(pivot, HasSubstr("| scenario | transport | pd | srwnn | model |\n"));
+  EXPECT_THAT(pivot, HasSubstr("\n\n| scenario | transport | j1-pd | j1-srwnn |\n"));
+  EXPECT_THAT(pivot, HasSubstr("\n\n| scenario | transport | left-j1 | left-j2 |\n"));
+  EXPECT_THAT(pivot, HasSubstr("| transport | inproc | 1.000e-03 | — | 5.000e-04 (2.0×) |"));
+
+  const std::string readme = ReadmeResultsSection(result);
+  EXPECT_THAT(readme, HasSubstr("- transport: over DDS.\n  - `pd: cycles 10`\n- arm: the arm.\n"));
+  EXPECT_THAT(readme, HasSubstr("- cell16: the cell.\n  - `left-j1: x`\n"));
 }
 
 }  // namespace

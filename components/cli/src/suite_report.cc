@@ -16,37 +16,49 @@ constexpr const char* kReadmeFigure = "scripts/figures/paper_figure4.png";
 
 std::string Ratio(double value) { return std::isnan(value) ? "—" : FormatFixed(value, 1) + "×"; }
 
-// Lane names in order of first appearance over the suite.
-std::vector<std::string> LaneColumns(const SuiteResult& result) {
-  std::vector<std::string> names;
-  for (const SuiteScenarioResult& s : result.scenarios) {
-    for (const LaneReport& lane : s.report.lanes) {
-      if (std::find(names.begin(), names.end(), lane.name) == names.end()) {
-        names.push_back(lane.name);
-      }
-    }
-  }
-  return names;
+// Scenarios in suite order, grouped into tables: a scenario whose lanes share
+// no name with the current table's columns (the arm's j1-pd…, cell16's
+// left-j1…) starts a table of its own, so that no table is mostly "—".
+struct PivotTable {
+  std::vector<const SuiteScenarioResult*> scenarios;
+  std::vector<std::string> lanes;  // in order of first appearance
+};
+
+bool SharesALane(const PivotTable& table, const LaneReport& lane) {
+  return std::find(table.lanes.begin(), table.lanes.end(), lane.name) != table.lanes.end();
 }
 
-// Scenario rows × lane columns of the peak error with the improvement over pd.
-}  // namespace
+std::vector<PivotTable> PivotTables(const SuiteResult& result) {
+  std::vector<PivotTable> tables;
+  for (const SuiteScenarioResult& s : result.scenarios) {
+    const bool joins = !tables.empty() && std::any_of(s.report.lanes.begin(), s.report.lanes.end(),
+                                                      [&](const LaneReport& l) {
+                                                        return SharesALane(tables.back(), l);
+                                                      });
+    if (!joins) tables.emplace_back();
+    PivotTable& table = tables.back();
+    table.scenarios.push_back(&s);
+    for (const LaneReport& lane : s.report.lanes) {
+      if (!SharesALane(table, lane)) table.lanes.push_back(lane.name);
+    }
+  }
+  return tables;
+}
 
-std::string PeakErrorPivot(const SuiteResult& result) {
-  const std::vector<std::string> lanes = LaneColumns(result);
+std::string PivotTableText(const PivotTable& table) {
   std::string out = "| scenario | transport |";
   std::string rule = "|---|---|";
-  for (const std::string& lane : lanes) {
+  for (const std::string& lane : table.lanes) {
     out += " " + lane + " |";
     rule += "---:|";
   }
   out += "\n" + rule + "\n";
-  for (const SuiteScenarioResult& s : result.scenarios) {
-    out += "| " + s.plan.name + " | " + TransportName(s.plan.transport) + " |";
-    for (const std::string& name : lanes) {
-      const auto it = std::find_if(s.report.lanes.begin(), s.report.lanes.end(),
+  for (const SuiteScenarioResult* s : table.scenarios) {
+    out += "| " + s->plan.name + " | " + TransportName(s->plan.transport) + " |";
+    for (const std::string& name : table.lanes) {
+      const auto it = std::find_if(s->report.lanes.begin(), s->report.lanes.end(),
                                    [&](const LaneReport& l) { return l.name == name; });
-      if (it == s.report.lanes.end()) {
+      if (it == s->report.lanes.end()) {
         out += " — |";
       } else if (it->compensator == "pd" && !it->tuned) {
         out += " " + FormatScientific(it->metrics.peak_error_rad) + " |";
@@ -56,6 +68,16 @@ std::string PeakErrorPivot(const SuiteResult& result) {
       }
     }
     out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string PeakErrorPivot(const SuiteResult& result) {
+  std::string out;
+  for (const PivotTable& table : PivotTables(result)) {
+    out += (out.empty() ? "" : "\n") + PivotTableText(table);
   }
   return out;
 }
@@ -183,9 +205,8 @@ std::string ReadmeResultsSection(const SuiteResult& result) {
   out += PeakErrorPivot(result);
   std::string notes;
   for (const SuiteScenarioResult& s : result.scenarios) {
-    if (!s.plan.note.empty()) notes += "- " + s.plan.name + ": " + s.plan.note + ".\n";
-  }
-  for (const SuiteScenarioResult& s : result.scenarios) {
+    if (s.plan.note.empty() && s.joint_summaries.empty()) continue;
+    notes += "- " + s.plan.name + ": " + (s.plan.note.empty() ? s.plan.file : s.plan.note) + ".\n";
     for (const std::string& line : s.joint_summaries) notes += "  - `" + line + "`\n";
   }
   notes += SkippedNotes(result);
