@@ -76,10 +76,10 @@ class CycloneInterop : public ::testing::Test {
   // What one run produced: the reader's output and the joint's own record.
   struct Run {
     std::string reader_log;
-    io::CsvTable record;                            // of the first lane
-    std::map<std::string, io::CsvTable> records;    // every lane's
-    std::int64_t wall_start_ns{0};                  // system clock before the joint started
-    std::int64_t wall_end_ns{0};                    // and after every process ended
+    io::CsvTable record;                          // of the first lane
+    std::map<std::string, io::CsvTable> records;  // every lane's
+    std::int64_t wall_start_ns{0};                // system clock before the joint started
+    std::int64_t wall_end_ns{0};                  // and after every process ended
   };
 
   // Starts the Cyclone reader, then a 3 s `stiction joint` (lane pd, noisy

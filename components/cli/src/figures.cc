@@ -127,7 +127,7 @@ std::string Figure4Script(const Report& report, const std::string& png_file) {
   s += "set format y \"%g\"\n";
   s += "set multiplot layout 4,1 title " +
        config::DoubleQuoted(report.scenario + " — " + report.description + " [" + report.transport +
-                          "]") +
+                            "]") +
        " font \",13\"\n";
   s += "set title \"(a) desired position θd and joint position θ\"\n";
   s += "set xlabel \"\"\nset ylabel \"θ [rad]\"\n";
