@@ -180,9 +180,9 @@ LaneAnswer LaneController::Update(const LaneStateSample& s) {
   input.feedback_gain_scale = gain_scale_;
   // The planned-torque horizon needs the reference of the coming states: on
   // the servo clock θd((k+1+h)·Ts). Not on the re-entry path (its offset has
-  // dynamics of its own) and not for a stamped stream (no period to plan in):
-  // there the compensator plans nothing and the joint holds.
-  if (!stamped && !recovering_) {
+  // dynamics of its own), not for a stamped stream (no period to plan in) and
+  // not for a compensator that plans nothing: there the joint holds.
+  if (!stamped && !recovering_ && compensator_->plans_torque()) {
     horizon_.period_s = servo_period_s_;
     for (std::size_t h = 0; h < horizon_.setpoints.size(); ++h) {
       horizon_.setpoints[h] = trajectory_.At(static_cast<double>(k + 1 + h) * servo_period_s_);

@@ -133,6 +133,10 @@ class Compensator {
   virtual void Reset() = 0;
   /// The registered name of its kind ("pd", "srwnn", ...; compensator_registry.h).
   virtual const char* type() const = 0;
+  /// Whether it fills ControlOutput::planned_torque_nm from
+  /// ControlInput::planned_reference; the caller builds the reference only
+  /// then (kCommandHorizon trajectory evaluations a cycle saved for the rest).
+  virtual bool plans_torque() const { return false; }
   std::uint64_t rejected_inputs() const { return rejected_inputs_; }
 
  protected:

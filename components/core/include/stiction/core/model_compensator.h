@@ -79,6 +79,7 @@ class ModelCompensator final : public Compensator {
     params.Validate(prefix);
   }
   const char* type() const override { return kType; }
+  bool plans_torque() const override { return true; }
   const ModelCompensatorParams& params() const { return params_; }
   /// The observer's bristle estimate ẑ [rad] (0 for the static observer).
   double bristle_estimate_rad() const;
