@@ -228,6 +228,46 @@ class Answers {
   std::size_t count_{0};
 };
 
+// What both peers build the same way: writer and reader options of the
+// layout (the profile's QoS; keyed: sized for the lanes; the control layout
+// with data-sharing off), a writer per topic, and "every endpoint matched".
+dds::WriterOptions WriterOptionsOf(const dds::NodeQos& qos, Layout layout, std::int32_t instances) {
+  dds::WriterOptions wo;
+  wo.profile = qos.writer_profile;
+  wo.max_instances = instances;
+  wo.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
+  return wo;
+}
+
+dds::ReaderOptions ReaderOptionsOf(const dds::NodeQos& qos, Layout layout, std::int32_t instances) {
+  dds::ReaderOptions ro;
+  ro.profile = qos.reader_profile;
+  ro.mode = dds::ReceiveMode::kCallback;
+  ro.max_instances = instances;
+  ro.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
+  return ro;
+}
+
+template <typename PubSub>
+std::vector<std::unique_ptr<dds::Writer<PubSub>>> MakeWriters(dds::Participant& participant,
+                                                              const std::vector<std::string>& names,
+                                                              const dds::WriterOptions& wo) {
+  std::vector<std::unique_ptr<dds::Writer<PubSub>>> writers;
+  for (const std::string& topic : names) {
+    writers.push_back(std::make_unique<dds::Writer<PubSub>>(participant, topic, wo));
+  }
+  return writers;
+}
+
+template <typename Writers, typename Readers>
+bool AllMatched(const Writers& writers, const Readers& readers) {
+  for (const auto& w : writers)
+    if (w->MatchedReaders() < 1) return false;
+  for (const auto& r : readers)
+    if (r->MatchedWriters() < 1) return false;
+  return true;
+}
+
 template <typename StatePubSub, typename CommandPubSub>
 nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
                             const std::shared_ptr<spdlog::logger>& log) {
@@ -245,22 +285,12 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
   po.domain_id = o.domain_id;
   po.profile = qos.participant_profile;
   dds::Participant participant(po, log);
-  std::vector<std::unique_ptr<dds::Writer<StatePubSub>>> writers;
-  for (const std::string& topic : topics.state) {
-    dds::WriterOptions wo;
-    wo.profile = qos.writer_profile;
-    wo.max_instances = instances;
-    wo.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
-    writers.push_back(std::make_unique<dds::Writer<StatePubSub>>(participant, topic, wo));
-  }
+  const auto writers =
+      MakeWriters<StatePubSub>(participant, topics.state, WriterOptionsOf(qos, layout, instances));
   Answers answers(lanes);
   std::vector<std::unique_ptr<dds::Reader<CommandPubSub>>> readers;
   for (std::size_t r = 0; r < topics.command.size(); ++r) {
-    dds::ReaderOptions ro;
-    ro.profile = qos.reader_profile;
-    ro.mode = dds::ReceiveMode::kCallback;
-    ro.max_instances = instances;
-    ro.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
+    dds::ReaderOptions ro = ReaderOptionsOf(qos, layout, instances);
     ro.on_sample = [&answers, &ids, keyed, r](const void* sample, std::uint64_t /*source*/) {
       const Command& c = *static_cast<const Command*>(sample);
       answers.Answer(keyed ? IndexOf(ids, c.lane_id()) : r, c.answers_sequence());
@@ -268,15 +298,8 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
     readers.push_back(
         std::make_unique<dds::Reader<CommandPubSub>>(participant, topics.command[r], ro));
   }
-  const std::int64_t matched_ns = WaitForMatch(
-      [&] {
-        for (const auto& w : writers)
-          if (w->MatchedReaders() < 1) return false;
-        for (const auto& r : readers)
-          if (r->MatchedWriters() < 1) return false;
-        return true;
-      },
-      o.timeout_s, "joint");
+  const std::int64_t matched_ns =
+      WaitForMatch([&] { return AllMatched(writers, readers); }, o.timeout_s, "joint");
 
   std::vector<State> states(lanes);
   for (std::size_t i = 0; i < lanes; ++i) states[i].lane_id(ids[i]);
@@ -408,24 +431,14 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
   po.domain_id = o.domain_id;
   po.profile = qos.participant_profile;
   dds::Participant participant(po, log);
-  std::vector<std::unique_ptr<dds::Writer<CommandPubSub>>> writers;
-  for (const std::string& topic : topics.command) {
-    dds::WriterOptions wo;
-    wo.profile = qos.writer_profile;
-    wo.max_instances = instances;
-    wo.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
-    writers.push_back(std::make_unique<dds::Writer<CommandPubSub>>(participant, topic, wo));
-  }
+  const auto writers = MakeWriters<CommandPubSub>(participant, topics.command,
+                                                  WriterOptionsOf(qos, layout, instances));
   Progress progress(lanes, static_cast<std::uint64_t>(o.warmup),
                     static_cast<std::uint64_t>(o.warmup + o.cycles - 1));
   std::atomic<unsigned long long> answered{0};
   std::vector<std::unique_ptr<dds::Reader<StatePubSub>>> readers;
   for (std::size_t r = 0; r < topics.state.size(); ++r) {
-    dds::ReaderOptions ro;
-    ro.profile = qos.reader_profile;
-    ro.mode = dds::ReceiveMode::kCallback;
-    ro.max_instances = instances;
-    ro.data_sharing_off = layout == Layout::kPerLaneNoDataSharing;
+    dds::ReaderOptions ro = ReaderOptionsOf(qos, layout, instances);
     ro.on_sample = [&, r](const void* sample, std::uint64_t /*source*/) {
       const State& s = *static_cast<const State*>(sample);
       progress.OnState(s.sequence());
@@ -442,15 +455,8 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
     };
     readers.push_back(std::make_unique<dds::Reader<StatePubSub>>(participant, topics.state[r], ro));
   }
-  const std::int64_t matched_ns = WaitForMatch(
-      [&] {
-        for (const auto& w : writers)
-          if (w->MatchedReaders() < 1) return false;
-        for (const auto& r : readers)
-          if (r->MatchedWriters() < 1) return false;
-        return true;
-      },
-      o.timeout_s, "controller");
+  const std::int64_t matched_ns =
+      WaitForMatch([&] { return AllMatched(writers, readers); }, o.timeout_s, "controller");
   if (!progress.WaitDone(std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1e3)))) {
     throw std::runtime_error("controller: the last cycle was not answered within " +
                              std::to_string(o.timeout_s) + " s");
