@@ -22,33 +22,57 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
 // Spectral radius of the linear discrete loop of DiscreteGainMargin with kv
-// multiplied by `factor`. State x = [θ, Ts·θ̇, θ(k−1), ė(k−1)], regulation to
-// θd = 0 (e = −θ).
+// multiplied by `factor`. State x = [θ, Ts·θ̇, θ(k−1), ė(k−1), u(k−1) … u(k−d)],
+// regulation to θd = 0 (e = −θ); u(k) is the torque computed in period k and
+// u(k−d) the one applied (d = command_delay_periods; d = 0: u(k) itself).
 double LoopSpectralRadius(const core::FeedbackParams& feedback, double inertia_kg_m2,
-                          double servo_period_s, double factor) {
+                          double servo_period_s, int command_delay_periods, double factor) {
   const double ts = servo_period_s;
+  const int d = command_delay_periods;
+  const int n = 4 + d;
   const double alpha = feedback.error_rate_filter_hz > 0.0
                            ? 1.0 - std::exp(-kTwoPi * feedback.error_rate_filter_hz * ts)
                            : 1.0;
   const double kv = factor * feedback.kv_nm_s_rad;
   // ė(k) = α·(e(k) − e(k−1))/Ts + (1 − α)·ė(k−1), e = −θ.
-  Eigen::RowVector4d rate(-alpha / ts, 0.0, alpha / ts, 1.0 - alpha);
-  // τ(k) = kv·(ė(k) + Λ·e(k)).
-  Eigen::RowVector4d torque = kv * (rate + Eigen::RowVector4d(-feedback.lambda_per_s, 0, 0, 0));
+  Eigen::RowVectorXd rate = Eigen::RowVectorXd::Zero(n);
+  rate.head<4>() << -alpha / ts, 0.0, alpha / ts, 1.0 - alpha;
+  // u(k) = kv·(ė(k) + Λ·e(k)).
+  Eigen::RowVectorXd proportional = Eigen::RowVectorXd::Zero(n);
+  proportional(0) = -feedback.lambda_per_s;
+  const Eigen::RowVectorXd torque = kv * (rate + proportional);
+  // The torque applied this period, as a row on x.
+  Eigen::RowVectorXd applied = torque;
+  if (d > 0) {
+    applied.setZero();
+    applied(4 + d - 1) = 1.0;
+  }
   const double b = ts * ts / inertia_kg_m2;  // Ts²/M: what τ does to Ts·θ̇ per period
-  Eigen::Matrix4d a;
-  a.row(0) = Eigen::RowVector4d(1, 1, 0, 0) + 0.5 * b * torque;
-  a.row(1) = Eigen::RowVector4d(0, 1, 0, 0) + b * torque;
-  a.row(2) = Eigen::RowVector4d(1, 0, 0, 0);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  a.row(0) = 0.5 * b * applied;
+  a(0, 0) += 1.0;
+  a(0, 1) += 1.0;
+  a.row(1) = b * applied;
+  a(1, 1) += 1.0;
+  a(2, 0) = 1.0;
   a.row(3) = rate;
-  return Eigen::EigenSolver<Eigen::Matrix4d>(a, false).eigenvalues().cwiseAbs().maxCoeff();
+  if (d > 0) {
+    a.row(4) = torque;  // u(k) becomes u((k+1)−1)
+    for (int j = 1; j < d; ++j) a(4 + j, 4 + j - 1) = 1.0;
+  }
+  if (d == 0) {  // the fixed-size solver: the margins tuned files were written with
+    const Eigen::Matrix4d a4 = a;
+    return Eigen::EigenSolver<Eigen::Matrix4d>(a4, false).eigenvalues().cwiseAbs().maxCoeff();
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 // The rigid double integrator keeps a root at z = 1 when Λ = 0 (position is
 // not fed back): marginal, not unstable. Anything beyond is instability.
 bool LoopStable(const core::FeedbackParams& feedback, double inertia_kg_m2, double servo_period_s,
-                double factor) {
-  return LoopSpectralRadius(feedback, inertia_kg_m2, servo_period_s, factor) <= 1.0 + 1e-9;
+                int command_delay_periods, double factor) {
+  return LoopSpectralRadius(feedback, inertia_kg_m2, servo_period_s, command_delay_periods,
+                            factor) <= 1.0 + 1e-9;
 }
 
 double RoundSignificant(double value, int digits) {
@@ -132,14 +156,14 @@ constexpr const char* kKvKey = "feedback.kv_nm_s_rad";
 // on kv, so kv_edge = DiscreteGainMargin at kv = 1.
 double MarginKvLimit(const core::FeedbackParams& lane, const std::vector<TunedGain>& gains,
                      const std::vector<double>& values, double inertia_kg_m2, double servo_period_s,
-                     double min_margin) {
+                     int command_delay_periods, double min_margin) {
   core::FeedbackParams f = lane;
   for (std::size_t i = 0; i < gains.size(); ++i) {
     if (gains[i].key == kKvKey) continue;
     if (double* field = FeedbackField(f, gains[i].key)) *field = values[i];
   }
   f.kv_nm_s_rad = 1.0;
-  return DiscreteGainMargin(f, inertia_kg_m2, servo_period_s) / min_margin;
+  return DiscreteGainMargin(f, inertia_kg_m2, servo_period_s, command_delay_periods) / min_margin;
 }
 
 // A gain's bounds, kv's upper one cut to `kv_limit`.
@@ -168,7 +192,8 @@ struct Search {
 
   double KvLimit(const std::vector<double>& values) const {
     return MarginKvLimit(*FeedbackOf(lane.compensator), gains, values, lane.joint.inertia_kg_m2,
-                         scenario->servo_period_s, options.min_gain_margin);
+                         scenario->servo_period_s, options.command_delay_periods,
+                         options.min_gain_margin);
   }
 
   TuneEvaluation Evaluate(const std::vector<double>& values, int index) {
@@ -178,7 +203,7 @@ struct Search {
     core::LaneSpec run = lane;
     run.compensator = WithGains(lane.compensator, gains, values);
     e.gain_margin = DiscreteGainMargin(*FeedbackOf(run.compensator), lane.joint.inertia_kg_m2,
-                                       scenario->servo_period_s);
+                                       scenario->servo_period_s, options.command_delay_periods);
     e.metrics = core::RunLane(*scenario, run).metrics;
     e.objective_rad = Figure(e.metrics, options.objective);
     e.torque_ratio = e.metrics.peak_torque_nm / pd_peak_torque_nm;
@@ -262,27 +287,35 @@ const char* TuneObjectiveName(TuneObjective objective) {
 }
 
 double DiscreteGainMargin(const core::FeedbackParams& feedback, double inertia_kg_m2,
-                          double servo_period_s) {
-  if (!LoopStable(feedback, inertia_kg_m2, servo_period_s, 1.0)) {
+                          double servo_period_s, int command_delay_periods) {
+  if (command_delay_periods < 0 || command_delay_periods > kMaxCommandDelayPeriods) {
+    throw core::ValidationError("command_delay_periods",
+                                "command_delay_periods = " + std::to_string(command_delay_periods) +
+                                    " must be in 0.." + std::to_string(kMaxCommandDelayPeriods));
+  }
+  const auto stable_at = [&](double factor) {
+    return LoopStable(feedback, inertia_kg_m2, servo_period_s, command_delay_periods, factor);
+  };
+  if (!stable_at(1.0)) {
     // Unstable as given: the factor (< 1) that would bring it to the edge.
     double stable = 0.0;
     double unstable = 1.0;
     for (int i = 0; i < 60; ++i) {
       const double mid = 0.5 * (stable + unstable);
-      (LoopStable(feedback, inertia_kg_m2, servo_period_s, mid) ? stable : unstable) = mid;
+      (stable_at(mid) ? stable : unstable) = mid;
     }
     return stable;
   }
   double stable = 1.0;
   double unstable = 2.0;
-  while (LoopStable(feedback, inertia_kg_m2, servo_period_s, unstable)) {
+  while (stable_at(unstable)) {
     stable = unstable;
     unstable *= 2.0;
     if (unstable > 1e9) return std::numeric_limits<double>::infinity();
   }
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (stable + unstable);
-    (LoopStable(feedback, inertia_kg_m2, servo_period_s, mid) ? stable : unstable) = mid;
+    (stable_at(mid) ? stable : unstable) = mid;
   }
   return stable;
 }
@@ -344,6 +377,13 @@ core::ScenarioParams TunedScenario(const core::ScenarioParams& scenario_in,
     throw core::ValidationError("min_gain_margin",
                                 "min_gain_margin = " + core::FormatValue(options.min_gain_margin) +
                                     " must be >= 1 (1: the stability edge)");
+  }
+  if (options.command_delay_periods < 0 ||
+      options.command_delay_periods > kMaxCommandDelayPeriods) {
+    throw core::ValidationError(
+        "command_delay_periods",
+        "command_delay_periods = " + std::to_string(options.command_delay_periods) +
+            " must be in 0.." + std::to_string(kMaxCommandDelayPeriods));
   }
   if (options.max_evaluations < 1) {
     throw core::ValidationError(
@@ -460,7 +500,7 @@ TuneResult TuneLane(const core::ScenarioParams& scenario_in, const std::string& 
     e.objective_rad = Figure(e.metrics, options.objective);
     e.torque_ratio = e.metrics.peak_torque_nm / result.pd.peak_torque_nm;
     e.gain_margin = DiscreteGainMargin(*FeedbackOf(run.compensator), run.joint.inertia_kg_m2,
-                                       scenario.servo_period_s);
+                                       scenario.servo_period_s, options.command_delay_periods);
     e.feasible = std::isfinite(e.objective_rad) && e.torque_ratio <= options.max_torque_ratio &&
                  e.gain_margin >= options.min_gain_margin * (1.0 - kMarginTolerance);
     e.merit = std::log10(e.objective_rad / result.pd_objective_rad);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <string>
 
@@ -57,6 +58,66 @@ TEST(DiscreteGainMargin, LambdaAndTheRateFilterEatMargin) {
 TEST(DiscreteGainMargin, AnUnstableLoopHasAMarginBelowOne) {
   const double margin = DiscreteGainMargin(Feedback(0.0, 80.0), kInertia, kTs);
   EXPECT_NEAR(margin, 0.5, 1e-6);
+}
+
+// The largest root magnitude of (z − 1)·z^(d+1) + (a/2)(z + 1): the loop
+// τ = kv·ė on M θ̈ = τ with the torque applied d periods late, a = kv·Ts/M,
+// the marginal root z = 1 of the unfed position taken out.
+double DelayedLoopRadius(double a, int d) {
+  // Monic, degree d + 2: z^(d+2) − z^(d+1) + (a/2)·z + a/2.
+  const int n = d + 2;
+  Eigen::VectorXd low = Eigen::VectorXd::Zero(n);  // coefficients of z^0 … z^(n−1)
+  low(0) = a / 2.0;
+  low(1) += a / 2.0;
+  low(n - 1) += -1.0;
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
+  companion.bottomLeftCorner(n - 1, n - 1).setIdentity();
+  companion.col(n - 1) = -low;
+  return Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// a at the stability edge of DelayedLoopRadius, by bisection.
+double DelayedLoopEdge(int d) {
+  double stable = 0.0;
+  double unstable = 4.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (stable + unstable);
+    (DelayedLoopRadius(mid, d) <= 1.0 ? stable : unstable) = mid;
+  }
+  return stable;
+}
+
+TEST(DiscreteGainMargin, ACommandDelayMovesTheEdgeToThatOfTheDelayedPolynomial) {
+  EXPECT_NEAR(DelayedLoopEdge(0), 2.0, 1e-9);  // the closed form above
+  const double kv = 10.0;
+  double previous = 2.0 * kInertia / (kv * kTs);
+  for (int d : {1, 2, 3}) {
+    const double edge = DelayedLoopEdge(d);
+    const double margin = DiscreteGainMargin(Feedback(0.0, kv), kInertia, kTs, d);
+    EXPECT_NEAR(margin, edge * kInertia / (kv * kTs), 1e-6) << "delay " << d;
+    EXPECT_LT(margin, previous) << "delay " << d;  // every period of delay costs margin
+    previous = margin;
+  }
+  // One period of delay: z³ − z² + c·z + c, c = a/2, has a pair on |z| = 1
+  // where c² − 1 = −2c (Schur–Cohn), c = √2 − 1: a = 2(√2 − 1) = 0.828, 0.41
+  // of the undelayed edge.
+  EXPECT_NEAR(DelayedLoopEdge(1), 2.0 * (std::sqrt(2.0) - 1.0), 1e-9);
+}
+
+TEST(DiscreteGainMargin, TheShippedPaperGainsAreUnstableWithOnePeriodOfDelay) {
+  // On the edge without delay (above); a period of delay leaves 0.41 of it.
+  EXPECT_LT(DiscreteGainMargin(Feedback(5.0, 40.0), kInertia, kTs, 1), 0.45);
+}
+
+TEST(DiscreteGainMargin, ADelayOutsideItsRangeIsRefusedByName) {
+  for (int d : {-1, kMaxCommandDelayPeriods + 1}) {
+    try {
+      DiscreteGainMargin(Feedback(5.0, 40.0), kInertia, kTs, d);
+      ADD_FAILURE() << "delay " << d << " accepted";
+    } catch (const core::ValidationError& e) {
+      EXPECT_EQ(e.key(), "command_delay_periods");
+    }
+  }
 }
 
 TEST(TunableGains, PdHasLambdaAndKvWithinTheValidationRanges) {

@@ -25,6 +25,7 @@ namespace {
 constexpr FieldFlag kTuneFlags[] = {
     {"max_torque_ratio", "--max-torque-ratio"},
     {"min_gain_margin", "--min-gain-margin"},
+    {"command_delay_periods", "--command-delay-periods"},
     {"max_evaluations", "--max-evaluations"},
     {"duration_s", "--duration"},
 };
@@ -36,6 +37,7 @@ struct TuneCommandOptions {
   std::string objective{"peak"};
   double max_torque_ratio{1.5};
   double min_gain_margin{2.0};
+  int command_delay_periods{0};
   std::uint64_t seed{0};
   bool seed_given{false};
   int max_evaluations{120};
@@ -60,6 +62,9 @@ std::string CommandLine(const TuneCommandOptions& o, std::uint64_t seed) {
       " --objective " + o.objective + " --max-torque-ratio " + FormatGeneral(o.max_torque_ratio) +
       " --min-gain-margin " + FormatGeneral(o.min_gain_margin) + " --seed " + std::to_string(seed) +
       " --max-evaluations " + std::to_string(o.max_evaluations);
+  if (o.command_delay_periods != 0) {
+    out += " --command-delay-periods " + std::to_string(o.command_delay_periods);
+  }
   if (o.duration_s != 0.0) out += " --duration " + FormatGeneral(o.duration_s);
   if (!o.fit_dir.empty()) out += " --fit-dir " + o.fit_dir;
   return out;
@@ -96,7 +101,12 @@ std::string TunedFileText(const TuneCommandOptions& o, std::uint64_t seed,
          FormatGeneral(o.min_gain_margin) + " (tuned: " + FormatFixed(r.best.gain_margin, 3) +
          "): the factor on kv to the stability edge of the sampled loop\n"
          "# τ = kv(ė + Λe) on the inertia, ė by backward difference (and its filter), "
-         "zero-order hold\n# (README, `stiction tune`). kv's upper bound is cut to "
+         "zero-order hold" +
+         (o.command_delay_periods == 0
+              ? std::string()
+              : ", the torque applied " + std::to_string(o.command_delay_periods) +
+                    " period(s) after its state") +
+         "\n# (README, `stiction tune`). kv's upper bound is cut to "
          "kv_edge(Λ, f_ė)/margin at each point.\n";
   out += "# Search: NLopt BOBYQA, " + std::to_string(r.history.size()) + " simulations (" +
          std::to_string(r.simulations) +
@@ -146,6 +156,7 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
                                             : identification::TuneObjective::kRmsError;
   options.max_torque_ratio = o.max_torque_ratio;
   options.min_gain_margin = o.min_gain_margin;
+  options.command_delay_periods = o.command_delay_periods;
   options.max_evaluations = o.max_evaluations;
   options.seed = o.seed_given ? o.seed : scenario.seed;
   options.duration_s = o.duration_s;
@@ -156,9 +167,9 @@ int RunTune(const TuneCommandOptions& o, spdlog::logger& log) {
 
   log.info(
       "tune: lane '{}' of scenario {}, {} error, peak torque <= {} x pd's, gain margin "
-      ">= {}, up to {} simulations",
+      ">= {} (command delay {} period(s)), up to {} simulations",
       o.lane, scenario.name, o.objective, FormatGeneral(o.max_torque_ratio),
-      FormatGeneral(o.min_gain_margin), o.max_evaluations);
+      FormatGeneral(o.min_gain_margin), o.command_delay_periods, o.max_evaluations);
   const auto start = std::chrono::steady_clock::now();
   const identification::TuneResult result = identification::TuneLane(
       scenario, o.lane, options, [&](const identification::TuneProgress& p) {
@@ -219,6 +230,12 @@ void AddTuneCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--min-gain-margin", options->min_gain_margin,
                   "discrete loop gain margin (factor on kv to the stability edge) >= this, >= 1")
       ->check(CLI::Range(1.0, 1e9))
+      ->capture_default_str();
+  cmd->add_option("--command-delay-periods", options->command_delay_periods,
+                  "servo periods between a state and the torque answering it, in the gain "
+                  "margin (0: in process and lockstep; 1: the ROS 2 interface, or real time on a "
+                  "loaded host)")
+      ->check(CLI::Range(0, identification::kMaxCommandDelayPeriods))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed,
                   "the joint's noise seed tuned on, and NLopt's (default: the scenario's)");

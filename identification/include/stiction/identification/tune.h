@@ -29,20 +29,31 @@ struct TunedGain {
   double start{0.0};      // where the search starts: `shipped`, or in the bounds if it is not
 };
 
+/// The longest command delay DiscreteGainMargin models, in servo periods.
+inline constexpr int kMaxCommandDelayPeriods = 10;
+
 /// The discrete loop margin at the servo period: the factor by which kv can
 /// be multiplied before the loop τ = kv·(ė + Λe) on the rigid inertia
 /// M θ̈ = τ loses stability, with everything the compensator does between
 /// the encoder and the torque: ė the backward difference of e (low-passed
 /// with the first-order filter if error_rate_filter_hz > 0, as FilteredError
-/// does), τ held over the period (zero-order hold, no transport delay: the
-/// in-process and lockstep timing). Friction, which only adds damping, and
-/// the adaptive or model terms are left out. Computed from the eigenvalues of
-/// the 4-state discrete loop (θ, Ts·θ̇, θ(k−1), filtered ė) by bisection on
-/// the factor. With Λ = 0 and no filter the characteristic polynomial is
+/// does), τ held over the period (zero-order hold), and applied
+/// `command_delay_periods` periods after the state it answers (0: in the
+/// period itself, the in-process and lockstep timing; 1: a period later, a
+/// real-time answer that missed its window, or a loop over topics with no
+/// answer window such as the ROS 2 interface). Friction, which only adds
+/// damping, and the adaptive or model terms are left out. Computed from the
+/// eigenvalues of the (4 + d)-state discrete loop (θ, Ts·θ̇, θ(k−1), filtered
+/// ė, the d torques in flight) by bisection on the factor. With Λ = 0, no
+/// filter and no delay the characteristic polynomial is
 /// z² − (1 − a/2)z + a/2, a = kv·Ts/M, so the edge is a = 2 exactly
-/// (det = a/2 = 1): the margin is then 2M/(kv·Ts).
+/// (det = a/2 = 1): the margin is then 2M/(kv·Ts). A delay d multiplies the
+/// loop term by z^−d: (z − 1)·z^(d+1) + (a/2)(z + 1) = 0 after the marginal
+/// root z = 1 is taken out; one period of delay moves the edge from a = 2 to
+/// a = 2(√2 − 1) = 0.83 (Schur–Cohn on the cubic). Throws core::ValidationError keyed
+/// "command_delay_periods" outside 0..kMaxCommandDelayPeriods.
 double DiscreteGainMargin(const core::FeedbackParams& feedback, double inertia_kg_m2,
-                          double servo_period_s);
+                          double servo_period_s, int command_delay_periods = 0);
 
 struct TuneOptions {
   TuneObjective objective{TuneObjective::kPeakError};
@@ -50,6 +61,10 @@ struct TuneOptions {
   double max_torque_ratio{1.5};
   /// DiscreteGainMargin ≥ this, ≥ 1 (1: up to the stability edge).
   double min_gain_margin{2.0};
+  /// The margin's command delay (DiscreteGainMargin), 0..kMaxCommandDelayPeriods:
+  /// 0 for the in-process and lockstep timing the search simulates, 1 for a
+  /// lane deployed over the ROS 2 interface or in real time on a loaded host.
+  int command_delay_periods{0};
   int max_evaluations{120};       // closed-loop simulations of the search, ≥ 1
   int evaluations_per_batch{10};  // on_batch is called after each this many
   /// Seeds NLopt's random numbers (nlopt_srand; BOBYQA itself draws none) and
