@@ -22,14 +22,23 @@
 #   into OUT_DIR/<joint>/, then `fit --model lugre,stribeck` (the fit chooses,
 #   and its report says whether the model explains the data) into
 #   OUT_DIR/fitted_<joint>.yaml. gms is fitted with M given (0.02 kg·m², the
-#   joint's data sheet): with M free the fit drives M to 0 and refuses itself.
+#   joint's data sheet): with M free the fit drives M to 0 and refuses itself;
+#   or arm: only the fits of the 6-joint arm's model lanes
+#   (config/compensators/model_arm_jk.yaml, config/scenarios/arm.yaml): for
+#   each of arm_j1 … arm_j6, the sweep and presliding experiments on
+#   config/joints/arm_jk.yaml into OUT_DIR/arm_jk/, then `fit --model lugre`
+#   into OUT_DIR/fitted_arm_jk.yaml. `excite` sizes the sweep's loop for the
+#   joint's inertia (kv ∝ M); the presliding peak is capped (--max-torque-nm)
+#   at 0.35·φ1, 70 % of the joint's published sliding friction φ1/2 (Gaz et al.
+#   2019, the arm's data sheet here: arm.yaml), as the nominal experiment's
+#   0.6 N·m is 71 % of its Fc, so that it stays below break-away.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build}/bin/stiction"
 transport="${2:-inproc}"
 out="${3:-out/identification}"
 fits="${4:-all}"
-case "$fits" in all | lanes | mismatch) ;; *) echo "identify.sh: FITS must be all, lanes or mismatch, not '$fits'" >&2; exit 2 ;; esac
+case "$fits" in all | lanes | mismatch | arm) ;; *) echo "identify.sh: FITS must be all, lanes, mismatch or arm, not '$fits'" >&2; exit 2 ;; esac
 # The nominal joint integrates in 10 sub-steps per period (config/joints/nominal.yaml):
 # its records are fitted with that very discretisation, so the model lanes get
 # the parameters of the plant they run against (the fit's default estimates
@@ -47,6 +56,23 @@ if [ "$fits" = mismatch ]; then
     done
     "$bin" --log-level warn fit --data "$out/$joint/velocity_sweep.csv" --data "$out/$joint/presliding.csv" \
       --model lugre,stribeck "${same[@]}" "${given[@]}" --out "$out/fitted_$joint.yaml"
+  done
+  exit 0
+fi
+if [ "$fits" = arm ]; then
+  # φ1 [N·m] of axes A1–A6 (Gaz et al. 2019, as quoted in config/scenarios/arm.yaml).
+  phi1=(0.54615 0.87224 0.64068 1.2794 0.83904 0.30301)
+  for k in 1 2 3 4 5 6; do
+    joint="arm_j$k"
+    peak=$(awk -v p="${phi1[$((k - 1))]}" 'BEGIN { printf "%.2g", 0.35 * p }')
+    for experiment in velocity-sweep presliding; do
+      cap=()
+      [ "$experiment" = presliding ] && cap=(--max-torque-nm "$peak")
+      "$bin" --log-level warn excite --experiment "$experiment" --joint "config/joints/$joint.yaml" \
+        "${cap[@]}" --transport "$transport" --domain $(( $$ % 200 )) --out "$out/$joint"
+    done
+    "$bin" --log-level warn fit --data "$out/$joint/velocity_sweep.csv" --data "$out/$joint/presliding.csv" \
+      --model lugre "${same[@]}" --out "$out/fitted_$joint.yaml"
   done
   exit 0
 fi

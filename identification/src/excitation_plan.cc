@@ -49,12 +49,7 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
       plan.adjustments.push_back("sweep: fastest plateau " + core::Significant(v, 4) + " rad/s");
     }
   }
-  if (limits.max_torque_nm && *limits.max_torque_nm < p.peak_torque_nm) {
-    p.peak_torque_nm = *limits.max_torque_nm;
-    p.step_torque_nm = std::min(p.step_torque_nm, p.peak_torque_nm / 2.0);
-    plan.adjustments.push_back("presliding: peak torque " + core::Significant(p.peak_torque_nm, 4) +
-                               " N·m, steps " + core::Significant(p.step_torque_nm, 4) + " N·m");
-  }
+  if (limits.max_torque_nm) p = CapPreslidingTorque(p, *limits.max_torque_nm, &plan.adjustments);
   if (limits.duration_s) {
     const double d = *limits.duration_s;
     if (s.Duration() > d) {
@@ -95,6 +90,21 @@ ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
   s.Validate("sweep");
   p.Validate("presliding");
   return plan;
+}
+
+core::TorqueProfileParams CapPreslidingTorque(const core::TorqueProfileParams& presliding,
+                                              double max_torque_nm,
+                                              std::vector<std::string>* adjustments) {
+  core::RequirePositive("max_torque_nm", max_torque_nm);
+  core::TorqueProfileParams p = presliding;
+  if (max_torque_nm >= p.peak_torque_nm) return p;
+  p.peak_torque_nm = max_torque_nm;
+  p.step_torque_nm = std::min(p.step_torque_nm, p.peak_torque_nm / 2.0);
+  if (adjustments != nullptr) {
+    adjustments->push_back("presliding: peak torque " + core::Significant(p.peak_torque_nm, 4) +
+                           " N·m, steps " + core::Significant(p.step_torque_nm, 4) + " N·m");
+  }
+  return p;
 }
 
 std::string ExperimentThatIdentifies(const std::string& parameter) {

@@ -1,6 +1,10 @@
 #include "stiction/identification/experiments.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "stiction/core/validate.h"
 
 namespace stiction::identification {
 
@@ -29,6 +33,19 @@ core::ScenarioParams BaseScenario(const core::JointParams& joint, double servo_p
 }
 
 }  // namespace
+
+core::FeedbackParams SweepLoopForInertia(const core::FeedbackParams& loop,
+                                         double designed_inertia_kg_m2, double inertia_kg_m2) {
+  core::RequirePositive("designed_inertia_kg_m2", designed_inertia_kg_m2);
+  core::RequirePositive("inertia_kg_m2", inertia_kg_m2);
+  if (inertia_kg_m2 == designed_inertia_kg_m2) return loop;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g",
+                loop.kv_nm_s_rad * (inertia_kg_m2 / designed_inertia_kg_m2));
+  core::FeedbackParams sized = loop;
+  sized.kv_nm_s_rad = std::strtod(text, nullptr);
+  return sized;
+}
 
 core::ScenarioParams VelocitySweepScenario(const core::JointParams& joint,
                                            const VelocitySweepParams& params, std::uint64_t seed) {

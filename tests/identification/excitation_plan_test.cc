@@ -142,16 +142,15 @@ TEST(ExcitePlan, WritesTheTwoCsvsAndAReadmeSayingWhatToRecord) {
   EXPECT_NE(readme.str().find("the torque actually applied"), std::string::npos);
   EXPECT_NE(readme.str().find("peak torque 0.5 N·m"), std::string::npos);
   std::filesystem::remove_all(dir);
-  // The limits only shape a plan.
+  // The speed and duration limits only shape a plan (the torque also caps a
+  // simulated presliding run).
   cli::ExciteOptions run;
   run.max_speed_rad_s = 1.0;
   try {
     cli::RunExcite(run, log);
     FAIL() << "no error";
   } catch (const core::ConfigError& e) {
-    EXPECT_STREQ(e.what(),
-                 "--max-speed-rad-s, --max-torque-nm and --duration-s shape the --plan: give "
-                 "--plan");
+    EXPECT_STREQ(e.what(), "--max-speed-rad-s and --duration-s shape the --plan: give --plan");
   }
 }
 

@@ -206,5 +206,44 @@ TEST_F(Pipeline, AJointWithGravityIsIdentifiedThroughExciteAndFit) {
   EXPECT_NEAR(twin.inertia_kg_m2, truth.inertia_kg_m2, 0.05 * truth.inertia_kg_m2);
 }
 
+// A joint unlike the one the experiments were written for: the arm's A1 (M
+// 0.6057 kg·m², 30× the nominal joint's; Fs 0.355 N·m, under the presliding
+// profile's 0.6 N·m). With the sweep's loop as written (kv 5 for M 0.02) its
+// plateaus ring and none is steady, and the fit refuses to run; `excite`
+// sizes the loop for the joint, and --max-torque-nm keeps the presliding run
+// below break-away (0.19 N·m = 0.35·φ1, scripts/identify.sh arm). The fit
+// then recovers the joint's friction as it does the nominal joint's.
+TEST(ArmPipeline, AnArmJointIsIdentifiedWithTheSweepLoopSizedForItsInertia) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("stiction_arm_pipeline_test_" + std::to_string(::getpid()));
+  spdlog::logger log("test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  const std::string joint_file = kConfig + "/joints/arm_j1.yaml";
+  for (const char* experiment : {"velocity-sweep", "presliding"}) {
+    ExciteOptions excite;
+    excite.experiment = experiment;
+    excite.joint_file = joint_file;
+    excite.out_dir = dir.string();
+    if (std::string(experiment) == "presliding") excite.max_torque_nm = 0.19;
+    RunExcite(excite, log);
+  }
+  FitCommandOptions fit;
+  fit.data_files = {(dir / "velocity_sweep.csv").string(), (dir / "presliding.csv").string()};
+  fit.model = "lugre";
+  fit.simulation_substeps = 10;  // the joint file's own integration
+  fit.no_extrapolation = true;
+  fit.out_file = (dir / "fitted_arm_j1.yaml").string();
+  ASSERT_EQ(RunFit(fit, log), kExitOk);
+  const core::FrictionParams fitted = config::LoadFrictionFile(fit.out_file);
+  const core::FrictionParams truth = config::LoadJointFile(joint_file).friction;
+  std::filesystem::remove_all(dir);
+  EXPECT_NEAR(fitted.coulomb_nm, truth.coulomb_nm, 0.01 * truth.coulomb_nm);
+  EXPECT_NEAR(fitted.static_nm, truth.static_nm, 0.01 * truth.static_nm);
+  EXPECT_NEAR(fitted.stribeck_velocity_rad_s, truth.stribeck_velocity_rad_s,
+              0.05 * truth.stribeck_velocity_rad_s);
+  EXPECT_NEAR(fitted.sigma0_nm_rad, truth.sigma0_nm_rad, 0.05 * truth.sigma0_nm_rad);
+  EXPECT_NEAR(fitted.sigma1_nm_s_rad, truth.sigma1_nm_s_rad, 0.05 * truth.sigma1_nm_s_rad);
+  EXPECT_NEAR(fitted.sigma2_nm_s_rad, truth.sigma2_nm_s_rad, 0.05 * truth.sigma2_nm_s_rad);
+}
+
 }  // namespace
 }  // namespace stiction::cli

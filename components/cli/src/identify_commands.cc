@@ -5,6 +5,7 @@
 
 #include <glog/logging.h>
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -19,6 +20,7 @@
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/cli/subcommand.h"
+#include "stiction/config/compensator_registry.h"
 #include "stiction/config/config_files.h"
 #include "stiction/core/errors.h"
 #include "stiction/identification/drive_log.h"
@@ -84,14 +86,28 @@ void ExciteInProcess(const core::ScenarioParams& scenario, const std::string& cs
 
 // Over DDS: the rebased scenario file runs as recorder + joint + controller;
 // the lane CSV is what the recorder saw.
+// `loop`, if set, replaces the lane's compensator in the file that runs (the
+// sweep's loop sized for the joint, the presliding profile capped).
 void ExciteOverDds(const ExciteOptions& options, const std::string& source_file,
-                   const std::string& stem, const std::string& csv_path, spdlog::logger& log) {
+                   const core::CompensatorParams* loop, const std::string& stem,
+                   const std::string& csv_path, spdlog::logger& log) {
   const std::string scenarios_dir = options.out_dir + "/scenarios";
   CreateOutputDirectory(scenarios_dir);
   const std::string scenario_file = scenarios_dir + "/" + stem + ".yaml";
   const config::ConfigOptions config = ConfigOptionsFor(options.fit_dir);
-  WriteFileAtomically(scenario_file, config::RebasedScenarioYaml(source_file, options.joint_file,
-                                                                 options.seed, config));
+  std::string rebased =
+      config::RebasedScenarioYaml(source_file, options.joint_file, options.seed, config);
+  if (loop != nullptr) {
+    YAML::Node root = YAML::Load(rebased);
+    root["lanes"][0]["compensator"] = YAML::Load(config::CompensatorYaml(*loop, scenarios_dir));
+    YAML::Emitter out;
+    out.SetDoublePrecision(17);
+    out << root;
+    rebased = rebased.substr(0, rebased.find('\n') + 1) +
+              "# The lane's compensator as stiction excite ran it (sized for the joint)\n" +
+              out.c_str() + "\n";
+  }
+  WriteFileAtomically(scenario_file, rebased);
   const core::ScenarioParams scenario = config::LoadScenarioFile(scenario_file, config);
   DdsRunOptions dds;
   dds.fit_dir = AbsoluteFitDir(config);
@@ -175,11 +191,14 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
                            : options.experiments_dir);
     return;
   }
-  if (options.max_speed_rad_s || options.max_torque_nm || options.duration_s) {
-    throw core::ConfigError(
-        "--max-speed-rad-s, --max-torque-nm and --duration-s shape the --plan: give --plan");
+  if (options.max_speed_rad_s || options.duration_s) {
+    throw core::ConfigError("--max-speed-rad-s and --duration-s shape the --plan: give --plan");
   }
   const bool all = options.experiment == "all";
+  if (options.max_torque_nm && !all && options.experiment != "presliding") {
+    throw core::ConfigError("--max-torque-nm caps the presliding run's peak torque: --experiment " +
+                            options.experiment + " runs no presliding");
+  }
   if (options.transport == Transport::kDdsRealtime) {
     throw core::ConfigError(
         "--transport dds-realtime: an excitation must record every cycle; "
@@ -189,7 +208,12 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
                               ? DefaultConfigDir() + "/scenarios/identification"
                               : options.experiments_dir;
   // Every scenario is loaded (and so validated) before anything runs.
-  std::vector<std::pair<const Experiment*, core::ScenarioParams>> runs;
+  struct Run {
+    const Experiment* experiment;
+    core::ScenarioParams scenario;
+    bool compensator_changed;  // from the file's (over DDS the file that runs says so)
+  };
+  std::vector<Run> runs;
   for (const Experiment& e : kExperiments) {
     if (!all && options.experiment != e.name) continue;
     const std::string file = dir + "/" + e.file + ".yaml";
@@ -203,12 +227,45 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
       throw core::ConfigError(file + ": is a " + identification::ExperimentName(scenario) +
                               " experiment, expected " + e.name);
     }
+    const double designed_inertia_kg_m2 = scenario.lanes.front().joint.inertia_kg_m2;
     if (!options.joint_file.empty()) {
       scenario.joint = config::LoadJointFile(options.joint_file);
       core::InheritScenarioJointAndTrajectory(scenario);
     }
     scenario.seed = options.seed;
-    runs.emplace_back(&e, std::move(scenario));
+    bool changed = false;
+    core::LaneSpec& lane = scenario.lanes.front();
+    const core::FeedbackParams* loop = lane.compensator.Find<core::PdCompensator>();
+    if (e.name == std::string("velocity-sweep") && loop != nullptr) {
+      // The sweep's loop was sized for the experiment file's joint: on
+      // another joint it keeps its poles (kv scaled with the inertia).
+      const core::FeedbackParams sized = identification::SweepLoopForInertia(
+          *loop, designed_inertia_kg_m2, lane.joint.inertia_kg_m2);
+      if (sized.kv_nm_s_rad != loop->kv_nm_s_rad) {
+        std::printf(
+            "velocity-sweep: loop sized for the joint's M = %.6g kg·m² (the experiment's is for "
+            "%.6g): kv %.6g -> %.6g N·m·s/rad, lambda %.6g /s kept (the same closed-loop poles)\n",
+            lane.joint.inertia_kg_m2, designed_inertia_kg_m2, loop->kv_nm_s_rad, sized.kv_nm_s_rad,
+            sized.lambda_per_s);
+        lane.compensator = core::CompensatorParams::Of<core::PdCompensator>(sized);
+        changed = true;
+      }
+    }
+    const core::TorqueProfileParams* profile =
+        lane.compensator.Find<core::TorqueProfileCompensator>();
+    if (options.max_torque_nm && profile != nullptr) {
+      std::vector<std::string> adjusted;
+      const core::TorqueProfileParams capped = WithFlagNames(kExcitePlanFlags, [&] {
+        return identification::CapPreslidingTorque(*profile, *options.max_torque_nm, &adjusted);
+      });
+      for (const std::string& a : adjusted)
+        std::printf("adjusted: %s (--max-torque-nm)\n", a.c_str());
+      if (!adjusted.empty()) {
+        lane.compensator = core::CompensatorParams::Of<core::TorqueProfileCompensator>(capped);
+        changed = true;
+      }
+    }
+    runs.push_back({&e, std::move(scenario), changed});
   }
   if (runs.empty()) {
     throw core::ConfigError("--experiment " + options.experiment +
@@ -217,14 +274,16 @@ void RunExcite(const ExciteOptions& options, spdlog::logger& log) {
   CreateOutputDirectory(options.out_dir);
   log.info("excite {} ({}) from {} into {}", options.experiment, TransportName(options.transport),
            dir, options.out_dir);
-  for (const auto& [experiment, scenario] : runs) {
-    const std::string csv_path = options.out_dir + "/" + experiment->file + ".csv";
-    log.info("{}: {:.1f} s simulated ({})", experiment->name, scenario.duration_s,
-             scenario.source_file);
+  for (const Run& run : runs) {
+    const std::string csv_path = options.out_dir + "/" + run.experiment->file + ".csv";
+    log.info("{}: {:.1f} s simulated ({})", run.experiment->name, run.scenario.duration_s,
+             run.scenario.source_file);
     if (options.transport == Transport::kInProcess) {
-      ExciteInProcess(scenario, csv_path);
+      ExciteInProcess(run.scenario, csv_path);
     } else {
-      ExciteOverDds(options, scenario.source_file, experiment->file, csv_path, log);
+      ExciteOverDds(options, run.scenario.source_file,
+                    run.compensator_changed ? &run.scenario.lanes.front().compensator : nullptr,
+                    run.experiment->file, csv_path, log);
     }
   }
 }
@@ -409,7 +468,10 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
       "Examples:\n"
       "  stiction excite --experiment all --out out/identification\n"
       "  stiction excite --experiment all --transport dds-lockstep --domain 7 --out out/id-wire\n"
-      "  stiction excite --plan --max-speed-rad-s 0.5 --max-torque-nm 0.4 --out out/drive-plan");
+      "  stiction excite --joint config/joints/arm_j1.yaml --max-torque-nm 0.19 --out out/arm_j1\n"
+      "  stiction excite --plan --max-speed-rad-s 0.5 --max-torque-nm 0.4 --out out/drive-plan\n"
+      "On a --joint other than the experiments' own, the velocity sweep's loop gain kv is\n"
+      "scaled with the joint's inertia (the same closed-loop poles).");
   cmd->add_option("--experiment", options->experiment,
                   "velocity-sweep | presliding | trajectory | all")
       ->check(CLI::IsMember({"velocity-sweep", "presliding", "trajectory", "all"}))
@@ -444,7 +506,8 @@ void AddExciteCommand(CLI::App& app, SubcommandList& list) {
                            ->check(PositiveNumber());
   CLI::Option* torque =
       cmd->add_option("--max-torque-nm", (*limits)[1],
-                      "--plan: the presliding peak torque [N·m], below break-away")
+                      "the presliding peak torque [N·m] (steps at half of it), below the\n"
+                      "joint's break-away: caps the presliding experiment that runs, or the --plan")
           ->check(PositiveNumber());
   CLI::Option* duration =
       cmd->add_option("--duration-s", (*limits)[2], "--plan: bound on each experiment's length [s]")

@@ -1,4 +1,5 @@
 #include "stiction/config/config_readers.h"
+#include "stiction/config/config_writers.h"
 #include "stiction/core/compensator.h"
 
 namespace stiction::config {
@@ -24,7 +25,16 @@ CompensatorKind TorqueProfileKind() {
             profile.Finish();
             return CompensatorParams::Of<TorqueProfileCompensator>(p);
           },
-          nullptr};
+          [](const CompensatorParams& params, const std::string&) {
+            const TorqueProfileParams& p = params.Get<TorqueProfileCompensator>();
+            return "torque_profile:\n"
+                   "  peak_torque_nm: " +
+                   YamlNumber(p.peak_torque_nm) + "\n" +
+                   "  ramp_rate_nm_s: " + YamlNumber(p.ramp_rate_nm_s) + "\n" +
+                   "  step_torque_nm: " + YamlNumber(p.step_torque_nm) + "\n" +
+                   "  step_hold_s: " + YamlNumber(p.step_hold_s) + "\n" +
+                   "  rest_s: " + YamlNumber(p.rest_s) + "\n";
+          }};
 }
 
 }  // namespace stiction::config

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "stiction/core/compensator.h"
 #include "stiction/core/trajectory.h"
@@ -42,6 +43,15 @@ struct ExcitationPlan {
 ExcitationPlan PlanExcitation(const core::VelocitySweepProfile& sweep,
                               const core::TorqueProfileParams& presliding,
                               const ExcitationLimits& limits);
+
+/// The presliding profile with its peak capped at `max_torque_nm` (steps at
+/// most half the peak), as PlanExcitation does for a drive and `stiction
+/// excite --max-torque-nm` for a simulated joint; a profile already below it
+/// is returned unchanged. Appends what it changed to `adjustments` (if given).
+/// Throws core::ValidationError (key max_torque_nm) on a non-positive torque.
+core::TorqueProfileParams CapPreslidingTorque(const core::TorqueProfileParams& presliding,
+                                              double max_torque_nm,
+                                              std::vector<std::string>* adjustments = nullptr);
 
 /// What experiment identifies a fitted parameter (by its name in FitResult),
 /// for the message on a parameter the data could not identify: the static

@@ -42,6 +42,18 @@ struct VelocitySweepParams {
   core::FeedbackParams feedback{400.0, 5.0, 0.0};
 };
 
+/// The sweep's loop sized for another joint's inertia: kv × M / M_designed,
+/// Λ kept. The loop with the joint, M θ̈ + kv θ̇ + kv Λ θ = kv (θ̇d + Λ θd),
+/// has the poles of s² + (kv/M) s + (kv/M) Λ, so scaling kv with M keeps its
+/// bandwidth and damping (the shipped loop, kv = 5 and Λ = 400 for M = 0.02:
+/// ωn 316 rad/s, ζ 0.40; on M = 0.6 kg·m² unscaled: ωn 57 rad/s, ζ 0.07,
+/// which rings through every plateau). The scaled kv is rounded to 4
+/// significant digits (a gain as an engineer writes it, and one that a
+/// scenario file carries exactly); equal inertias give `loop` unchanged.
+/// Throws core::ValidationError on a non-positive inertia.
+core::FeedbackParams SweepLoopForInertia(const core::FeedbackParams& loop,
+                                         double designed_inertia_kg_m2, double inertia_kg_m2);
+
 /// Presliding: open-loop torque (compensator torque-profile, θd ≡ 0) from rest.
 struct PreslidingParams {
   core::TorqueProfileParams profile;

@@ -42,6 +42,12 @@ struct ExciteOptions {
 /// With `plan`: runs nothing, writes DIR/velocity_sweep_reference.csv,
 /// DIR/presliding_torque.csv and DIR/README.txt (what to play on a real drive
 /// and what to record), the shipped experiments met to the limits.
+/// Without `plan`, max_torque_nm caps the presliding run's peak torque
+/// (identification::CapPreslidingTorque; max_speed_rad_s and duration_s are
+/// errors), and on a joint_file other than the experiments' own the velocity
+/// sweep's PD loop is sized for that joint's inertia
+/// (identification::SweepLoopForInertia): both are printed, and over DDS the
+/// scenario file that runs carries the compensator as run.
 /// Throws core::ConfigError for bad input, std::runtime_error when a run fails.
 void RunExcite(const ExciteOptions& options, spdlog::logger& log);
 
