@@ -52,17 +52,32 @@
 # (written for A = 0.05 rad, T = 6 s and the nominal joint) gave 6.5–9.0×.
 #
 # Model lanes (jk-model) read fitted_arm_jk.yaml from the fit directory
-# (config/compensators/model_arm_jk.yaml). NOTHING MAKES THOSE FITS YET: the
-# shipped excitation experiments (config/scenarios/identification/) are sized
-# for the nominal joint. Tried on arm_j1 (`stiction excite --experiment
-# velocity-sweep --joint config/joints/arm_j1.yaml`, then `stiction fit
-# --model lugre`): the sweep gives 0 steadily sliding plateaus and the fit
-# refuses to run; and the presliding profile's 0.6 N·m peak is above the
-# break-away torque Fs of five of the six joints. Per-joint experiments are
-# future work. Until then the six model lanes are missing their fits:
-# `stiction compare --scenario config/scenarios/arm.yaml --leave-out-unfitted`
-# (and the suite) leave them out with a warning and run the 12 pd and srwnn
-# lanes; without --leave-out-unfitted compare stops and names the missing fit.
+# (config/compensators/model_arm_jk.yaml). `bash scripts/identify.sh build
+# inproc out/identification arm` makes them, as a control engineer identifies
+# a new joint: the shipped sweep and presliding experiments
+# (config/scenarios/identification/) on each joint (`stiction excite --joint
+# config/joints/arm_jk.yaml`), then `stiction fit --model lugre`. Two things
+# size the experiments, written for the nominal joint (M = 0.02, Fs = 1.2
+# N·m), for these joints:
+#  - the sweep's loop: `excite` scales its kv with the joint's inertia (kv 5
+#    for M 0.02 → 151.4 on A1/A2, 115.6 on A3/A4, 51.37 on A5/A6; Λ 400 /s
+#    kept), which keeps the loop's poles (ωn 316 rad/s, ζ 0.40). Unscaled, M
+#    30× the nominal gives ωn 57 rad/s and ζ 0.07: every plateau rings, its
+#    settled half is 1e-6…2e-5 rad off a straight line where the steadiness
+#    test allows ~1e-9 on this ideal encoder, and the fit found 0 steadily
+#    sliding plateaus and refused to run; scaled, 28 of 50 on every joint;
+#  - the presliding peak (0.6 N·m, above Fs on five of the six joints):
+#    `excite --max-torque-nm` caps it at 0.35·φ1, i.e. 70 % of the published
+#    sliding friction φ1/2 (the data sheet a user would have; the nominal
+#    experiment's 0.6 N·m is 71 % of its Fc): 0.19, 0.31, 0.22, 0.45, 0.29,
+#    0.11 N·m, under each joint's Fs.
+# Every parameter is recovered within 0.01 % and the fit says it explains the
+# data on all six (20 s wall for the six, in process, on a shared 2-core
+# host); the model lanes are then 1048–1285× better than pd (see README,
+# "Identification on the arm"). Without those fits, `stiction compare
+# --scenario config/scenarios/arm.yaml --leave-out-unfitted` (and the suite)
+# leave the model lanes out with a warning and run the 12 pd and srwnn lanes;
+# without --leave-out-unfitted compare stops and names the missing fit.
 # Never write the joints' true parameters into a fitted_arm_jk.yaml by hand.
 #
 # Per-lane keys: a lane's `joint:` (a file relative to this file, or an inline

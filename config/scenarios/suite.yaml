@@ -50,7 +50,7 @@ suite:
     recorder: false
     note: "dds-realtime on UDP with 1 % of DATA messages dropped (Fast DDS test transport); no jitter injected (see transport.yaml)"
   - scenario: arm.yaml
-    note: "a 6-joint cobot arm (Franka Emika Panda friction, Gaz et al. 2019), pd and srwnn per joint, in process; model lanes need per-joint fits (left out without them)"
+    note: "a 6-joint cobot arm (Franka Emika Panda friction, Gaz et al. 2019), pd, model and srwnn per joint, in process; the model lanes are fitted per joint (scripts/identify.sh ... arm; left out without those fits)"
   - scenario: cell16.yaml
     transport: dds-realtime
     recorder: false
