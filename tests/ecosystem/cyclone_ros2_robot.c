@@ -10,6 +10,7 @@
  *                      [--answer-wait-ms W] [--command-timeout-ms T]
  *                      [--wait-controller S] [--settle-ms S]
  *                      [--counts-per-rev N] [--substeps N] [--stamp sim|wall]
+ *   cyclone_ros2_robot --print-plant [--counts-per-rev N]
  *
  * What it plays, per 2 ms cycle k (500 Hz, paced on CLOCK_MONOTONIC), as a
  * ros2_control hardware loop with joint_state_broadcaster and an
@@ -74,7 +75,13 @@
  * At the end one summary line on stdout. SIGINT/SIGTERM end the run early
  * (the CSV is written). Exit 0 after the duration, 1 on a plant or DDS error
  * during the run, 2 on bad arguments or a DDS set-up error, 3 when
- * --wait-controller ran out. */
+ * --wait-controller ran out.
+ *
+ * --print-plant: print the joint this program simulates, one `key value` line
+ * per constant under the key of a stiction joint file (friction.sigma0_nm_rad
+ * for σ0, ...; plus servo_period_s, the scenario's), from kPlant itself, and
+ * exit 0 without touching DDS. Ros2Emulator.RobotSimulatesTheJointOfItsStiction
+ * File holds it against data/cyclone_ros2_robot_joint.yaml. */
 
 #define _POSIX_C_SOURCE 200809L
 
@@ -189,6 +196,7 @@ typedef struct {
   long counts_per_rev;
   long substeps;
   int wall_stamp;
+  int print_plant;
 } Options;
 
 static int Usage(const char* argv0, const char* why, const char* arg) {
@@ -198,8 +206,9 @@ static int Usage(const char* argv0, const char* why, const char* arg) {
           "usage: %s [--domain N] [--joints A,B] [--reverse] [--joint-states-topic T]\n"
           "  [--controller NAME | --command-topic T] [--duration S] [--csv FILE]\n"
           "  [--answer-wait-ms W] [--command-timeout-ms T] [--wait-controller S]\n"
-          "  [--settle-ms S] [--counts-per-rev N] [--substeps N] [--stamp sim|wall]\n",
-          argv0);
+          "  [--settle-ms S] [--counts-per-rev N] [--substeps N] [--stamp sim|wall]\n"
+          "   or: %s --print-plant [--counts-per-rev N]\n",
+          argv0, argv0);
   return 2;
 }
 
@@ -238,10 +247,15 @@ static int ParseOptions(int argc, char** argv, Options* o) {
   o->counts_per_rev = 0;
   o->substeps = 40;
   o->wall_stamp = 0;
+  o->print_plant = 0;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     if (strcmp(a, "--reverse") == 0) {
       o->reverse = 1;
+      continue;
+    }
+    if (strcmp(a, "--print-plant") == 0) {
+      o->print_plant = 1;
       continue;
     }
     if (i + 1 >= argc) return Usage(argv[0], "missing value or unknown option", a);
@@ -377,6 +391,27 @@ static int TakeCommands(dds_entity_t reader, Commands* c) {
   }
 }
 
+/* --print-plant: the simulated joint under a stiction joint file's keys. The
+ * plant has no stiffness, gravity or encoder noise: those are printed as the
+ * 0 they are, so a joint file that sets them no longer describes this robot. */
+static void PrintPlant(const Plant* p, const Options* o) {
+  printf("servo_period_s %.17g\n", (double)PERIOD_NS * 1e-9);
+  printf("inertia_kg_m2 %.17g\n", p->inertia_kg_m2);
+  printf("viscous_nm_s_rad %.17g\n", p->viscous_nm_s_rad);
+  printf("stiffness_nm_rad 0\n");
+  printf("gravity_nm 0\n");
+  printf("torque_limit_nm %.17g\n", p->torque_limit_nm);
+  printf("friction.model lugre\n");
+  printf("friction.sigma0_nm_rad %.17g\n", p->sigma0_nm_rad);
+  printf("friction.sigma1_nm_s_rad %.17g\n", p->sigma1_nm_s_rad);
+  printf("friction.sigma2_nm_s_rad %.17g\n", p->sigma2_nm_s_rad);
+  printf("friction.coulomb_nm %.17g\n", p->coulomb_nm);
+  printf("friction.static_nm %.17g\n", p->static_nm);
+  printf("friction.stribeck_velocity_rad_s %.17g\n", p->stribeck_velocity_rad_s);
+  printf("encoder.counts_per_rev %ld\n", o->counts_per_rev);
+  printf("encoder.noise_std_rad 0\n");
+}
+
 static int Fail(const char* what, dds_return_t rc) {
   fprintf(stderr, "cyclone_ros2_robot: %s: %s\n", what, dds_strretcode(rc));
   return 2;
@@ -387,6 +422,10 @@ int main(int argc, char** argv) {
   const int bad = ParseOptions(argc, argv, &o);
   if (bad != 0) return bad;
   setvbuf(stdout, NULL, _IOLBF, 0);
+  if (o.print_plant) {
+    PrintPlant(&kPlant, &o);
+    return 0;
+  }
   FILE* csv = NULL;
   if (o.csv != NULL) {
     csv = fopen(o.csv, "w");

@@ -11,9 +11,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "../nodes/node_test_support.h"
 #include "stiction/config/config_files.h"
@@ -175,6 +178,58 @@ class Ros2Emulator : public NodeTest {
   std::string scenario_path_;
   std::string robot_, control_;  // of the last Run
 };
+
+// The comparisons below hold the robot against stiction's plant on
+// data/cyclone_ros2_robot_joint.yaml: that only means something while both
+// simulate the same joint. The robot prints the constants it simulates
+// (`--print-plant`, from its kPlant), and each lane's joint of the scenario,
+// as stiction's joint config reader loaded it, must match them exactly.
+TEST_F(Ros2Emulator, RobotSimulatesTheJointOfItsStictionFile) {
+  std::map<std::string, std::string> robot;
+  {
+    FILE* out = popen((kRobot + " --print-plant").c_str(), "r");
+    ASSERT_NE(out, nullptr) << kRobot;
+    char line[256];
+    while (std::fgets(line, sizeof line, out) != nullptr) {
+      std::istringstream fields(line);
+      std::string key, value;
+      ASSERT_TRUE(fields >> key >> value) << "not `key value`: " << line;
+      EXPECT_TRUE(robot.emplace(key, value).second) << "printed twice: " << key;
+    }
+    ASSERT_EQ(pclose(out), 0) << kRobot << " --print-plant";
+  }
+  const auto number = [&](const std::string& key) {
+    const auto it = robot.find(key);
+    if (it == robot.end()) {
+      ADD_FAILURE() << "the robot does not print " << key;
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    return std::strtod(it->second.c_str(), nullptr);  // %.17g: the double itself
+  };
+  const core::ScenarioParams scenario = config::LoadScenarioFile(scenario_path_);
+  EXPECT_EQ(scenario.servo_period_s, number("servo_period_s"));
+  ASSERT_FALSE(scenario.lanes.empty());
+  for (const core::LaneSpec& lane : scenario.lanes) {
+    SCOPED_TRACE("lane " + lane.name + " of " + scenario_path_);
+    const core::JointParams& j = lane.joint;
+    EXPECT_EQ(j.inertia_kg_m2, number("inertia_kg_m2"));
+    EXPECT_EQ(j.viscous_nm_s_rad, number("viscous_nm_s_rad"));
+    EXPECT_EQ(j.stiffness_nm_rad, number("stiffness_nm_rad"));
+    EXPECT_EQ(j.gravity_nm, number("gravity_nm"));
+    EXPECT_EQ(j.torque_limit_nm, number("torque_limit_nm"));
+    EXPECT_EQ(std::string(core::FrictionModelName(j.friction.model)), robot["friction.model"]);
+    EXPECT_EQ(j.friction.sigma0_nm_rad, number("friction.sigma0_nm_rad"));
+    EXPECT_EQ(j.friction.sigma1_nm_s_rad, number("friction.sigma1_nm_s_rad"));
+    EXPECT_EQ(j.friction.sigma2_nm_s_rad, number("friction.sigma2_nm_s_rad"));
+    EXPECT_EQ(j.friction.coulomb_nm, number("friction.coulomb_nm"));
+    EXPECT_EQ(j.friction.static_nm, number("friction.static_nm"));
+    EXPECT_EQ(j.friction.stribeck_velocity_rad_s, number("friction.stribeck_velocity_rad_s"));
+    EXPECT_TRUE(j.unmodelled_friction.empty()) << "the robot's friction is plain LuGre";
+    EXPECT_EQ(static_cast<double>(j.encoder.counts_per_rev), number("encoder.counts_per_rev"));
+    EXPECT_EQ(j.encoder.noise_std_rad, number("encoder.noise_std_rad"));
+  }
+  EXPECT_EQ(robot.size(), 15u) << "a constant the test does not compare";
+}
 
 TEST_F(Ros2Emulator, PdAndSrwnnTrackWithinTwentyPercentOfInProcessInEitherNameOrder) {
   const core::ScenarioParams scenario = config::LoadScenarioFile(scenario_path_);

@@ -1,7 +1,9 @@
 # The joint that tests/ecosystem/cyclone_ros2_robot.c simulates (both of its
 # joints), as a stiction joint file: the in-process reference of
 # Ros2Emulator.* (stiction's own plant on the same equations and values).
-# Keep the values equal to kPlant in that file.
+# Keep the values equal to kPlant in that file: Ros2Emulator.RobotSimulatesThe
+# JointOfItsStictionFile compares them with what `cyclone_ros2_robot
+# --print-plant` prints.
 #   M θ̈ = sat(τ) − F,  F = σ0 z + σ1 ż + σ2 θ̇,  ż = θ̇ − σ0|θ̇| z / g(θ̇),
 #   g(v) = Fc + (Fs − Fc) exp(−(v/vs)²)
 # The emulator integrates with RK4 in 40 sub-steps of its 2 ms period;
