@@ -130,5 +130,55 @@ TEST(JointGroupController, PeakErrorsCountFromTheSteadyStateStart) {
   EXPECT_NEAR(group.peak_error_rad()[1], 0.0, 1e-12);
 }
 
+// JointState.effort says what the robot did with the last published effort:
+// 0 where it was not is a joint applying nothing (safe, not armed), another
+// value is an older effort held; either way the lane does not adapt on it.
+// Without efforts every published effort counts as applied.
+TEST(JointGroupController, TheReportedEffortSaysWhetherTheLastEffortWasApplied) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group();
+  const core::Trajectory trajectory(test::PaperSine());
+  std::int64_t ms = 0;
+  const auto answer = [&](const std::vector<double>& effort) {
+    const double t = static_cast<double>(ms) * 1e-3;
+    const double behind = trajectory.At(t).position_rad - 1e-3;  // a torque to send
+    EXPECT_EQ(map.Map({"a", "b"}, {behind, behind}, {}, effort, ms * kMs),
+              JointStateVerdict::kAccepted);
+    ms += 1;
+    EXPECT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+    return group.efforts_nm();
+  };
+  std::vector<double> sent = answer({0.0, 0.0});  // the first state: nothing sent yet
+  ASSERT_GT(std::abs(sent[0]), 10 * JointGroupController::kEffortToleranceNm);
+  sent = answer(sent);  // applied as sent
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 0u);
+  EXPECT_EQ(group.lanes()[0].counters().held, 0u);
+  sent = answer({0.0, sent[1]});  // a: nothing applied; b: as sent
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 1u);
+  EXPECT_EQ(group.lanes()[0].counters().reentries, 1u) << "a safe state: the reference re-seeds";
+  EXPECT_EQ(group.lanes()[1].counters().not_applied, 0u);
+  sent = answer({sent[0], 0.5 * sent[1]});  // b: another effort than the one sent
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 1u);
+  sent = answer({});  // no efforts reported: applied
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[1].counters().not_applied, 0u);
+}
+
+// States lost, or a stall: the interval is several of the stream's periods,
+// over which the robot held an older effort. The lanes difference over it
+// (the real dt) but do not adapt on it.
+TEST(JointGroupController, AnIntervalOfSeveralPeriodsIsAHeldCommand) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group();
+  for (const std::int64_t ms : {0, 2, 4, 6, 10, 12, 42, 44}) {
+    ASSERT_EQ(map.Map({"a", "b"}, {0.0, 0.0}, {}, ms * kMs), JointStateVerdict::kAccepted);
+    ASSERT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+  }
+  // 4 ms (2 periods) is not a gap of 2.5; 30 ms is.
+  EXPECT_EQ(group.lanes()[0].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
+}
+
 }  // namespace
 }  // namespace stiction::controller

@@ -15,6 +15,7 @@
 #include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "../support/realtime_host.h"
@@ -35,27 +36,13 @@ const std::string kPaper = kConfig + "/scenarios/paper.yaml";
 const std::string kLanes = "pd,srwnn";  // paper.yaml's PD law alone and the default SRWNN
 
 // max |θd − θm| of a joint's --record CSV over t − t0 >= kSteadyFromS, with
-// paper.yaml's θd(t − t0) = 0.05 sin(2π(t − t0)/6) rad. t0: the time the
-// controller's trajectory starts. The native controller's is the joint's
-// (t0 = 0); `stiction control --interface ros2` starts it at the first state
-// it receives (header.stamp since then), which is the state the first
-// command answered: one period before the first row that counts it applied
-// (states published before the controller's reader matched are lost on the
-// best-effort reader).
-double PeakErrorFromRecord(const fs::path& csv, bool from_first_command) {
+// paper.yaml's θd(t − t0) = 0.05 sin(2π(t − t0)/6) rad. t0: the joint's
+// simulated time at which the controller's trajectory starts. The native
+// controller's is the joint's (t0 = 0).
+double PeakErrorFromRecord(const fs::path& csv, double t0) {
   const io::CsvTable table = io::ReadCsvTable(csv.string());
   const std::size_t t = table.Column("time_s");
   const std::size_t theta = table.Column("measured_position_rad");
-  const std::size_t applied = table.Column("applied_commands");
-  double t0 = 0.0;
-  if (from_first_command) {
-    for (std::size_t i = 1; i < table.rows.size(); ++i) {
-      if (table.rows[i][applied] >= 1.0) {
-        t0 = table.rows[i - 1][t];
-        break;
-      }
-    }
-  }
   double peak = 0.0;
   for (const std::vector<double>& row : table.rows) {
     if (row[t] - t0 < kSteadyFromS) continue;
@@ -63,6 +50,13 @@ double PeakErrorFromRecord(const fs::path& csv, bool from_first_command) {
     peak = std::max(peak, std::abs(desired - row[theta]));
   }
   return peak;
+}
+
+// The integer after `key` in a log, or nullopt.
+std::optional<long long> LoggedNumber(const std::string& log, const std::string& key) {
+  const std::size_t at = log.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  return std::stoll(log.substr(at + key.size()));
 }
 
 class Ros2Joint : public NodeTest {
@@ -116,6 +110,20 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
   EXPECT_GT(j.at("applied_commands").get<std::uint64_t>(), 2 * 2500u) << "the loop ran";
   EXPECT_NE(Log("control-ros2").find("peak error"), std::string::npos) << Log("control-ros2");
 
+  // `stiction control --interface ros2` starts its trajectory at the first
+  // state it accepts (header.stamp since then); states published while its
+  // reader matched are lost on the best-effort reader. Both processes log
+  // their side, so t0 is exact: an origin guessed one period off moves
+  // srwnn's peak error by 5 % (θd moves 1.2e-5 rad in a period at its peak).
+  const auto origin_stamp =
+      LoggedNumber(Log("control-ros2"), "t = 0 of every lane's trajectory): header.stamp ");
+  const auto epoch = LoggedNumber(Log("joint-ros2"), "header.stamp = simulated time + ");
+  ASSERT_TRUE(origin_stamp && epoch) << Log("control-ros2") << Log("joint-ros2");
+  const double origin_s = static_cast<double>(*origin_stamp - *epoch) * 1e-9;
+  std::printf("[ measured ] the ROS 2 controller's time origin: joint t = %.4f s\n", origin_s);
+  EXPECT_GE(origin_s, 0.0);
+  EXPECT_LT(origin_s, 0.5);
+
   const nlohmann::json n = nlohmann::json::parse(std::ifstream(dir_ / "native_stats.json"));
   for (std::size_t i = 0; i < 2; ++i) {
     const nlohmann::json& native_lane = n.at("lanes").at(i);
@@ -123,8 +131,8 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
     const std::string lane = native_lane.at("lane");
     SCOPED_TRACE(lane);
     ASSERT_EQ(ros_lane.at("lane"), lane);
-    const double native_peak = PeakErrorFromRecord(native_dir / (lane + ".joint_state.csv"), false);
-    const double ros_peak = PeakErrorFromRecord(ros_dir / (lane + ".joint_state.csv"), true);
+    const double native_peak = PeakErrorFromRecord(native_dir / (lane + ".joint_state.csv"), 0.0);
+    const double ros_peak = PeakErrorFromRecord(ros_dir / (lane + ".joint_state.csv"), origin_s);
     std::printf(
         "[ measured ] paper.yaml %s, %.0f s real time: native loop peak error %.4e rad (late "
         "%llu, missing %llu of %llu, late wake-ups %llu), ROS 2 interface loop %.4e rad (%.2fx; "

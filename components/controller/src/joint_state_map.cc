@@ -49,6 +49,7 @@ JointStateMap::JointStateMap(std::vector<std::string> joint_names)
   }
   index_.assign(joint_names_.size(), 0);
   positions_rad_.assign(joint_names_.size(), 0.0);
+  efforts_nm_.assign(joint_names_.size(), 0.0);
 }
 
 JointStateVerdict JointStateMap::Count(JointStateVerdict verdict) {
@@ -96,7 +97,8 @@ JointStateVerdict JointStateMap::Remap(const std::vector<std::string>& name) {
 
 JointStateVerdict JointStateMap::Map(const std::vector<std::string>& name,
                                      const std::vector<double>& position,
-                                     const std::vector<double>& velocity, std::int64_t stamp_ns) {
+                                     const std::vector<double>& velocity,
+                                     const std::vector<double>& effort, std::int64_t stamp_ns) {
   // sensor_msgs/JointState: each value array is empty or as long as name[];
   // a controller needs the positions.
   if (position.size() != name.size() || (!velocity.empty() && velocity.size() != name.size())) {
@@ -124,6 +126,11 @@ JointStateVerdict JointStateMap::Map(const std::vector<std::string>& name,
     previous_ns_ = stamp_ns;
   }
   for (std::size_t i = 0; i < joint_names_.size(); ++i) positions_rad_[i] = position[index_[i]];
+  has_efforts_ = effort.size() == name.size();
+  for (std::size_t i = 0; has_efforts_ && i < joint_names_.size(); ++i) {
+    efforts_nm_[i] = effort[index_[i]];
+    has_efforts_ = std::isfinite(efforts_nm_[i]);
+  }
   dt_s_ = static_cast<double>(stamp_ns - previous_ns_) * 1e-9;
   time_s_ = static_cast<double>(stamp_ns - epoch_ns_) * 1e-9;
   previous_ns_ = stamp_ns;

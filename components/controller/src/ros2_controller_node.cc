@@ -151,7 +151,7 @@ class RosLoop {
     if (stopped_.load() || finished_.load()) return;
     ++counters_.states_received;
     const JointStateVerdict verdict =
-        map_.Map(m.name(), m.position(), m.velocity(), StampNs(m.header().stamp()));
+        map_.Map(m.name(), m.position(), m.velocity(), m.effort(), StampNs(m.header().stamp()));
     if (verdict != JointStateVerdict::kAccepted) {
       if (map_.counters().rejected() <= kLoggedBadMessages) {
         const bool names_joint = verdict == JointStateVerdict::kMissingName ||
@@ -171,6 +171,9 @@ class RosLoop {
     }
     if (map_.run_id() != run_id_) {
       run_id_ = map_.run_id();
+      const builtin_interfaces::msg::dds_::Time_& t = m.header().stamp();
+      log_.info("ros2: time origin (t = 0 of every lane's trajectory): header.stamp {} ns",
+                StampNs(t));
       if (run_id_ > 1) {
         log_.warn(
             "ros2: the robot's clock went back (restart {}): time origin reset, every lane "

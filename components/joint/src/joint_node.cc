@@ -821,6 +821,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
         "{}, too old {}), applied before their state {}",
         r.received, r.accepted, r.rejected(), r.wrong_size, r.not_finite, r.too_old,
         r.before_state);
+    log->info("ros2: header.stamp = simulated time + {} ns", p.ros_mirror_->stamp_epoch_ns());
   }
   const dds::InjectedLoss loss = participant.injected_loss();
   s.transport_data_messages = loss.data_messages;

@@ -133,6 +133,8 @@ void RosJointStatesMirror::OnStates(const wire::JointState* states, std::size_t 
 
 const std::string& RosJointStatesMirror::topic() const noexcept { return impl_->topic; }
 
+std::int64_t RosJointStatesMirror::stamp_epoch_ns() const noexcept { return impl_->epoch_ns; }
+
 std::uint64_t RosJointStatesMirror::published() const noexcept { return impl_->published; }
 
 int RosJointStatesMirror::MatchedReaders() const noexcept { return impl_->writer.MatchedReaders(); }

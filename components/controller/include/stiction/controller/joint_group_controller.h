@@ -29,8 +29,28 @@ enum class JointGroupAction {
 /// the order they are answered. The command is all lanes' or none: when a
 /// lane does not answer, nothing is published (the lanes before it in the
 /// list have taken the state).
+///
+/// What the robot did with the last effort. A Float64MultiArray answers no
+/// state and the robot sends no fault flags, so the group reads it from the
+/// state itself, as a controller inside ros2_control reads its state
+/// interfaces. JointState.effort (when the robot reports one per joint) is
+/// the effort applied over the period before the state: if it is 0 where the
+/// published effort was not (|τ| > kEffortToleranceNm), the joint applied
+/// nothing (a safe state, or not armed yet) and the lane takes the state as
+/// safe_state (reference on the joint, no adaptation, bumpless re-entry);
+/// if it is otherwise further from the published effort than
+/// kEffortToleranceNm + kEffortToleranceRatio·|τ|, the robot applied some
+/// other effort (an older one) and the lane takes it as command_missing (no
+/// adaptation on that interval). An interval longer than kGapPeriods times
+/// the shortest one of the stream (states lost, the controller or the robot
+/// stalled) is a command_missing too: the weight law integrates over one
+/// period of its own output, not over a stretch in which the robot held an
+/// older effort. Without efforts every published effort counts as applied.
 class JointGroupController {
  public:
+  static constexpr double kEffortToleranceNm = 1e-3;  // [N·m]
+  static constexpr double kEffortToleranceRatio = 0.02;
+  static constexpr double kGapPeriods = 2.5;
   /// `lanes[i]` drives the map's joint i. Peak errors count from
   /// `steady_state_from_s` of the map's time.
   JointGroupController(std::vector<LaneController> lanes, double steady_state_from_s);
@@ -55,6 +75,10 @@ class JointGroupController {
   double steady_state_from_s_{0.0};
   std::vector<double> efforts_nm_;
   std::vector<double> peak_error_rad_;
+  std::vector<double> sent_nm_;  // lane i's effort of the last kPublish
+  bool sent_last_{false};        // the state before this one was answered and published
+  double shortest_dt_s_{0.0};    // the stream's shortest interval so far (0: none yet)
+  std::uint64_t run_id_{0};
   std::uint64_t sequence_{0};
   std::uint64_t published_{0};
 };

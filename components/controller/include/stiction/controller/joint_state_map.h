@@ -66,11 +66,24 @@ class JointStateMap {
   /// describe it; on any other verdict nothing but the counters changes.
   /// Never throws; allocates only when the name order changes.
   JointStateVerdict Map(const std::vector<std::string>& name, const std::vector<double>& position,
-                        const std::vector<double>& velocity, std::int64_t stamp_ns);
+                        const std::vector<double>& velocity, std::int64_t stamp_ns) {
+    return Map(name, position, velocity, {}, stamp_ns);
+  }
+  /// As above, with JointState.effort: the effort each joint applied over the
+  /// period before the state (joint_state_broadcaster's effort interface).
+  /// An effort array that is not one finite value per name is taken as no
+  /// effort reported (has_efforts() false); it does not reject the state.
+  JointStateVerdict Map(const std::vector<std::string>& name, const std::vector<double>& position,
+                        const std::vector<double>& velocity, const std::vector<double>& effort,
+                        std::int64_t stamp_ns);
 
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   /// θm of configured joint i [rad], of the last accepted message.
   const std::vector<double>& positions_rad() const { return positions_rad_; }
+  /// The applied effort of configured joint i [N·m], of the last accepted
+  /// message; meaningful only when has_efforts().
+  const std::vector<double>& efforts_nm() const { return efforts_nm_; }
+  bool has_efforts() const { return has_efforts_; }
   /// Time of the last accepted message since the first one [s].
   double time_s() const { return time_s_; }
   /// Since the accepted message before it [s]; 0 for the first.
@@ -92,6 +105,8 @@ class JointStateMap {
   JointStateVerdict cached_verdict_{JointStateVerdict::kAccepted};  // of that order
   bool have_order_{false};
   std::vector<double> positions_rad_;
+  std::vector<double> efforts_nm_;
+  bool has_efforts_{false};
   bool have_epoch_{false};
   std::int64_t epoch_ns_{0};
   std::int64_t previous_ns_{0};

@@ -95,6 +95,10 @@ class RosJointStatesMirror {
 
   /// The topic it writes ("rt/joint_states" + suffix).
   const std::string& topic() const noexcept;
+  /// header.stamp minus the simulated time of the state [ns]: 0 on the
+  /// simulated clock; on the system clock, its reading at simulated time 0
+  /// (set by the first published state; 0 before it).
+  std::int64_t stamp_epoch_ns() const noexcept;
   /// Samples written so far.
   std::uint64_t published() const noexcept;
   /// Readers matched now (ROS tools, other vendors' readers).
