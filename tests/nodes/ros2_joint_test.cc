@@ -69,7 +69,7 @@ class Ros2Joint : public NodeTest {
   }
 };
 
-TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
+TEST_F(Ros2Joint, DrivenByRos2ControlTracksWithinNativeRealtimeLoop) {
   STICTION_REQUIRE_REALTIME_HOST();
   const std::string duration = std::to_string(kDurationS);
   const std::string domain = std::to_string(domain_);
@@ -147,11 +147,11 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksPdWithinNativeRealtimeLoop) {
         j.at("ros_commands").at("before_state").get<unsigned long long>(),
         j.at("late_cycles").get<unsigned long long>());
     EXPECT_GT(native_peak, 0.0);
-    // The pd lane must hold 1.5x. The srwnn lane is measured, not held: its
-    // error is 20x smaller, and a bad spell of this shared host (a 20 ms
-    // stall, a safe-state entry) moves it by up to 3x (0.90x-2.97x in three
-    // runs; README, "Stand in for a ros2_control robot").
-    if (lane == "pd") EXPECT_LT(ros_peak, 1.5 * native_peak);
+    // Issue 16: within 1.5x of the native loop, both lanes. srwnn measured
+    // 0.98x in quiet runs and under load (README, "Stand in for a ros2_control
+    // robot"); before the controller read JointState.effort it learnt from
+    // the efforts the disarmed or safe joint never applied (0.90x-2.97x).
+    EXPECT_LT(ros_peak, 1.5 * native_peak);
   }
 }
 
