@@ -22,11 +22,12 @@ using test::Make;
 using test::Pd;
 constexpr std::int64_t kMs = 1'000'000;
 
-JointGroupController Group(std::uint64_t cycles = 100000, double steady_from_s = 0.0) {
+JointGroupController Group(std::uint64_t cycles = 100000, double steady_from_s = 0.0,
+                           EffortFeedback effort = EffortFeedback::kApplied) {
   std::vector<LaneController> lanes;
   lanes.push_back(Make(Pd(40.0), cycles));
   lanes.push_back(Make(Pd(20.0), cycles));
-  return JointGroupController(std::move(lanes), steady_from_s);
+  return JointGroupController(std::move(lanes), steady_from_s, effort);
 }
 
 // The state lane controllers get from the group: numbered from 1, the map's
@@ -163,6 +164,24 @@ TEST(JointGroupController, TheReportedEffortSaysWhetherTheLastEffortWasApplied) 
   sent = answer({});  // no efforts reported: applied
   EXPECT_EQ(group.lanes()[1].counters().held, 1u);
   EXPECT_EQ(group.lanes()[1].counters().not_applied, 0u);
+}
+
+// A robot whose effort is a measurement (the default): a reported effort far
+// from the one sent says nothing about what was applied, and the lanes learn.
+TEST(JointGroupController, AMeasuredEffortIsNotReadAsWhatWasApplied) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group(100000, 0.0, EffortFeedback::kMeasured);
+  const core::Trajectory trajectory(test::PaperSine());
+  for (std::int64_t ms = 0; ms < 5; ++ms) {
+    const double behind = trajectory.At(static_cast<double>(ms) * 1e-3).position_rad - 1e-3;
+    ASSERT_EQ(map.Map({"a", "b"}, {behind, behind}, {}, {0.0, 0.5}, ms * kMs),
+              JointStateVerdict::kAccepted);
+    ASSERT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(group.lanes()[i].counters().not_applied, 0u) << "lane " << i;
+    EXPECT_EQ(group.lanes()[i].counters().held, 0u) << "lane " << i;
+  }
 }
 
 // States lost, or a stall: the interval is several of the stream's periods,

@@ -94,9 +94,9 @@ TEST_F(Ros2Joint, DrivenByRos2ControlTracksWithinNativeRealtimeLoop) {
   StartRealtime("joint-ros2", {"joint", "--interface", "ros2", "--config", kPaper, "--lanes",
                                kLanes, "--duration", duration, "--record", ros_dir.string(),
                                "--stats", stats.string(), "--domain", ros_domain});
-  StartRealtime("control-ros2",
-                {"control", "--interface", "ros2", "--config", kPaper, "--lanes", kLanes,
-                 "--duration", duration, "--idle-exit", "3", "--domain", ros_domain});
+  StartRealtime("control-ros2", {"control", "--interface", "ros2", "--config", kPaper, "--lanes",
+                                 kLanes, "--ros-effort", "applied", "--duration", duration,
+                                 "--idle-exit", "3", "--domain", ros_domain});
   status = WaitAll(std::chrono::seconds(40));
   ASSERT_EQ(status["joint-ros2"], 0) << Log("joint-ros2");
   ASSERT_EQ(status["control-ros2"], 0) << Log("control-ros2");

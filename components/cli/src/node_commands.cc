@@ -577,6 +577,8 @@ int RunRos2Control(const State& st, const controller::ControllerNodeOptions& nat
   o.idle_exit_s = st.idle_exit_s;
   o.ros = st.ros;
   o.ros.command_timeout_s = st.command_timeout_ms * 1e-3;
+  o.ros.effort = st.ros_effort == "applied" ? controller::EffortFeedback::kApplied
+                                            : controller::EffortFeedback::kMeasured;
   if (!st.ros_joint_names.empty()) {
     o.ros.joint_names.clear();
     std::size_t from = 0;
@@ -661,6 +663,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     std::string interface { "stiction" };
     controller::RosControlOptions ros;
     std::string ros_joint_names;
+    std::string ros_effort{"measured"};
     double command_timeout_ms{50.0};
     std::string ros_qos_file;
     std::string ros_profile{"ros2_control"};
@@ -690,6 +693,13 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
   cmd->add_option("--ros-joint-names", st->ros_joint_names,
                   "ros2: the robot's joint of each lane, a,b,c in lane order = the effort "
                   "controller's joints order (default: the lane names)");
+  cmd->add_option("--ros-effort", st->ros_effort,
+                  "ros2: what the robot's JointState.effort is: measured (a torque measurement, "
+                  "or none: not used) | applied (the effort it applied: a simulator, "
+                  "mock_components, stiction joint --interface ros2; a lane does not learn on a "
+                  "state whose effort says its last command was not applied)")
+      ->check(CLI::IsMember({"measured", "applied"}))
+      ->capture_default_str();
   cmd->add_option("--command-timeout-ms", st->command_timeout_ms,
                   "ros2: no accepted joint state for this long: stop publishing until states "
                   "return")

@@ -7,9 +7,10 @@
 namespace stiction::controller {
 
 JointGroupController::JointGroupController(std::vector<LaneController> lanes,
-                                           double steady_state_from_s)
+                                           double steady_state_from_s, EffortFeedback effort)
     : lanes_(std::move(lanes)),
       steady_state_from_s_(steady_state_from_s),
+      effort_(effort),
       efforts_nm_(lanes_.size(), 0.0),
       peak_error_rad_(lanes_.size(), 0.0),
       sent_nm_(lanes_.size(), 0.0) {}
@@ -36,7 +37,7 @@ JointGroupAction JointGroupController::Answer(const JointStateMap& map, bool res
     s.source_id = map.run_id();  // a new run of the robot's clock restarts the lane
     s.measured_position_rad = map.positions_rad()[i];
     s.command_missing = resumed || gap;
-    if (published_last && map.has_efforts()) {
+    if (published_last && effort_ == EffortFeedback::kApplied && map.has_efforts()) {
       const double sent = sent_nm_[i];
       const double applied = map.efforts_nm()[i];
       if (applied == 0.0 && std::abs(sent) > kEffortToleranceNm) {

@@ -72,7 +72,7 @@ class RosLoop {
           spdlog::logger& log)
       : options_(options),
         map_(JointNames(options)),
-        group_(MakeLanes(options), options.scenario.SteadyStateFrom()),
+        group_(MakeLanes(options), options.scenario.SteadyStateFrom(), options.ros.effort),
         writer_(participant, options.ros.command_topic, {options.ros.writer_profile, {}}),
         log_(log) {
     command_.data(std::vector<double>(options.lanes.size(), 0.0));

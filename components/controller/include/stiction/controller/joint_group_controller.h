@@ -45,7 +45,20 @@ enum class JointGroupAction {
 /// the shortest one of the stream (states lost, the controller or the robot
 /// stalled) is a command_missing too: the weight law integrates over one
 /// period of its own output, not over a stretch in which the robot held an
-/// older effort. Without efforts every published effort counts as applied.
+/// older effort. Without efforts, or with EffortFeedback::kMeasured, every
+/// published effort counts as applied.
+///
+/// Which robots report the applied effort: a simulator or mock_components
+/// (the effort state interface mirrors the command), stiction's own
+/// `joint --interface ros2`, the Cyclone robot emulator. A real drive's
+/// effort state is usually a torque measurement (motor current · kt, or a
+/// torque sensor): noisier than the tolerance, it would look like a held
+/// command on every state and stop the SRWNN learning, so it is not read.
+enum class EffortFeedback {
+  kMeasured,  // JointState.effort is a measurement (or absent): not used
+  kApplied,   // JointState.effort is the effort the robot applied over the period
+};
+
 class JointGroupController {
  public:
   static constexpr double kEffortToleranceNm = 1e-3;  // [N·m]
@@ -53,7 +66,8 @@ class JointGroupController {
   static constexpr double kGapPeriods = 2.5;
   /// `lanes[i]` drives the map's joint i. Peak errors count from
   /// `steady_state_from_s` of the map's time.
-  JointGroupController(std::vector<LaneController> lanes, double steady_state_from_s);
+  JointGroupController(std::vector<LaneController> lanes, double steady_state_from_s,
+                       EffortFeedback effort = EffortFeedback::kMeasured);
 
   /// Answers the state `map` accepted last. `resumed`: the first state after
   /// the stream went silent — the robot applied an older effort in between,
@@ -73,6 +87,7 @@ class JointGroupController {
  private:
   std::vector<LaneController> lanes_;
   double steady_state_from_s_{0.0};
+  EffortFeedback effort_{EffortFeedback::kMeasured};
   std::vector<double> efforts_nm_;
   std::vector<double> peak_error_rad_;
   std::vector<double> sent_nm_;  // lane i's effort of the last kPublish

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "stiction/controller/controller_node.h"
+#include "stiction/controller/joint_group_controller.h"
 #include "stiction/controller/joint_state_map.h"
 #include "stiction/dds/shutdown_signal.h"
 
@@ -29,6 +30,10 @@ struct RosControlOptions {
   /// No accepted state for this long: stop publishing (logged once) until
   /// states return [s].
   double command_timeout_s{0.05};
+  /// What the robot's JointState.effort is (JointGroupController): kApplied
+  /// makes the lanes skip learning on states whose effort says the last
+  /// command was not applied (a safe state, an older command held).
+  EffortFeedback effort{EffortFeedback::kMeasured};
   std::string participant_profile;  // loaded profiles; empty: Fast DDS defaults
   std::string reader_profile;
   std::string writer_profile;
