@@ -22,11 +22,12 @@ using test::Make;
 using test::Pd;
 constexpr std::int64_t kMs = 1'000'000;
 
-JointGroupController Group(std::uint64_t cycles = 100000, double steady_from_s = 0.0) {
+JointGroupController Group(std::uint64_t cycles = 100000, double steady_from_s = 0.0,
+                           EffortFeedback effort = EffortFeedback::kApplied) {
   std::vector<LaneController> lanes;
   lanes.push_back(Make(Pd(40.0), cycles));
   lanes.push_back(Make(Pd(20.0), cycles));
-  return JointGroupController(std::move(lanes), steady_from_s);
+  return JointGroupController(std::move(lanes), steady_from_s, effort);
 }
 
 // The state lane controllers get from the group: numbered from 1, the map's
@@ -128,6 +129,74 @@ TEST(JointGroupController, PeakErrorsCountFromTheSteadyStateStart) {
   }
   EXPECT_NEAR(group.peak_error_rad()[0], 0.001, 1e-12);
   EXPECT_NEAR(group.peak_error_rad()[1], 0.0, 1e-12);
+}
+
+// JointState.effort says what the robot did with the last published effort:
+// 0 where it was not is a joint applying nothing (safe, not armed), another
+// value is an older effort held; either way the lane does not adapt on it.
+// Without efforts every published effort counts as applied.
+TEST(JointGroupController, TheReportedEffortSaysWhetherTheLastEffortWasApplied) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group();
+  const core::Trajectory trajectory(test::PaperSine());
+  std::int64_t ms = 0;
+  const auto answer = [&](const std::vector<double>& effort) {
+    const double t = static_cast<double>(ms) * 1e-3;
+    const double behind = trajectory.At(t).position_rad - 1e-3;  // a torque to send
+    EXPECT_EQ(map.Map({"a", "b"}, {behind, behind}, {}, effort, ms * kMs),
+              JointStateVerdict::kAccepted);
+    ms += 1;
+    EXPECT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+    return group.efforts_nm();
+  };
+  std::vector<double> sent = answer({0.0, 0.0});  // the first state: nothing sent yet
+  ASSERT_GT(std::abs(sent[0]), 10 * JointGroupController::kEffortToleranceNm);
+  sent = answer(sent);  // applied as sent
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 0u);
+  EXPECT_EQ(group.lanes()[0].counters().held, 0u);
+  sent = answer({0.0, sent[1]});  // a: nothing applied; b: as sent
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 1u);
+  EXPECT_EQ(group.lanes()[0].counters().reentries, 1u) << "a safe state: the reference re-seeds";
+  EXPECT_EQ(group.lanes()[1].counters().not_applied, 0u);
+  sent = answer({sent[0], 0.5 * sent[1]});  // b: another effort than the one sent
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[0].counters().not_applied, 1u);
+  sent = answer({});  // no efforts reported: applied
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[1].counters().not_applied, 0u);
+}
+
+// A robot whose effort is a measurement (the default): a reported effort far
+// from the one sent says nothing about what was applied, and the lanes learn.
+TEST(JointGroupController, AMeasuredEffortIsNotReadAsWhatWasApplied) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group(100000, 0.0, EffortFeedback::kMeasured);
+  const core::Trajectory trajectory(test::PaperSine());
+  for (std::int64_t ms = 0; ms < 5; ++ms) {
+    const double behind = trajectory.At(static_cast<double>(ms) * 1e-3).position_rad - 1e-3;
+    ASSERT_EQ(map.Map({"a", "b"}, {behind, behind}, {}, {0.0, 0.5}, ms * kMs),
+              JointStateVerdict::kAccepted);
+    ASSERT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(group.lanes()[i].counters().not_applied, 0u) << "lane " << i;
+    EXPECT_EQ(group.lanes()[i].counters().held, 0u) << "lane " << i;
+  }
+}
+
+// States lost, or a stall: the interval is several of the stream's periods,
+// over which the robot held an older effort. The lanes difference over it
+// (the real dt) but do not adapt on it.
+TEST(JointGroupController, AnIntervalOfSeveralPeriodsIsAHeldCommand) {
+  JointStateMap map({"a", "b"});
+  JointGroupController group = Group();
+  for (const std::int64_t ms : {0, 2, 4, 6, 10, 12, 42, 44}) {
+    ASSERT_EQ(map.Map({"a", "b"}, {0.0, 0.0}, {}, ms * kMs), JointStateVerdict::kAccepted);
+    ASSERT_EQ(group.Answer(map, false), JointGroupAction::kPublish);
+  }
+  // 4 ms (2 periods) is not a gap of 2.5; 30 ms is.
+  EXPECT_EQ(group.lanes()[0].counters().held, 1u);
+  EXPECT_EQ(group.lanes()[1].counters().held, 1u);
 }
 
 }  // namespace
