@@ -6,6 +6,7 @@ add_library(stiction_dds
   src/loop_timing.cc
   src/participant.cc
   src/qos_profiles.cc
+  src/realtime_memory.cc
   src/shutdown_signal.cc
   src/test_ids.cc
   src/waiter.cc

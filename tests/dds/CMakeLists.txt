@@ -9,6 +9,7 @@ set(stiction_dds_test_data_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_executable(stiction_dds_unit_test
   latest_box_test.cc
   qos_profiles_test.cc
+  realtime_memory_test.cc
   shutdown_signal_test.cc
   test_ids_test.cc
   waiter_test.cc

@@ -49,6 +49,7 @@ struct LatencyOptions {
   int rounds{0};                   // 0: 3 with a reference, else 1
   int joint_cpu{-1};               // the joint's CPU (and ddsperf ping's); -1: any
   int control_cpu{-1};             // the controller's CPU (and ddsperf pong's); -1: any
+  std::string mlock;               // both nodes' --mlock ("": theirs by default)
 };
 
 // The parts of one lockstep round trip, in the order they happen. The round
@@ -199,6 +200,9 @@ struct LoopRound {
   double max_us{0.0};
   double rate_hz{0.0};
   unsigned long long cycles{0};
+  unsigned long long joint_loop_minor_faults{0};  // the joint's page faults in the loop
+  double joint_rss_mib{0.0};                      // ... and its memory at the end
+  double joint_locked_mib{0.0};
   Breakdown breakdown;
 };
 
@@ -227,6 +231,10 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
   if (priority > 0) {
     common.push_back("--rt-priority");
     common.push_back(std::to_string(priority));
+  }
+  if (!o.mlock.empty()) {
+    common.push_back("--mlock");
+    common.push_back(o.mlock);
   }
   const std::string control_profile = o.control_profile.empty() ? o.profile : o.control_profile;
   const auto with = [&](std::vector<std::string> head, const std::string& profile, int cpu) {
@@ -261,6 +269,9 @@ LoopRound RunLoopRound(const LatencyOptions& o, const std::string& dir, int prio
   r.max_us = j.at("round_trip_max_us").get<double>();
   r.rate_hz = j.at("rate_hz").get<double>();
   r.cycles = j.at("cycles").get<unsigned long long>();
+  r.joint_loop_minor_faults = j.at("loop_minor_faults").get<unsigned long long>();
+  r.joint_rss_mib = j.at("rss_mib").get<double>();
+  r.joint_locked_mib = j.at("locked_mib").get<double>();
   r.breakdown = ReadBreakdown(dir, "pd");
   return r;
 }
@@ -382,6 +393,9 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
     nlohmann::json round = {{"median_us", loop.back().median_us},
                             {"p99_us", loop.back().p99_us},
                             {"rate_hz", loop.back().rate_hz},
+                            {"joint_loop_minor_faults", loop.back().joint_loop_minor_faults},
+                            {"joint_rss_mib", loop.back().joint_rss_mib},
+                            {"joint_locked_mib", loop.back().joint_locked_mib},
                             {"segments", BreakdownJson(loop.back().breakdown)}};
     if (!ddsperf.empty()) {
       reference.push_back(RunReferenceRound(o, ddsperf, dir, priority));
@@ -438,6 +452,7 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
                            {"sched_fifo_priority", priority},
                            {"joint_cpu", o.joint_cpu},
                            {"control_cpu", o.control_cpu},
+                           {"mlock", o.mlock.empty() ? std::string("nodes' default") : o.mlock},
                            {"qos_file", o.qos_file},
                            {"reference", o.reference},
                            {"what",
@@ -602,6 +617,10 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       ->add_option("--control-cpu", o->control_cpu,
                    "run the controller (and ddsperf pong) on this CPU")
       ->check(CLI::Range(0, 1023));
+  latency
+      ->add_option("--mlock", o->mlock,
+                   "both nodes' --mlock: off | start | loop (default: the nodes' own)")
+      ->check(CLI::IsMember({"off", "start", "loop"}));
   latency->add_option("--timeout", o->timeout_s, "bound on each run [s]")
       ->check(PositiveNumber())
       ->capture_default_str();

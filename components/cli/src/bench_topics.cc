@@ -97,6 +97,7 @@ struct PeerOptions {
   std::string out_file;
   int rt_priority{0};
   double timeout_s{60.0};
+  bool loans{false};  // write through loan_sample, take with loans
 };
 
 // The whole benchmark (`stiction bench topics`).
@@ -112,6 +113,7 @@ struct TopicsOptions {
   std::string topic_suffix;
   double timeout_s{120.0};
   int rt_priority{-1};  // -1: SCHED_FIFO 50 as root, else none
+  bool loans{false};    // both peers: loaned samples (see PeerOptions)
 };
 
 // User + system CPU time of this process (every thread) [s].
@@ -291,6 +293,7 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
   std::vector<std::unique_ptr<dds::Reader<CommandPubSub>>> readers;
   for (std::size_t r = 0; r < topics.command.size(); ++r) {
     dds::ReaderOptions ro = ReaderOptionsOf(qos, layout, instances);
+    ro.loans = o.loans;
     ro.on_sample = [&answers, &ids, keyed, r](const void* sample, std::uint64_t /*source*/) {
       const Command& c = *static_cast<const Command*>(sample);
       answers.Answer(keyed ? IndexOf(ids, c.lane_id()) : r, c.answers_sequence());
@@ -307,12 +310,22 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
   unsigned long long refused_writes = 0;
   const auto publish = [&](std::uint64_t k) {
     for (std::size_t i = 0; i < lanes; ++i) {
-      State& s = states[i];
-      s.sequence(k);
-      s.sim_time_s(static_cast<double>(k) * 1e-3);
-      s.measured_position_rad(0.05 * static_cast<double>(i) / static_cast<double>(lanes));
-      s.source_stamp_ns(dds::SteadyClockNs());
-      if (!writers[keyed ? 0 : i]->Write(s)) ++refused_writes;
+      const auto fill = [&](State& s) {
+        s.lane_id(ids[i]);
+        s.sequence(k);
+        s.sim_time_s(static_cast<double>(k) * 1e-3);
+        s.measured_position_rad(0.05 * static_cast<double>(i) / static_cast<double>(lanes));
+        s.source_stamp_ns(dds::SteadyClockNs());
+      };
+      auto& writer = *writers[keyed ? 0 : i];
+      bool written = false;
+      if (o.loans) {
+        written = writer.WriteLoaned(fill);
+      } else {
+        fill(states[i]);
+        written = writer.Write(states[i]);
+      }
+      if (!written) ++refused_writes;
     }
   };
   const int total = o.warmup + o.cycles;
@@ -439,17 +452,25 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
   std::vector<std::unique_ptr<dds::Reader<StatePubSub>>> readers;
   for (std::size_t r = 0; r < topics.state.size(); ++r) {
     dds::ReaderOptions ro = ReaderOptionsOf(qos, layout, instances);
+    ro.loans = o.loans;
     ro.on_sample = [&, r](const void* sample, std::uint64_t /*source*/) {
       const State& s = *static_cast<const State*>(sample);
       progress.OnState(s.sequence());
       const std::size_t lane = keyed ? IndexOf(ids, s.lane_id()) : r;
       if (lane >= lanes) return;
-      Command c;
-      c.answers_sequence(s.sequence());
-      c.lane_id(s.lane_id());
-      c.torque_nm(-40.0 * s.measured_position_rad());
-      c.source_stamp_ns(dds::SteadyClockNs());
-      writers[keyed ? 0 : lane]->Write(c);
+      const auto fill = [&s](Command& c) {
+        c.answers_sequence(s.sequence());
+        c.lane_id(s.lane_id());
+        c.torque_nm(-40.0 * s.measured_position_rad());
+        c.source_stamp_ns(dds::SteadyClockNs());
+      };
+      if (o.loans) {
+        writers[keyed ? 0 : lane]->WriteLoaned(fill);
+      } else {
+        Command c;
+        fill(c);
+        writers[keyed ? 0 : lane]->Write(c);
+      }
       answered.fetch_add(1, std::memory_order_relaxed);
       progress.OnAnswered(lane, s.sequence());
     };
@@ -539,7 +560,9 @@ nlohmann::json RunPair(const TopicsOptions& o, Layout layout, int repetition,
                                     "--out",
                                     dir + "/" + role + ".json",
                                     "--spawned-ns",
-                                    std::to_string(dds::SteadyClockNs())};
+                                    std::to_string(dds::SteadyClockNs()),
+                                    "--loans",
+                                    o.loans ? "true" : "false"};
   };
   ProcessGroup group;  // stops both on any failure (and with this process)
   group.Start("controller", argv("controller"), dir + "/controller.log");
@@ -641,6 +664,7 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
       {"qos_file", o.qos_file},
       {"profile", o.profile},
       {"sched_fifo_priority", priority},
+      {"loans", o.loans},
       {"median", summary},
       {"ratio_keyed_over_per_lane", ratio},
       {"ratio_per_lane_no_data_sharing_over_per_lane", control_ratio},
@@ -661,7 +685,8 @@ int RunTopics(const TopicsOptions& o, spdlog::logger& log) {
   md << "# Per-lane topics against one keyed topic per kind\n\n"
      << o.lanes << " lanes in lockstep, joint and controller processes (one participant each), "
      << o.cycles << " measured cycles after " << o.warmup << ", profile `" << o.profile << "` ("
-     << o.qos_file << "), SCHED_FIFO " << priority << "; medians of " << o.repetitions
+     << o.qos_file << "), SCHED_FIFO " << priority
+     << (o.loans ? ", loaned samples (write and take)" : "") << "; medians of " << o.repetitions
      << " interleaved repetitions.\n\n"
      << "| | per-lane (" << 2 * o.lanes
      << " topics) | keyed (2 topics) | keyed / per-lane | per-lane, data-sharing off | "
@@ -759,6 +784,9 @@ void AddBenchTopicsCommands(CLI::App* bench, SubcommandList& list) {
       ->add_option("--rt-priority", o->rt_priority,
                    "SCHED_FIFO priority of both processes (0: none; default 50 as root)")
       ->check(CLI::Range(0, 99));
+  topics->add_flag("--loans", o->loans,
+                   "both processes write every sample through DataWriter::loan_sample (filled "
+                   "in place) and take them as loans (return_loan after the callback)");
   topics->add_option("--timeout", o->timeout_s, "bound on each run [s]")
       ->check(PositiveNumber())
       ->capture_default_str();
@@ -780,6 +808,7 @@ void AddBenchTopicsCommands(CLI::App* bench, SubcommandList& list) {
   peer->add_option("--profile", p->profile);
   peer->add_option("--rt-priority", p->rt_priority)->check(CLI::Range(0, 99));
   peer->add_option("--timeout", p->timeout_s)->check(PositiveNumber());
+  peer->add_option("--loans", p->loans);
   peer->add_option("--out", p->out_file)->required();
   peer->add_option("--spawned-ns", p->spawned_ns)->required();
   list.push_back({peer, [p](spdlog::logger& log) { return RunPeer(*p, log); }});

@@ -24,6 +24,7 @@
 #include "stiction/core/errors.h"
 #include "stiction/dds/error.h"
 #include "stiction/dds/qos_profiles.h"
+#include "stiction/dds/realtime_memory.h"
 #include "stiction/dds/wire_csv.h"
 #include "stiction/joint/joint_node.h"
 #include "stiction/recorder/recorder_node.h"
@@ -228,6 +229,50 @@ void AddStallOptions(CLI::App& cmd, StallCliOptions& o) {
       ->check(CLI::NonNegativeNumber);
 }
 
+// --mlock / --stack-prefault-kib (joint and controller). What a SCHED_FIFO
+// node (--rt-priority > 0) does by default: README "Benchmark the DDS loop",
+// "Memory locked, stack pre-faulted" has the A/B these defaults come from.
+// Without --rt-priority neither is done unless asked for.
+constexpr const char* kRealtimeMlock = "loop";
+constexpr int kRealtimeStackPrefaultKib = 256;
+
+struct MemoryCliOptions {
+  std::string mlock{"auto"};
+  int stack_prefault_kib{-1};
+  dds::RealtimeMemoryOptions Resolve(int rt_priority) const {
+    const bool realtime = rt_priority > 0;
+    dds::RealtimeMemoryOptions m;
+    m.lock = dds::ParseMemoryLock(mlock != "auto" ? mlock : realtime ? kRealtimeMlock : "off");
+    const int kib = stack_prefault_kib >= 0 ? stack_prefault_kib
+                    : realtime              ? kRealtimeStackPrefaultKib
+                                            : 0;
+    m.stack_prefault_bytes = static_cast<std::size_t>(kib) * 1024;
+    return m;
+  }
+};
+
+void AddMemoryOptions(CLI::App& cmd, MemoryCliOptions& o) {
+  cmd.add_option("--mlock", o.mlock,
+                 std::string("mlockall(MCL_CURRENT|MCL_FUTURE): off | start (before any DDS "
+                             "entity) | loop (after the endpoints matched, before the first "
+                             "cycle) | auto (with --rt-priority: ") +
+                     kRealtimeMlock +
+                     ", else off); a failure (no CAP_IPC_LOCK, ulimit -l) is a "
+                     "warning")
+      ->check(CLI::IsMember({"auto", "off", "start", "loop"}))
+      ->capture_default_str();
+  cmd.add_option("--stack-prefault-kib", o.stack_prefault_kib,
+                 "stack touched on the loop thread before the first cycle [KiB] (default: " +
+                     std::to_string(kRealtimeStackPrefaultKib) + " with --rt-priority, else 0)")
+      ->check(CLI::Range(0, 65536));
+}
+
+// The memory lock that comes before any DDS entity (--mlock start); the
+// nodes do the rest (dds::PrepareLoopMemory).
+void ApplyStartMemory(const dds::RealtimeMemoryOptions& m, spdlog::logger& log) {
+  if (m.lock == dds::MemoryLock::kAtStart) dds::LockProcessMemory(log);
+}
+
 // The scenario of a node. A lane whose fitted friction file is missing is left
 // out, unless it is the node's own lane and `own_lane_needs_it` (then its
 // error is thrown): a joint or controller of another lane, or a recorder,
@@ -294,6 +339,13 @@ void WriteJointStats(const std::string& path, const joint::JointNodeOptions& o,
        {"drop_data_percent", o.drop_data_percent},
        {"transport_data_messages", s.transport_data_messages},
        {"transport_dropped_messages", s.transport_dropped_messages},
+       {"mlock", dds::MemoryLockName(o.memory.lock)},
+       {"stack_prefault_bytes", o.memory.stack_prefault_bytes},
+       {"loop_minor_faults", s.memory_in_loop.minor_faults},
+       {"loop_major_faults", s.memory_in_loop.major_faults},
+       {"rss_mib", s.memory_in_loop.rss_mib},
+       {"peak_rss_mib", s.memory_in_loop.peak_rss_mib},
+       {"locked_mib", s.memory_in_loop.locked_mib},
        {"rate_hz",
         s.loop_wall_s > 0.0 ? static_cast<double>(s.Total().cycles) / s.loop_wall_s : 0.0}});
   nlohmann::json lanes = nlohmann::json::array();
@@ -372,6 +424,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
     std::string ros_qos_file;
     std::string ros_profile{"ros2_mirror"};
     StallCliOptions stall;
+    MemoryCliOptions memory;
     std::string interface { "stiction" };
     joint::RosRobotOptions ros_robot;
     // Given on the command line (--interface ros2 changes their defaults).
@@ -482,6 +535,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                       "(--interface ros2: default ros2_robot, and NAME_reader for the efforts)")
           ->capture_default_str();
   AddStallOptions(*cmd, st->stall);
+  AddMemoryOptions(*cmd, st->memory);
 
   list.push_back(
       {cmd, [st](spdlog::logger& log) {
@@ -513,8 +567,10 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
            o.ros_robot.reader_profile = RequireRosReaderProfile(st->ros_qos_file, st->ros_profile);
          }
          o.inject_stall = st->stall.ToInjection();
+         o.memory = st->memory.Resolve(st->rt_priority);
          ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
+         ApplyStartMemory(o.memory, log);
          dds::ShutdownSignal shutdown;
          const joint::JointRunSummary s = WithFlagNames(kJointFlags, [&] {
            return joint::RunJointNode(o, shutdown,
@@ -534,6 +590,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
                static_cast<unsigned long long>(s.late_cycles), s.max_wakeup_lateness_us,
                static_cast<unsigned long long>(c.safe_state_entries));
          }
+         std::printf("joint: %s\n", dds::Describe(s.memory_in_loop).c_str());
          if (ros2) {
            const joint::RosCommandCounters& r = s.ros_commands;
            std::printf(
@@ -658,6 +715,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
     int rt_priority{0};
     int cpu{-1};
     StallCliOptions stall;
+    MemoryCliOptions memory;
     std::string interface { "stiction" };
     controller::RosControlOptions ros;
     std::string ros_joint_names;
@@ -752,6 +810,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                   "SCHED_FIFO priority for the node's threads (1..99; needs root)")
       ->check(CLI::Range(0, 99));
   AddStallOptions(*cmd, st->stall);
+  AddMemoryOptions(*cmd, st->memory);
   list.push_back(
       {cmd, [st](spdlog::logger& log) {
          controller::ControllerNodeOptions o;
@@ -808,8 +867,10 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.diagnostics_readers = st->diagnostics_readers;
          o.startup_timeout_s = st->startup_timeout_s;
          o.qos = LoadQosOrConfigError(st->node, true, true);
+         o.memory = st->memory.Resolve(st->rt_priority);
          ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
+         ApplyStartMemory(o.memory, log);
          dds::ShutdownSignal shutdown;
          const controller::ControllerRunSummary s = controller::RunControllerNode(
              o, shutdown, std::shared_ptr<spdlog::logger>(&log, [](auto*) {}));
@@ -824,6 +885,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
                static_cast<unsigned long long>(lane.clamped_commands),
                static_cast<unsigned long long>(lane.joint_restarts));
          }
+         std::printf("control: %s\n", dds::Describe(s.memory_in_loop).c_str());
          std::fflush(stdout);
          return kExitOk;
        }});

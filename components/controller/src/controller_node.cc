@@ -345,6 +345,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
   // back; the process exits after idle_exit_s without any state. A restarted
   // joint is recognised by LaneController from its new writer, whatever this
   // thread has noticed.
+  const dds::MemoryUse at_loop = dds::PrepareLoopMemory(options.memory, *log);
   ControllerRunSummary summary;
   while (!shutdown.requested()) {
     shutdown.WaitFor(std::chrono::milliseconds(50), std::chrono::milliseconds(10));
@@ -375,6 +376,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
       break;
     }
   }
+  summary.memory_in_loop = dds::MemoryUseSince(at_loop);
   summary.completed = true;
   for (auto& lane : lanes) {
     summary.lanes.push_back(lane->Finish());
@@ -401,6 +403,7 @@ ControllerRunSummary RunControllerNode(const ControllerNodeOptions& options,
         s.ignored_states, s.rejected_inputs, s.joint_losses, s.joint_restarts, s.clamped_commands,
         s.not_applied_states, s.held_states, s.safe_state_reentries, s.degraded_answers);
   }
+  log->info("controller: {}", dds::Describe(summary.memory_in_loop));
   return summary;
 }
 

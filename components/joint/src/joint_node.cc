@@ -798,6 +798,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
   }
   log->info("{}: peers matched, running", name);
 
+  const dds::MemoryUse at_loop = dds::PrepareLoopMemory(options.memory, *log);
   const auto loop_start = std::chrono::steady_clock::now();
   p.summary_.lanes.resize(p.lanes_.size());
   if (lockstep) {
@@ -806,6 +807,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
     RunRealtime(p, waiter, shutdown);
   }
   JointRunSummary& s = p.summary_;
+  s.memory_in_loop = dds::MemoryUseSince(at_loop);
   s.loop_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   // Let reliable readers (the recorder) get the last samples before leaving.
@@ -849,6 +851,7 @@ JointRunSummary RunJointNode(const JointNodeOptions& options, dds::ShutdownSigna
       "periods){}",
       name, s.late_cycles, s.max_write_us, s.schedule_resyncs, s.skipped_periods,
       s.stepped_down ? ", left SCHED_FIFO (overload)" : "");
+  log->info("{}: {}", name, dds::Describe(s.memory_in_loop));
   return s;
 }
 

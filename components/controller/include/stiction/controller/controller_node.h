@@ -12,6 +12,7 @@
 #include "stiction/core/scenario.h"
 #include "stiction/dds/fault_injection.h"
 #include "stiction/dds/lane_topics.h"
+#include "stiction/dds/realtime_memory.h"
 #include "stiction/dds/shutdown_signal.h"
 
 namespace stiction::controller {
@@ -52,6 +53,10 @@ struct ControllerNodeOptions {
   std::string timing_dir;
   RecoveryParams recovery;           // re-entry after the joint's safe state
   dds::StallInjection inject_stall;  // the answering thread stalls once
+  /// mlockall (PrepareLoopMemory() once the joints matched; the lanes are
+  /// answered on Fast DDS's delivery threads, so the stack reserve is the
+  /// main thread's only).
+  dds::RealtimeMemoryOptions memory;
 };
 
 /// One lane's part of a run.
@@ -77,6 +82,7 @@ struct ControllerRunSummary {
   std::vector<ControllerLaneSummary> lanes;
   std::uint64_t transport_data_messages{0};     // --drop-data-percent: outgoing DATA
   std::uint64_t transport_dropped_messages{0};  // ... and how many were dropped
+  dds::MemoryUse memory_in_loop;                // page faults while answering, memory at the end
   bool completed{false};                        // saw every lane's final state
   std::string stop_reason;
 };

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
@@ -59,6 +60,11 @@ struct ReaderOptions {
   std::int32_t max_instances{0};
   /// true: the profile's QoS with data-sharing off (see WriterOptions).
   bool data_sharing_off{false};
+  /// kCallback mode with on_sample: take the samples as loans
+  /// (DataReader::take into a LoanableSequence, return_loan after the
+  /// callbacks), so a data-sharing sample is read in the writer's pool instead
+  /// of being copied out of it. `stiction bench topics --loans` measures it.
+  bool loans{false};
 };
 
 /// A 64-bit identity of the writer that sent a sample (FNV-1a of its
@@ -82,6 +88,10 @@ class LatestSampleListener : public ReaderStatusListener {
   using ReaderStatusListener::ReaderStatusListener;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    if (loans_ && on_sample_) {
+      TakeLoans(*reader);
+      return;
+    }
     Sample sample;  // on this thread's stack: callbacks may come from several threads
     eprosima::fastdds::dds::SampleInfo info;
     bool got_any = false;
@@ -118,6 +128,7 @@ class LatestSampleListener : public ReaderStatusListener {
     on_sample_info_ = std::move(f);
   }
   bool signals() const noexcept { return static_cast<bool>(on_sample_info_); }
+  void set_loans(bool loans) noexcept { loans_ = loans; }
   eprosima::fastdds::dds::GuardCondition& new_sample_condition() noexcept { return new_sample_; }
 
  private:
@@ -125,6 +136,22 @@ class LatestSampleListener : public ReaderStatusListener {
   std::function<void(const void*, std::uint64_t)> on_sample_;  // kCallback mode
   std::function<void(const void*, const eprosima::fastdds::dds::SampleInfo&)> on_sample_info_;
   eprosima::fastdds::dds::GuardCondition new_sample_;
+  bool loans_{false};
+
+  // kCallback with loans: every available sample, in order, without a copy.
+  void TakeLoans(eprosima::fastdds::dds::DataReader& reader) {
+    namespace fdds = eprosima::fastdds::dds;
+    fdds::LoanableSequence<Sample> data;
+    fdds::SampleInfoSeq infos;
+    while (reader.take(data, infos) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        if (!infos[i].valid_data) continue;
+        on_sample_(&data[i], SourceId(infos[i]));
+        counters_.samples_received.fetch_add(1);
+      }
+      reader.return_loan(data, infos);
+    }
+  }
 };
 
 /// RAII typed DataReader for the fastddsgen type `PubSubType` on the topic
@@ -145,6 +172,7 @@ class Reader {
     if (mode_ == ReceiveMode::kCallback) {
       listener_.set_on_sample(std::move(options.on_sample));
       listener_.set_on_sample_info(std::move(options.on_sample_info));
+      listener_.set_loans(options.loans);
     }
     namespace fdds = eprosima::fastdds::dds;
     fdds::Topic& topic = participant_.AcquireTopic(topic_name, fdds::TypeSupport(new PubSubType()));

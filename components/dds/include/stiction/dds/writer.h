@@ -114,6 +114,26 @@ class Writer {
     return writer_->write(const_cast<Sample*>(&sample));
   }
 
+  /// Publishes a sample filled in place in the writer's pool
+  /// (DataWriter::loan_sample, then write of the loan): `fill(Sample&)` sets
+  /// every field it needs (the loan holds the previous contents of its slot,
+  /// or a default-constructed sample). Where no loan is available (a type
+  /// that is not plain, an exhausted pool) it fills a local sample and writes
+  /// that instead. Returns whether the write was accepted.
+  template <typename Fill>
+  bool WriteLoaned(Fill&& fill) noexcept {
+    void* loan = nullptr;
+    if (writer_->loan_sample(loan) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      Sample local;
+      fill(local);
+      return Write(local);
+    }
+    fill(*static_cast<Sample*>(loan));
+    if (writer_->write(loan)) return true;
+    writer_->discard_loan(loan);
+    return false;
+  }
+
   /// Current number of matched readers.
   int MatchedReaders() const noexcept { return listener_.counters().matched.load(); }
 

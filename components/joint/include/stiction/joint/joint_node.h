@@ -10,6 +10,7 @@
 #include "stiction/core/scenario.h"
 #include "stiction/dds/fault_injection.h"
 #include "stiction/dds/lane_topics.h"
+#include "stiction/dds/realtime_memory.h"
 #include "stiction/dds/shutdown_signal.h"
 #include "stiction/joint/joint_lane.h"
 #include "stiction/joint/ros_effort_command.h"
@@ -103,6 +104,9 @@ struct JointNodeOptions {
   /// command writer matched), `ros_robot` the command side.
   JointInterface interface { JointInterface::kStiction };
   RosRobotOptions ros_robot;
+  /// mlockall and the loop thread's stack reserve (PrepareLoopMemory() just
+  /// before the first cycle).
+  dds::RealtimeMemoryOptions memory;
 };
 
 /// One lane's part of a run.
@@ -143,6 +147,8 @@ struct JointRunSummary {
   /// kRos2: the effort commands received, by verdict (every lane's gate
   /// also counts each refused one it took as a rejected command).
   RosCommandCounters ros_commands;
+  /// Page faults during the loop, memory at its end.
+  dds::MemoryUse memory_in_loop;
 
   /// Every lane's counters summed (cycles: the largest).
   JointLaneCounters Total() const;
