@@ -261,6 +261,14 @@ std::vector<std::unique_ptr<dds::Writer<PubSub>>> MakeWriters(dds::Participant& 
   return writers;
 }
 
+// --loans: the writes that found no loan (and wrote a copy instead).
+template <typename Writers>
+unsigned long long UnloanedWrites(const Writers& writers) {
+  unsigned long long n = 0;
+  for (const auto& w : writers) n += w->unloaned_writes();
+  return n;
+}
+
 template <typename Writers, typename Readers>
 bool AllMatched(const Writers& writers, const Readers& readers) {
   for (const auto& w : writers)
@@ -379,7 +387,8 @@ nlohmann::json RunJointPeer(const PeerOptions& o, const dds::NodeQos& qos,
           {"round_trip_p99_us", QuantileOfSorted(sorted, 0.99)},
           {"round_trip_max_us", sorted.back()},
           {"resends", resends},
-          {"refused_writes", refused_writes}};
+          {"refused_writes", refused_writes},
+          {"unloaned_writes", UnloanedWrites(writers)}};
 }
 
 // The controller's side: answers each lane's state on the delivery thread
@@ -487,6 +496,7 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
     w->entity().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   readers.clear();  // no callback runs past this point
   return {{"role", "controller"},
+          {"unloaned_writes", UnloanedWrites(writers)},
           {"layout", o.layout},
           {"lanes", o.lanes},
           {"discovery_ms", MillisSince(o.spawned_ns, matched_ns)},

@@ -229,42 +229,34 @@ void AddStallOptions(CLI::App& cmd, StallCliOptions& o) {
       ->check(CLI::NonNegativeNumber);
 }
 
-// --mlock / --stack-prefault-kib (joint and controller). What a SCHED_FIFO
-// node (--rt-priority > 0) does by default: README "Benchmark the DDS loop",
-// "Memory locked, stack pre-faulted" has the A/B these defaults come from.
-// Without --rt-priority neither is done unless asked for.
-constexpr const char* kRealtimeMlock = "loop";
-constexpr int kRealtimeStackPrefaultKib = 256;
-
+// --mlock / --stack-prefault-kib (joint and controller). Both off unless
+// asked for: in the interleaved A/B of README "Benchmark the DDS loop"
+// ("Memory locked, stack pre-faulted") neither changed the late wake-ups of a
+// real-time run nor the lockstep round trip on a host without swap (the loop
+// took about 20 minor page faults in 20 s without them), and mlockall costs
+// about 115 MiB of RSS per process. For hosts that swap or reclaim pages.
 struct MemoryCliOptions {
-  std::string mlock{"auto"};
-  int stack_prefault_kib{-1};
-  dds::RealtimeMemoryOptions Resolve(int rt_priority) const {
-    const bool realtime = rt_priority > 0;
+  std::string mlock{"off"};
+  int stack_prefault_kib{0};
+  dds::RealtimeMemoryOptions Resolve() const {
     dds::RealtimeMemoryOptions m;
-    m.lock = dds::ParseMemoryLock(mlock != "auto" ? mlock : realtime ? kRealtimeMlock : "off");
-    const int kib = stack_prefault_kib >= 0 ? stack_prefault_kib
-                    : realtime              ? kRealtimeStackPrefaultKib
-                                            : 0;
-    m.stack_prefault_bytes = static_cast<std::size_t>(kib) * 1024;
+    m.lock = dds::ParseMemoryLock(mlock);
+    m.stack_prefault_bytes = static_cast<std::size_t>(stack_prefault_kib) * 1024;
     return m;
   }
 };
 
 void AddMemoryOptions(CLI::App& cmd, MemoryCliOptions& o) {
   cmd.add_option("--mlock", o.mlock,
-                 std::string("mlockall(MCL_CURRENT|MCL_FUTURE): off | start (before any DDS "
-                             "entity) | loop (after the endpoints matched, before the first "
-                             "cycle) | auto (with --rt-priority: ") +
-                     kRealtimeMlock +
-                     ", else off); a failure (no CAP_IPC_LOCK, ulimit -l) is a "
-                     "warning")
-      ->check(CLI::IsMember({"auto", "off", "start", "loop"}))
+                 "mlockall(MCL_CURRENT|MCL_FUTURE): off | start (before any DDS entity) | loop "
+                 "(after the endpoints matched, before the first cycle); about 115 MiB more RSS; "
+                 "a failure (no CAP_IPC_LOCK, ulimit -l) is a warning")
+      ->check(CLI::IsMember({"off", "start", "loop"}))
       ->capture_default_str();
   cmd.add_option("--stack-prefault-kib", o.stack_prefault_kib,
-                 "stack touched on the loop thread before the first cycle [KiB] (default: " +
-                     std::to_string(kRealtimeStackPrefaultKib) + " with --rt-priority, else 0)")
-      ->check(CLI::Range(0, 65536));
+                 "stack touched on the loop thread before the first cycle [KiB]")
+      ->check(CLI::Range(0, 65536))
+      ->capture_default_str();
 }
 
 // The memory lock that comes before any DDS entity (--mlock start); the
@@ -567,7 +559,7 @@ void AddJointCommand(CLI::App& app, SubcommandList& list) {
            o.ros_robot.reader_profile = RequireRosReaderProfile(st->ros_qos_file, st->ros_profile);
          }
          o.inject_stall = st->stall.ToInjection();
-         o.memory = st->memory.Resolve(st->rt_priority);
+         o.memory = st->memory.Resolve();
          ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          ApplyStartMemory(o.memory, log);
@@ -867,7 +859,7 @@ void AddControlCommand(CLI::App& app, SubcommandList& list) {
          o.diagnostics_readers = st->diagnostics_readers;
          o.startup_timeout_s = st->startup_timeout_s;
          o.qos = LoadQosOrConfigError(st->node, true, true);
-         o.memory = st->memory.Resolve(st->rt_priority);
+         o.memory = st->memory.Resolve();
          ApplyCpu(st->cpu, log);
          ApplyRealtimePriority(st->rt_priority, log);
          ApplyStartMemory(o.memory, log);

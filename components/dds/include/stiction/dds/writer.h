@@ -124,6 +124,7 @@ class Writer {
   bool WriteLoaned(Fill&& fill) noexcept {
     void* loan = nullptr;
     if (writer_->loan_sample(loan) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      ++unloaned_writes_;
       Sample local;
       fill(local);
       return Write(local);
@@ -133,6 +134,9 @@ class Writer {
     writer_->discard_loan(loan);
     return false;
   }
+
+  /// WriteLoaned() calls that found no loan and wrote a copy instead.
+  std::uint64_t unloaned_writes() const noexcept { return unloaned_writes_; }
 
   /// Current number of matched readers.
   int MatchedReaders() const noexcept { return listener_.counters().matched.load(); }
@@ -161,6 +165,7 @@ class Writer {
   WriterStatusListener listener_;  // outlives writer_ (deleted in ~Writer)
   eprosima::fastdds::dds::Topic* topic_{nullptr};
   eprosima::fastdds::dds::DataWriter* writer_{nullptr};
+  std::uint64_t unloaned_writes_{0};  // WriteLoaned() without a loan (one writing thread)
 };
 
 }  // namespace stiction::dds
