@@ -114,6 +114,30 @@ class Writer {
     return writer_->write(const_cast<Sample*>(&sample));
   }
 
+  /// Publishes a sample filled in place in the writer's pool
+  /// (DataWriter::loan_sample, then write of the loan): `fill(Sample&)` sets
+  /// every field it needs (the loan holds the previous contents of its slot,
+  /// or a default-constructed sample). Where no loan is available (a type
+  /// that is not plain, an exhausted pool) it fills a local sample and writes
+  /// that instead. Returns whether the write was accepted.
+  template <typename Fill>
+  bool WriteLoaned(Fill&& fill) noexcept {
+    void* loan = nullptr;
+    if (writer_->loan_sample(loan) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      ++unloaned_writes_;
+      Sample local;
+      fill(local);
+      return Write(local);
+    }
+    fill(*static_cast<Sample*>(loan));
+    if (writer_->write(loan)) return true;
+    writer_->discard_loan(loan);
+    return false;
+  }
+
+  /// WriteLoaned() calls that found no loan and wrote a copy instead.
+  std::uint64_t unloaned_writes() const noexcept { return unloaned_writes_; }
+
   /// Current number of matched readers.
   int MatchedReaders() const noexcept { return listener_.counters().matched.load(); }
 
@@ -141,6 +165,7 @@ class Writer {
   WriterStatusListener listener_;  // outlives writer_ (deleted in ~Writer)
   eprosima::fastdds::dds::Topic* topic_{nullptr};
   eprosima::fastdds::dds::DataWriter* writer_{nullptr};
+  std::uint64_t unloaned_writes_{0};  // WriteLoaned() without a loan (one writing thread)
 };
 
 }  // namespace stiction::dds
