@@ -92,6 +92,20 @@ set(stiction_bench_idl_outputs
     ${stiction_bench_idl_out_dir}/keyed_lanes.cxx
     ${stiction_bench_idl_out_dir}/keyed_lanesPubSubTypes.h
     ${stiction_bench_idl_out_dir}/keyed_lanesPubSubTypes.cxx)
+# The plain ping/pong samples of `bench latency --reference fastdds`.
+set(stiction_ping_pong_idl_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/ping_pong.idl)
+set(stiction_ping_pong_idl_outputs
+    ${stiction_bench_idl_out_dir}/ping_pong.h
+    ${stiction_bench_idl_out_dir}/ping_pong.cxx
+    ${stiction_bench_idl_out_dir}/ping_pongPubSubTypes.h
+    ${stiction_bench_idl_out_dir}/ping_pongPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${stiction_ping_pong_idl_outputs}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${stiction_bench_idl_out_dir}
+  COMMAND ${STICTION_FASTDDSGEN} -replace -d ${stiction_bench_idl_out_dir} ${stiction_ping_pong_idl_source}
+  DEPENDS ${stiction_ping_pong_idl_source}
+  COMMENT "fastddsgen: generating the benchmark's ping/pong types from ping_pong.idl"
+  VERBATIM)
 add_custom_command(
   OUTPUT ${stiction_bench_idl_outputs}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${stiction_bench_idl_out_dir}
@@ -100,7 +114,7 @@ add_custom_command(
   COMMENT "fastddsgen: generating the benchmark's keyed types from keyed_lanes.idl"
   VERBATIM)
 
-add_library(stiction_bench_idl STATIC ${stiction_bench_idl_outputs})
+add_library(stiction_bench_idl STATIC ${stiction_bench_idl_outputs} ${stiction_ping_pong_idl_outputs})
 add_library(stiction::bench_idl ALIAS stiction_bench_idl)
 set_target_properties(stiction_bench_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(stiction_bench_idl PUBLIC cxx_std_17)

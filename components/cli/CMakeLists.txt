@@ -11,6 +11,7 @@ target_link_libraries(stiction_process_group PRIVATE stiction_warnings)
 
 add_library(stiction_cli
   src/bench_command.cc
+  src/bench_ping_pong.cc
   src/bench_topics.cc
   src/compare_command.cc
   src/figures.cc

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -79,6 +80,37 @@ TEST_F(BenchLatency, WithoutDdsperfItSaysSoAndStillWritesItsOwnFigures) {
   EXPECT_TRUE(j.at("reference_median_us").is_null());
   EXPECT_TRUE(j.at("ratio").is_null());
   EXPECT_NE(j.at("reference_problem").get<std::string>().find("not found"), std::string::npos);
+}
+
+// `--reference fastdds`: the bare Fast DDS ping/pong (64 B and 224 B) on the
+// loop's profiles, in the same run; every figure positive and finite, the
+// ratio stiction's median over it, and its processes gone when the run ends.
+TEST_F(BenchLatency, ReferenceFastDdsRunsABarePingPongOnTheSameProfiles) {
+  const auto run =
+      RunProgram(STICTION_BINARY, dir_, Args({"--reference", "fastdds", "--rounds", "1"}), 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = Latency();
+  for (const std::string key : {"fastdds_median_us", "fastdds_p99_us", "ratio_to_fastdds",
+                                "fastdds_224_median_us", "ratio_to_fastdds_224"}) {
+    SCOPED_TRACE(key);
+    ASSERT_TRUE(j.at(key).is_number()) << j.dump(2);
+    EXPECT_GT(j.at(key).get<double>(), 0.0);
+    EXPECT_TRUE(std::isfinite(j.at(key).get<double>()));
+  }
+  EXPECT_LE(j.at("fastdds_median_us").get<double>(), j.at("fastdds_p99_us").get<double>());
+  const nlohmann::json& round = j.at("rounds")[0];
+  EXPECT_DOUBLE_EQ(
+      round.at("ratio_to_fastdds").get<double>(),
+      round.at("median_us").get<double>() / round.at("fastdds_median_us").get<double>());
+  EXPECT_EQ(round.at("fastdds_round_trips").get<long long>(), 2000);  // 2 s of 1 ms cycles
+  EXPECT_FALSE(j.contains("reference_median_us")) << "no ddsperf asked for";
+  EXPECT_NE(run.out.find("bare Fast DDS ping/pong (64 B, reliable, control_loop): median "),
+            std::string::npos)
+      << run.out;
+  // Both peers exited: no process with this test's directory in its arguments is left.
+  const auto left =
+      RunProgram("/usr/bin/pgrep", dir_, {"-f", "[p]ing-pong-peer.*" + dir_.string()}, 10);
+  EXPECT_NE(left.exit_code, 0) << left.out;
 }
 
 // The breakdown of the round trip (the nodes' --timing stamps joined by

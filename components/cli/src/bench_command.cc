@@ -1,7 +1,10 @@
 // `stiction bench latency`: a lockstep loop between a joint and a PD
 // controller, two processes on the control-loop profile, for a bounded time;
 // with --reference ddsperf, each round is followed by Cyclone's ddsperf
-// ping/pong on the same machine, and the ratio is reported.
+// ping/pong on the same machine, and the ratio is reported; with --reference
+// fastdds, by a bare Fast DDS ping/pong on the loop's own QoS profiles (no
+// stiction node code in it: `bench ping-pong-peer`, bench_ping_pong.cc), 64 B
+// and 224 B (the TorqueCommand's size); `ddsperf,fastdds` (or `all`) runs both.
 
 #include <sched.h>
 #include <time.h>
@@ -18,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "stiction/cli/bench_ping_pong.h"
 #include "stiction/cli/bench_topics.h"
 #include "stiction/cli/node_options.h"
 #include "stiction/cli/process_group.h"
@@ -44,11 +48,11 @@ struct LatencyOptions {
   std::uint32_t domain_id{0};
   double timeout_s{120.0};
   int rt_priority{-1};             // -1: SCHED_FIFO 50 when run as root, else none
-  std::string reference{"none"};   // none | ddsperf
+  std::string reference{"none"};   // none | ddsperf | fastdds | ddsperf,fastdds | all
   std::string ddsperf{"ddsperf"};  // the program (PATH is searched)
   int rounds{0};                   // 0: 3 with a reference, else 1
-  int joint_cpu{-1};               // the joint's CPU (and ddsperf ping's); -1: any
-  int control_cpu{-1};             // the controller's CPU (and ddsperf pong's); -1: any
+  int joint_cpu{-1};               // the joint's CPU (and the pings'); -1: any
+  int control_cpu{-1};             // the controller's CPU (and the pongs'); -1: any
   std::string mlock;               // both nodes' --mlock ("": theirs by default)
 };
 
@@ -359,9 +363,68 @@ ReferenceRound RunReferenceRound(const LatencyOptions& o, const std::string& dds
   return ParsePing(dir + "/ddsperf_ping.log");
 }
 
+// The bare Fast DDS ping/pong sizes: ddsperf's, and the TorqueCommand's.
+constexpr int kFastDdsSizes[] = {64, 224};
+
+// One bare Fast DDS ping/pong (`bench ping-pong-peer`): as many round trips as
+// the stiction round has cycles, on the loop's QoS file and profiles, its
+// SCHED_FIFO priority and CPUs (ping where the joint runs, pong where the
+// controller does), the loop's domain (the nodes have exited).
+ReferenceRound RunFastDdsRound(const LatencyOptions& o, const std::string& dir, int priority,
+                               int size_bytes) {
+  const std::string self = SelfExecutable();
+  const std::string suffix = "_fastdds_" + std::to_string(getpid());
+  const std::string tag = "fastdds_" + std::to_string(size_bytes);
+  const long long round_trips = std::max(100LL, std::llround(o.duration_s * 1e3));
+  const auto argv = [&](const std::string& role, int cpu) {
+    std::vector<std::string> all = {self,
+                                    "--log-level",
+                                    "warn",
+                                    "bench",
+                                    "ping-pong-peer",
+                                    "--role",
+                                    role,
+                                    "--size",
+                                    std::to_string(size_bytes),
+                                    "--domain",
+                                    std::to_string(o.domain_id),
+                                    "--topic-suffix",
+                                    suffix,
+                                    "--qos",
+                                    o.qos_file,
+                                    "--profile",
+                                    o.profile,
+                                    "--rt-priority",
+                                    std::to_string(priority),
+                                    "--cpu",
+                                    std::to_string(cpu),
+                                    "--round-trips",
+                                    std::to_string(round_trips),
+                                    "--timeout",
+                                    std::to_string(o.timeout_s)};
+    all.push_back("--out");
+    all.push_back(dir + "/" + tag + "_" + role + ".json");
+    return all;
+  };
+  ProcessGroup group;  // stops both on any failure (and with this process)
+  group.Start("fastdds pong", argv("pong", o.control_cpu), dir + "/" + tag + "_pong.log");
+  group.Start("fastdds ping", argv("ping", o.joint_cpu), dir + "/" + tag + "_ping.log");
+  WaitForGroupOrThrow(group, o.timeout_s, "bare Fast DDS ping/pong");
+  std::ifstream in(dir + "/" + tag + "_ping.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ReferenceRound r;
+  r.median_us = j.at("median_us").get<double>();
+  r.p99_us = j.at("p99_us").get<double>();
+  r.round_trips = j.at("round_trips").get<long long>();
+  return r;
+}
+
 int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
-  const bool with_reference = o.reference == "ddsperf";
-  const int rounds = o.rounds > 0 ? o.rounds : (with_reference ? 3 : 1);
+  const bool with_reference =
+      o.reference == "ddsperf" || o.reference == "ddsperf,fastdds" || o.reference == "all";
+  const bool with_fastdds =
+      o.reference == "fastdds" || o.reference == "ddsperf,fastdds" || o.reference == "all";
+  const int rounds = o.rounds > 0 ? o.rounds : (with_reference || with_fastdds ? 3 : 1);
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) throw std::runtime_error("cannot create '" + o.out_dir + "': " + ec.message());
@@ -378,12 +441,15 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
   const std::string control_profile = o.control_profile.empty() ? o.profile : o.control_profile;
   log.info(
       "bench latency: lockstep joint + pd controller, {} s simulated, profiles {} / {} ({}), "
-      "SCHED_FIFO {}, {} round(s){}",
+      "SCHED_FIFO {}, {} round(s){}{}",
       o.duration_s, o.profile, control_profile, o.qos_file, priority, rounds,
-      ddsperf.empty() ? "" : ", each followed by ddsperf ping/pong (64 B, reliable, waitset)");
+      ddsperf.empty() ? "" : ", each followed by ddsperf ping/pong (64 B, reliable, waitset)",
+      with_fastdds ? ", and by a bare Fast DDS ping/pong (64 B, 224 B)" : "");
 
   std::vector<LoopRound> loop;
   std::vector<ReferenceRound> reference;
+  std::vector<std::vector<ReferenceRound>> fastdds(std::size(kFastDdsSizes));
+  std::string fastdds_problem;
   nlohmann::json per_round = nlohmann::json::array();
   for (int r = 0; r < rounds; ++r) {
     const std::string dir = rounds == 1 ? o.out_dir : o.out_dir + "/round-" + std::to_string(r + 1);
@@ -403,6 +469,22 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
       round["reference_p99_us"] = reference.back().p99_us;
       round["ratio"] = loop.back().median_us / reference.back().median_us;
       round["ratio_p99"] = loop.back().p99_us / reference.back().p99_us;
+    }
+    for (std::size_t s = 0; with_fastdds && fastdds_problem.empty() && s < fastdds.size(); ++s) {
+      try {
+        fastdds[s].push_back(RunFastDdsRound(o, dir, priority, kFastDdsSizes[s]));
+      } catch (const std::exception& e) {
+        fastdds_problem = e.what();
+        log.warn("--reference fastdds: {}; writing the other figures only", fastdds_problem);
+        break;
+      }
+      const std::string key = s == 0 ? "fastdds" : "fastdds_" + std::to_string(kFastDdsSizes[s]);
+      const ReferenceRound& f = fastdds[s].back();
+      round[key + "_median_us"] = f.median_us;
+      round[key + "_p99_us"] = f.p99_us;
+      round[key + "_round_trips"] = f.round_trips;
+      round["ratio_to_" + key] = loop.back().median_us / f.median_us;
+      round["ratio_to_" + key + "_p99"] = loop.back().p99_us / f.p99_us;
     }
     per_round.push_back(round);
   }
@@ -488,6 +570,46 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
       result["reference_problem"] = reference_problem;
     }
   }
+  // Figures of the sizes whose every round ran (a failed round leaves them out).
+  std::vector<std::size_t> fastdds_done;
+  for (std::size_t s = 0; with_fastdds && s < fastdds.size(); ++s) {
+    if (fastdds[s].size() == loop.size()) fastdds_done.push_back(s);
+  }
+  if (with_fastdds) {
+    for (std::size_t s = 0; s < fastdds.size(); ++s) {
+      const std::string key = s == 0 ? "fastdds" : "fastdds_" + std::to_string(kFastDdsSizes[s]);
+      result[key + "_median_us"] = nullptr;
+      result[key + "_p99_us"] = nullptr;
+      result["ratio_to_" + key] = nullptr;
+      result["ratio_to_" + key + "_p99"] = nullptr;
+    }
+    for (const std::size_t s : fastdds_done) {
+      const std::string key = s == 0 ? "fastdds" : "fastdds_" + std::to_string(kFastDdsSizes[s]);
+      std::vector<double> ratios;
+      std::vector<double> ratios_p99;
+      for (const nlohmann::json& round : per_round) {
+        ratios.push_back(round.at("ratio_to_" + key).get<double>());
+        ratios_p99.push_back(round.at("ratio_to_" + key + "_p99").get<double>());
+      }
+      result[key + "_median_us"] =
+          median_of(fastdds[s], [](const ReferenceRound& x) { return x.median_us; });
+      result[key + "_p99_us"] =
+          median_of(fastdds[s], [](const ReferenceRound& x) { return x.p99_us; });
+      result["ratio_to_" + key] = Median(ratios);
+      result["ratio_to_" + key + "_p99"] = Median(ratios_p99);
+    }
+    result["fastdds_what"] =
+        "bare Fast DDS ping/pong (stiction bench ping-pong-peer), no stiction node code: a "
+        "plain fixed-size sample, fastdds_*: 64 B, fastdds_224_*: 224 B (the TorqueCommand's "
+        "size), on the loop's QoS file and profiles (" +
+        o.profile +
+        "), received by the same on_data_available listener as the nodes, ping writing the "
+        "next sample from its listener as the joint does; the nodes' SCHED_FIFO priority and "
+        "CPUs; as many round trips as the stiction round has cycles (after 100), run after "
+        "each stiction round; ratio_to_fastdds: the median over the rounds of stiction's median "
+        "/ the bare median";
+    if (!fastdds_problem.empty()) result["fastdds_problem"] = fastdds_problem;
+  }
   WriteFileAtomically(o.out_dir + "/latency.json", result.dump(2) + "\n");
   std::printf(
       "lockstep round trip: median %.1f us, p99 %.1f us, max %.1f us; %.0f cycles/s "
@@ -513,6 +635,18 @@ int RunLatency(const LatencyOptions& o, spdlog::logger& log) {
         "%.2f), median of %d round(s)\n",
         result["reference_median_us"].get<double>(), result["reference_p99_us"].get<double>(),
         result["ratio"].get<double>(), result["ratio_p99"].get<double>(), rounds);
+  }
+  for (const std::size_t s : fastdds_done) {
+    const std::string key = s == 0 ? "fastdds" : "fastdds_" + std::to_string(kFastDdsSizes[s]);
+    std::printf(
+        "bare Fast DDS ping/pong (%d B, reliable, %s): median %.1f us, p99 %.1f us; ratio %.2f "
+        "(p99 %.2f), median of %d round(s)\n",
+        kFastDdsSizes[s], o.profile.c_str(), result[key + "_median_us"].get<double>(),
+        result[key + "_p99_us"].get<double>(), result["ratio_to_" + key].get<double>(),
+        result["ratio_to_" + key + "_p99"].get<double>(), rounds);
+  }
+  if (!fastdds_problem.empty()) {
+    std::printf("bare Fast DDS ping/pong: not measured (%s)\n", fastdds_problem.c_str());
   }
   std::fflush(stdout);
   return kExitOk;
@@ -577,6 +711,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
       "Example:\n"
       "  stiction bench latency --out out/bench --duration 10\n"
       "  stiction bench latency --duration 10 --reference ddsperf\n"
+      "  stiction bench latency --duration 10 --reference all\n"
       "  stiction bench latency --qos out/security/secure.xml --profile secure_joint \\\n"
       "      --control-profile secure_controller");
   latency->add_option("--out", o->out_dir, "output directory")->capture_default_str();
@@ -602,8 +737,10 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
   latency
       ->add_option("--reference", o->reference,
                    "ddsperf: after each round, Cyclone's ddsperf ping/pong (64 B, reliable) on "
-                   "the next domain; latency.json gets reference_median_us and ratio")
-      ->check(CLI::IsMember({"none", "ddsperf"}))
+                   "the next domain; latency.json gets reference_median_us and ratio. fastdds: "
+                   "a bare Fast DDS ping/pong on the same QoS profiles (64 B and 224 B); gets "
+                   "fastdds_median_us and ratio_to_fastdds. ddsperf,fastdds or all: both")
+      ->check(CLI::IsMember({"none", "ddsperf", "fastdds", "ddsperf,fastdds", "all"}))
       ->capture_default_str();
   latency->add_option("--ddsperf", o->ddsperf, "the ddsperf program (PATH is searched)")
       ->capture_default_str();
@@ -648,6 +785,7 @@ void AddBenchCommand(CLI::App& app, SubcommandList& list) {
   list.push_back({wakeup, [w](spdlog::logger& log) { return RunWakeup(*w, log); }});
 
   AddBenchTopicsCommands(bench, list);
+  AddBenchPingPongPeer(bench, list);
 }
 
 }  // namespace stiction::cli
