@@ -400,8 +400,8 @@ ReferenceRound RunFastDdsRound(const LatencyOptions& o, const std::string& dir, 
                                     std::to_string(cpu),
                                     "--round-trips",
                                     std::to_string(round_trips),
-                                    "--timeout",
-                                    std::to_string(o.timeout_s)};
+                                    "--timeout",  // inside the bench's own bound: says why
+                                    std::to_string(0.8 * o.timeout_s)};
     all.push_back("--out");
     all.push_back(dir + "/" + tag + "_" + role + ".json");
     return all;

@@ -12,6 +12,8 @@
 //         echo of k in the listener.
 //   pong: its listener writes every sample back.
 //
+// Until the first echo is in, ping writes sample 0 again every 10 ms (see
+// RunSide: matching is per direction, a volatile sample before it is lost).
 // Both bound themselves (--timeout), pong also exits after the last echo.
 
 #include "stiction/cli/bench_ping_pong.h"
@@ -27,6 +29,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "stiction/bench_wire/ping_pongPubSubTypes.h"
@@ -69,7 +72,9 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
   std::atomic<std::size_t> seen{0};
   std::mutex mutex;
   std::condition_variable done;
+  std::mutex first_mutex;  // ping: a resend of sample 0 never follows sample 1
 
+  const auto bound = std::chrono::milliseconds(static_cast<long long>(o.timeout_s * 1e3));
   dds::ParticipantOptions po;
   po.domain_id = o.domain_id;
   po.profile = qos.participant_profile;
@@ -86,7 +91,8 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
     std::size_t count = 0;
     if (ping) {
       const auto k = static_cast<std::size_t>(in.sequence());
-      if (k >= total) return;
+      std::lock_guard<std::mutex> lock(first_mutex);  // uncontended once started
+      if (k != seen.load() || k >= total) return;     // an echo of a resent first ping
       answered_ns[k] = dds::SteadyClockNs();
       if (k + 1 < total) {
         next.sequence(k + 1);
@@ -94,18 +100,18 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
         writer.Write(next);
       }
       count = k + 1;
+      seen.store(count);  // under the lock: a resend of 0 sees it
     } else {
       writer.Write(in);
-      count = seen.load() + 1;
+      count = static_cast<std::size_t>(in.sequence()) + 1;  // the last one ends it
+      seen.store(count);
     }
-    seen.store(count);
     if (count >= total) {
       std::lock_guard<std::mutex> lock(mutex);
       done.notify_all();
     }
   };
   dds::Reader<PubSub> reader(participant, ping ? pong_topic : ping_topic, ro);
-  const auto bound = std::chrono::milliseconds(static_cast<long long>(o.timeout_s * 1e3));
   const auto started = std::chrono::steady_clock::now();
   if (ping) {
     // Both directions matched before the first ping: a volatile echo written
@@ -114,9 +120,21 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
       throw std::runtime_error("ping-pong-peer ping: pong not matched within " +
                                std::to_string(o.timeout_s) + " s");
     }
-    next.sequence(0);
-    written_ns[0] = dds::SteadyClockNs();
-    writer.Write(next);
+    // Matching is per direction: ping's endpoints can have matched pong's
+    // before pong's have matched ping's, and a volatile sample written then
+    // is lost (a late-matching volatile reader asks for nothing older). So
+    // sample 0 is written again every 10 ms until its echo is in (the warm-up
+    // round trips are left out of the figures).
+    while (seen.load() == 0 && std::chrono::steady_clock::now() < started + bound) {
+      {
+        std::lock_guard<std::mutex> lock(first_mutex);
+        if (seen.load() != 0) break;
+        next.sequence(0);
+        written_ns[0] = dds::SteadyClockNs();
+        writer.Write(next);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
   }
   {
     std::unique_lock<std::mutex> lock(mutex);
@@ -128,7 +146,7 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (!ping) return {{"echoes", seen.load()}, {"wall_s", wall_s}};
+  if (!ping) return {{"echoed_through", seen.load()}, {"wall_s", wall_s}};
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(o.round_trips));
   for (std::size_t k = static_cast<std::size_t>(o.warmup); k < total; ++k) {
