@@ -44,9 +44,12 @@ MemoryUse ReadMemoryUse() noexcept {
   char line[256];
   while (std::fgets(line, sizeof(line), f) != nullptr) {
     unsigned long kib = 0;
-    if (std::sscanf(line, "VmRSS: %lu kB", &kib) == 1) m.rss_mib = kib / 1024.0;
-    if (std::sscanf(line, "VmHWM: %lu kB", &kib) == 1) m.peak_rss_mib = kib / 1024.0;
-    if (std::sscanf(line, "VmLck: %lu kB", &kib) == 1) m.locked_mib = kib / 1024.0;
+    if (std::sscanf(line, "VmRSS: %lu kB", &kib) == 1)
+      m.rss_mib = static_cast<double>(kib) / 1024.0;
+    if (std::sscanf(line, "VmHWM: %lu kB", &kib) == 1)
+      m.peak_rss_mib = static_cast<double>(kib) / 1024.0;
+    if (std::sscanf(line, "VmLck: %lu kB", &kib) == 1)
+      m.locked_mib = static_cast<double>(kib) / 1024.0;
   }
   std::fclose(f);
   return m;
