@@ -18,14 +18,10 @@
 
 #include "stiction/cli/bench_ping_pong.h"
 
-#include <sched.h>
-
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <condition_variable>
-#include <cstring>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,6 +29,7 @@
 #include <vector>
 
 #include "stiction/bench_wire/ping_pongPubSubTypes.h"
+#include "stiction/cli/node_options.h"
 #include "stiction/cli/report.h"
 #include "stiction/dds/clock.h"
 #include "stiction/dds/lane_topics.h"  // NodeQos, LoadNodeQos
@@ -166,22 +163,9 @@ nlohmann::json RunSide(const PingPongOptions& o, const dds::NodeQos& qos,
 }
 
 int RunPingPongPeer(const PingPongOptions& o, spdlog::logger& log) {
-  if (o.cpu >= 0) {  // before any DDS entity: Fast DDS's threads inherit both
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(o.cpu, &set);
-    if (sched_setaffinity(0, sizeof(set), &set) != 0) {
-      throw std::runtime_error("--cpu " + std::to_string(o.cpu) + ": " + std::strerror(errno));
-    }
-  }
-  if (o.rt_priority > 0) {
-    sched_param param{};
-    param.sched_priority = o.rt_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      throw std::runtime_error("--rt-priority " + std::to_string(o.rt_priority) +
-                               ": cannot set SCHED_FIFO (" + std::strerror(errno) + ")");
-    }
-  }
+  // Before any DDS entity: Fast DDS's threads inherit both.
+  ApplyCpu(o.cpu, log);
+  ApplyRealtimePriority(o.rt_priority, log);
   const dds::NodeQos qos = dds::LoadNodeQos(o.qos_file, o.profile, true, true);
   const std::shared_ptr<spdlog::logger> shared(&log, [](spdlog::logger*) {});
   const nlohmann::json result = o.size_bytes == 224

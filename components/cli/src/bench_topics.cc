@@ -19,17 +19,14 @@
 
 #include "stiction/cli/bench_topics.h"
 
-#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -507,14 +504,7 @@ nlohmann::json RunControllerPeer(const PeerOptions& o, const dds::NodeQos& qos,
 }
 
 int RunPeer(const PeerOptions& o, spdlog::logger& log) {
-  if (o.rt_priority > 0) {
-    sched_param param{};
-    param.sched_priority = o.rt_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-      throw std::runtime_error("--rt-priority " + std::to_string(o.rt_priority) +
-                               ": cannot set SCHED_FIFO (" + std::strerror(errno) + ")");
-    }
-  }
+  ApplyRealtimePriority(o.rt_priority, log);
   const dds::NodeQos qos = dds::LoadNodeQos(o.qos_file, o.profile, true, true);
   const std::shared_ptr<spdlog::logger> shared(&log, [](spdlog::logger*) {});
   const bool joint = o.role == "joint";

@@ -72,29 +72,6 @@ void AddNodeOptions(CLI::App& cmd, NodeCliOptions& o, const std::string& default
       ->check(CLI::PositiveNumber);
 }
 
-namespace {
-
-// The fields of joint::JointNodeOptions that `stiction joint` sets by flag.
-constexpr FieldFlag kJointFlags[] = {
-    {"mode", "--mode"},
-    {"interface", "--interface"},
-    {"lanes", "--lanes"},
-    {"ros.rate_hz", "--ros-rate-hz"},
-    {"ros.joint_names", "--ros-joint-names"},
-    {"ros.topic", "--ros-topic"},
-    {"ros_robot.command_topic", "--ros-command-topic"},
-};
-
-// The fields of controller::Ros2ControllerNodeOptions (and of the
-// JointStateMap it builds from them) that `stiction control` sets by flag.
-constexpr FieldFlag kRos2ControlFlags[] = {
-    {"ros.joint_names", "--ros-joint-names"},
-    {"joint_names", "--ros-joint-names"},
-    {"ros.command_timeout_s", "--command-timeout-ms"},
-    {"ros.joint_states_topic", "--ros-joint-states-topic"},
-    {"ros.command_topic", "--ros-command-topic"},
-};
-
 // --rt-priority: SCHED_FIFO for this thread before any DDS entity exists, so
 // the Fast DDS threads created afterwards inherit it (the delivery thread that
 // answers states runs the controller). Needs root or CAP_SYS_NICE.
@@ -124,6 +101,29 @@ void ApplyCpu(int cpu, spdlog::logger& log) {
   }
   log.info("running on CPU {}", cpu);
 }
+
+namespace {
+
+// The fields of joint::JointNodeOptions that `stiction joint` sets by flag.
+constexpr FieldFlag kJointFlags[] = {
+    {"mode", "--mode"},
+    {"interface", "--interface"},
+    {"lanes", "--lanes"},
+    {"ros.rate_hz", "--ros-rate-hz"},
+    {"ros.joint_names", "--ros-joint-names"},
+    {"ros.topic", "--ros-topic"},
+    {"ros_robot.command_topic", "--ros-command-topic"},
+};
+
+// The fields of controller::Ros2ControllerNodeOptions (and of the
+// JointStateMap it builds from them) that `stiction control` sets by flag.
+constexpr FieldFlag kRos2ControlFlags[] = {
+    {"ros.joint_names", "--ros-joint-names"},
+    {"joint_names", "--ros-joint-names"},
+    {"ros.command_timeout_s", "--command-timeout-ms"},
+    {"ros.joint_states_topic", "--ros-joint-states-topic"},
+    {"ros.command_topic", "--ros-command-topic"},
+};
 
 // A bad QoS file or profile name is bad configuration: exit 2, like YAML.
 dds::NodeQos LoadQosOrConfigError(const NodeCliOptions& node, bool writer, bool reader) {

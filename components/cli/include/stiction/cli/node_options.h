@@ -1,5 +1,7 @@
 #pragma once
 
+#include <spdlog/logger.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
@@ -28,6 +30,14 @@ struct NodeCliOptions {
 /// profile (`--lane NAME` and `--lanes a,b,c|all` among them).
 void AddNodeOptions(CLI::App& cmd, NodeCliOptions& options, const std::string& default_qos,
                     const std::string& default_profile);
+
+/// --rt-priority: SCHED_FIFO `priority` for the calling thread (0: none),
+/// before any DDS entity exists so that Fast DDS's threads inherit it.
+/// Throws std::runtime_error naming the flag when the kernel refuses.
+void ApplyRealtimePriority(int priority, spdlog::logger& log);
+/// --cpu: the calling thread (and the threads it creates) on CPU `cpu`
+/// (-1: anywhere). Throws core::ConfigError naming the flag.
+void ApplyCpu(int cpu, spdlog::logger& log);
 
 /// Where config/ lives for defaults (the source tree's config/ at build time).
 std::string DefaultConfigDir();
